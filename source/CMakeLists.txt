@@ -1,0 +1,29 @@
+# One folder per pipeline step; each mirrors include/intact/<module>/.
+add_library(intact SHARED
+  base/exceptions.cc
+  geometry/predicates.cc
+  mesh/tet_mesh.cc
+  mesh/build_from_tets.cc
+  mesh/check_validity.cc
+  mesh/vertex_star.cc
+  mesh/renumber_vertices.cc
+  delaunay/spatial_sort.cc
+  delaunay/locate_point.cc
+  delaunay/insert_point.cc
+  delaunay/delaunay_tetrahedralize.cc
+)
+add_library(intact::intact ALIAS intact)
+target_include_directories(intact PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(intact PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(intact PUBLIC cxx_std_20)
+target_compile_options(intact PRIVATE -Wall -Wextra)
+target_link_libraries(intact PRIVATE CGAL::CGAL $<BUILD_INTERFACE:intact_dealii_private>)
+# Branch-free maxima in the static filters of CGAL's predicates: their branchy
+# default mispredicts on every other call in a cavity search.
+target_compile_definitions(intact PRIVATE CGAL_USE_SSE2_MAX)
+# In Release the core calls nothing of deal.II (its Assert is compiled out),
+# so the loader need not map deal.II, Trilinos and PETSc at start-up.
+target_link_options(intact PRIVATE -Wl,--as-needed)
+set_target_properties(intact PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

@@ -1,0 +1,22 @@
+# One Boost.Test executable per module; each test ends with check_validity()
+# and the property under test.
+function(intact_test name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE intact Boost::unit_test_framework ${ARGN})
+  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
+  add_test(NAME ${name} COMMAND ${name} --color_output=no --log_level=test_suite)
+  set_tests_properties(${name} PROPERTIES LABELS "unit")
+endfunction()
+
+intact_test(test_predicates)
+intact_test(test_tet_mesh)
+intact_test(test_delaunay)
+intact_test(test_delaunay_vs_cgal CGAL::CGAL)
+
+# The installed CMake package works for a project outside this tree.
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
+set_tests_properties(install_consumer PROPERTIES LABELS "unit")

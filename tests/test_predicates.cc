@@ -1,0 +1,225 @@
+/**
+ * Exact predicates against an independent exact reference: on small integer
+ * coordinates the determinants are computed exactly in __int128, so every
+ * sign (including the many zeros of grid input) can be checked.
+ */
+#define BOOST_TEST_MODULE predicates
+#include <intact/geometry/predicates.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <random>
+
+using namespace intact;
+using i128 = __int128;
+
+namespace
+{
+  int
+  sign(i128 x)
+  {
+    return (x > 0) - (x < 0);
+  }
+
+  i128
+  det3(i128 a, i128 b, i128 c, i128 d, i128 e, i128 f, i128 g, i128 h, i128 i)
+  {
+    return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
+  }
+
+  i128
+  orient_exact(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
+  {
+    auto D = [&](const Point3 &p, int k) { return i128(p[k]) - i128(a[k]); };
+    return det3(D(b, 0), D(b, 1), D(b, 2), D(c, 0), D(c, 1), D(c, 2), D(d, 0), D(d, 1), D(d, 2));
+  }
+
+  /// det of the 4x4 matrix with rows (m[r][0..3]).
+  i128
+  det4(const i128 m[4][4])
+  {
+    i128 s = 0;
+    for (int c = 0; c < 4; ++c)
+      {
+        i128 minor[3][3];
+        for (int r = 1; r < 4; ++r)
+          for (int k = 0, kk = 0; k < 4; ++k)
+            if (k != c)
+              minor[r - 1][kk++] = m[r][k];
+        const i128 d = det3(minor[0][0], minor[0][1], minor[0][2], minor[1][0], minor[1][1], minor[1][2],
+                            minor[2][0], minor[2][1], minor[2][2]);
+        s += (c % 2 == 0 ? 1 : -1) * m[0][c] * d;
+      }
+    return s;
+  }
+
+  /// The lifted 5x5 determinant with rows (x, y, z, w, 1), expanded along w:
+  /// D = sum_i w_i * C_i with C_i the cofactors.  Returns the cofactors.
+  std::array<i128, 5>
+  lift_cofactors(const Point3 *p[5])
+  {
+    std::array<i128, 5> C;
+    for (int i = 0; i < 5; ++i)
+      {
+        i128 m[4][4];
+        for (int r = 0, rr = 0; r < 5; ++r)
+          if (r != i)
+            {
+              m[rr][0] = i128((*p[r])[0]);
+              m[rr][1] = i128((*p[r])[1]);
+              m[rr][2] = i128((*p[r])[2]);
+              m[rr][3] = 1;
+              ++rr;
+            }
+        C[i] = ((i + 3) % 2 == 0 ? 1 : -1) * det4(m);
+      }
+    return C;
+  }
+
+  i128
+  lift(const Point3 &p)
+  {
+    return i128(p[0]) * i128(p[0]) + i128(p[1]) * i128(p[1]) + i128(p[2]) * i128(p[2]);
+  }
+
+  /// Sign of the lifted determinant, calibrated so that +1 means inside a
+  /// positive tet; with perturbation w_i += eps^rank(i), rank by
+  /// lexicographic order (largest point most perturbed).
+  int
+  insphere_reference(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d, const Point3 &e,
+                     bool perturbed)
+  {
+    const Point3 *p[5] = {&a, &b, &c, &d, &e};
+    const auto C = lift_cofactors(p);
+    i128 D = 0;
+    for (int i = 0; i < 5; ++i)
+      D += lift(*p[i]) * C[i];
+    // Calibration: for the positive tet (0,0,0),(1,0,0),(0,1,0),(0,0,1) and
+    // its inside point (1/4,1/4,1/4) scaled by 4, D is negative (computed
+    // below in a test); so "inside" is -sign(D).
+    if (D != 0 || !perturbed)
+      return -sign(D);
+    int order[5] = {0, 1, 2, 3, 4};
+    std::sort(order, order + 5, [&](int i, int j) { return lexicographically_less(*p[j], *p[i]); });
+    for (int k : order)
+      if (C[k] != 0)
+        return -sign(C[k]);
+    return 0;
+  }
+
+  Point3
+  random_grid_point(std::mt19937 &g, int n)
+  {
+    std::uniform_int_distribution<int> u(0, n - 1);
+    return {double(u(g)), double(u(g)), double(u(g))};
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(orientation_convention)
+{
+  const Point3 o{0, 0, 0}, x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1};
+  BOOST_TEST(orient3d(o, x, y, z) == 1);
+  BOOST_TEST(orient3d(o, y, x, z) == -1);
+  BOOST_TEST(orient3d(o, x, y, Point3{3, 5, 0}) == 0);
+}
+
+BOOST_AUTO_TEST_CASE(insphere_convention)
+{
+  const Point3 o{0, 0, 0}, x{4, 0, 0}, y{0, 4, 0}, z{0, 0, 4};
+  BOOST_TEST(insphere(o, x, y, z, Point3{1, 1, 1}) == 1);
+  BOOST_TEST(insphere(o, x, y, z, Point3{4, 4, 4}) == 0); // antipode of o
+  BOOST_TEST(insphere(o, x, y, z, Point3{9, 9, 9}) == -1);
+  BOOST_TEST(insphere(o, y, x, z, Point3{1, 1, 1}) == -1); // flips with orientation
+  // The reference's calibration: inside is -sign(D).
+  BOOST_TEST(insphere_reference(o, x, y, z, Point3{1, 1, 1}, false) == 1);
+}
+
+BOOST_AUTO_TEST_CASE(orient3d_matches_exact_integer_determinant)
+{
+  std::mt19937 g(7);
+  int zeros = 0;
+  for (int trial = 0; trial < 200000; ++trial)
+    {
+      const int n = trial % 2 ? 4 : 1 << 20;
+      const Point3 a = random_grid_point(g, n), b = random_grid_point(g, n), c = random_grid_point(g, n),
+                   d = random_grid_point(g, n);
+      const int expected = sign(orient_exact(a, b, c, d));
+      zeros += expected == 0;
+      BOOST_REQUIRE_EQUAL(orient3d(a, b, c, d), expected);
+    }
+  BOOST_TEST(zeros > 10000); // the small grid is full of coplanar quadruples
+}
+
+BOOST_AUTO_TEST_CASE(orient3d_exact_where_doubles_cancel)
+{
+  // Points on the plane z = x + y at a large offset: exactly coplanar, yet
+  // a naive double determinant suffers catastrophic cancellation.
+  std::mt19937 g(11);
+  std::uniform_int_distribution<int> u(-1000, 1000);
+  const double big = 1e15;
+  for (int trial = 0; trial < 20000; ++trial)
+    {
+      Point3 p[4];
+      for (auto &q : p)
+        {
+          const double x = big + u(g), y = big + u(g);
+          q = {x, y, x + y};
+        }
+      BOOST_REQUIRE_EQUAL(orient3d(p[0], p[1], p[2], p[3]), 0);
+      Point3 lifted = p[3];
+      lifted[2] = std::nextafter(lifted[2], 1e300);
+      const int s = orient3d(p[0], p[1], p[2], lifted);
+      const int s_down = orient3d(p[0], p[1], p[2], Point3{p[3][0], p[3][1], std::nextafter(p[3][2], -1e300)});
+      BOOST_REQUIRE(s == -s_down); // opposite sides, unless the first three are collinear
+    }
+}
+
+BOOST_AUTO_TEST_CASE(insphere_matches_exact_integer_determinant)
+{
+  std::mt19937 g(3);
+  int zeros = 0;
+  for (int trial = 0; trial < 100000; ++trial)
+    {
+      const int n = trial % 2 ? 4 : 1024;
+      const Point3 a = random_grid_point(g, n), b = random_grid_point(g, n), c = random_grid_point(g, n),
+                   d = random_grid_point(g, n), e = random_grid_point(g, n);
+      const int expected = insphere_reference(a, b, c, d, e, false); // D flips with orientation too
+      zeros += expected == 0 && orient_exact(a, b, c, d) != 0;
+      BOOST_REQUIRE_EQUAL(insphere(a, b, c, d, e), expected);
+    }
+  BOOST_TEST(zeros > 100);
+}
+
+BOOST_AUTO_TEST_CASE(perturbed_insphere_is_the_limit_of_a_lifting_perturbation)
+{
+  // For a positive tet and a fifth distinct point, insphere_perturbed never
+  // returns 0 and agrees with the cofactor expansion of the perturbed
+  // lifted determinant, computed independently in __int128.
+  std::mt19937 g(5);
+  int ties = 0;
+  for (int trial = 0; trial < 200000; ++trial)
+    {
+      Point3 a = random_grid_point(g, 3), b = random_grid_point(g, 3), c = random_grid_point(g, 3),
+             d = random_grid_point(g, 3), e = random_grid_point(g, 3);
+      const int o = sign(orient_exact(a, b, c, d));
+      if (o == 0 || e == a || e == b || e == c || e == d)
+        continue;
+      if (o < 0)
+        std::swap(c, d);
+      const int s = insphere_perturbed(a, b, c, d, e);
+      ties += insphere(a, b, c, d, e) == 0;
+      BOOST_REQUIRE(s != 0);
+      BOOST_REQUIRE_EQUAL(s, insphere_reference(a, b, c, d, e, true));
+      // A geometric predicate: invariant under even permutations of the tet.
+      BOOST_REQUIRE_EQUAL(s, insphere_perturbed(b, c, a, d, e));
+      BOOST_REQUIRE_EQUAL(s, insphere_perturbed(d, c, b, a, e));
+    }
+  BOOST_TEST(ties > 1000);
+}
+
+BOOST_AUTO_TEST_CASE(collinearity)
+{
+  BOOST_TEST(collinear(Point3{0, 0, 0}, Point3{1, 1, 1}, Point3{1e9, 1e9, 1e9}));
+  BOOST_TEST(!collinear(Point3{0, 0, 0}, Point3{1, 1, 1}, Point3{1, 1, std::nextafter(1.0, 2.0)}));
+}

@@ -1,0 +1,106 @@
+/**
+ * @file
+ * Helpers shared by the test programs: point generators and properties
+ * computed independently of the code under test.
+ */
+#pragma once
+
+#include <intact/base/types.h>
+#include <intact/mesh/tet_mesh.h>
+
+#include <algorithm>
+#include <array>
+#include <random>
+#include <set>
+#include <vector>
+
+namespace intact::testing
+{
+  inline std::vector<Point3>
+  random_points(std::size_t n, unsigned seed, double scale = 1.0)
+  {
+    std::mt19937_64 g(seed);
+    std::uniform_real_distribution<double> u(0.0, scale);
+    std::vector<Point3> p(n);
+    for (auto &x : p)
+      x = {u(g), u(g), u(g)};
+    return p;
+  }
+
+  inline std::vector<Point3>
+  grid_points(int nx, int ny, int nz, double h = 1.0)
+  {
+    std::vector<Point3> p;
+    for (int i = 0; i < nx; ++i)
+      for (int j = 0; j < ny; ++j)
+        for (int k = 0; k < nz; ++k)
+          p.push_back({i * h, j * h, k * h});
+    return p;
+  }
+
+  /// All integer points with x^2 + y^2 + z^2 == r2: exactly cospherical.
+  inline std::vector<Point3>
+  integer_sphere_points(int r2)
+  {
+    std::vector<Point3> p;
+    int r = 0;
+    while ((r + 1) * (r + 1) <= r2)
+      ++r;
+    for (int x = -r; x <= r; ++x)
+      for (int y = -r; y <= r; ++y)
+        for (int z = -r; z <= r; ++z)
+          if (x * x + y * y + z * z == r2)
+            p.push_back({double(x), double(y), double(z)});
+    return p;
+  }
+
+  /// The real tets of a mesh as sorted coordinate quadruples: comparable
+  /// across meshes whatever the vertex numbering.
+  inline std::set<std::array<Point3, 4>>
+  tets_by_coordinates(const TetMesh &mesh)
+  {
+    std::set<std::array<Point3, 4>> s;
+    for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+      if (!mesh.is_deleted(t) && !mesh.is_ghost(t))
+        {
+          std::array<Point3, 4> q;
+          for (unsigned i = 0; i < 4; ++i)
+            q[i] = mesh.point(mesh.vertex(t, i));
+          std::sort(q.begin(), q.end());
+          s.insert(q);
+        }
+    return s;
+  }
+
+  /**
+   * Euler characteristic V - E + F - T of the real tets, counted from the
+   * tet list alone: 1 for a triangulated ball.
+   */
+  inline long
+  euler_characteristic(const TetMesh &mesh)
+  {
+    std::set<VertexId> vertices;
+    std::set<std::array<VertexId, 2>> edges;
+    std::set<std::array<VertexId, 3>> faces;
+    long n_tets = 0;
+    for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+      {
+        if (mesh.is_deleted(t) || mesh.is_ghost(t))
+          continue;
+        ++n_tets;
+        auto v = mesh.tet(t);
+        std::sort(v.begin(), v.end());
+        for (unsigned i = 0; i < 4; ++i)
+          {
+            vertices.insert(v[i]);
+            for (unsigned j = i + 1; j < 4; ++j)
+              {
+                edges.insert({v[i], v[j]});
+                for (unsigned k = j + 1; k < 4; ++k)
+                  faces.insert({v[i], v[j], v[k]});
+              }
+          }
+      }
+    return long(vertices.size()) - long(edges.size()) + long(faces.size()) - n_tets;
+  }
+} // namespace intact::testing

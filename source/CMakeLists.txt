@@ -18,7 +18,7 @@ target_include_directories(intact PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(intact PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(intact PUBLIC cxx_std_20)
-target_compile_options(intact PRIVATE -Wall -Wextra)
+target_compile_options(intact PRIVATE -Wall -Wextra -fno-semantic-interposition)
 target_link_libraries(intact PRIVATE CGAL::CGAL $<BUILD_INTERFACE:intact_dealii_private>)
 # Branch-free maxima in the static filters of CGAL's predicates: their branchy
 # default mispredicts on every other call in a cavity search.

@@ -11,15 +11,20 @@ add_library(intact SHARED
   delaunay/locate_point.cc
   delaunay/insert_point.cc
   delaunay/delaunay_tetrahedralize.cc
+  geometry/quality.cc
+  relocation/star.cc
+  relocation/smart_laplacian.cc
+  relocation/feasible_region.cc
+  relocation/relocate_point.cc
 )
 add_library(intact::intact ALIAS intact)
 target_include_directories(intact PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(intact PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(intact PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${GLPK_INCLUDE_DIR})
 target_compile_features(intact PUBLIC cxx_std_20)
 target_compile_options(intact PRIVATE -Wall -Wextra -fno-semantic-interposition)
-target_link_libraries(intact PRIVATE CGAL::CGAL $<BUILD_INTERFACE:intact_dealii_private>)
+target_link_libraries(intact PRIVATE CGAL::CGAL ${GLPK_LIBRARY} $<BUILD_INTERFACE:intact_dealii_private>)
 # Branch-free maxima in the static filters of CGAL's predicates: their branchy
 # default mispredicts on every other call in a cavity search.
 target_compile_definitions(intact PRIVATE CGAL_USE_SSE2_MAX)

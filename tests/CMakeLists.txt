@@ -20,3 +20,5 @@ add_test(NAME install_consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
 set_tests_properties(install_consumer PROPERTIES LABELS "unit")
+
+intact_test(test_relocation)

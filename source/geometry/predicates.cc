@@ -53,6 +53,13 @@ namespace intact
     return exact::insphere_perturbed(a, b, c, d, e);
   }
 
+  int
+  orient2d(const Point3 &a, const Point3 &b, const Point3 &c)
+  {
+    using P2 = exact::Kernel::Point_2;
+    return static_cast<int>(CGAL::orientation(P2(a[0], a[1]), P2(b[0], b[1]), P2(c[0], c[1])));
+  }
+
   bool
   collinear(const Point3 &a, const Point3 &b, const Point3 &c)
   {

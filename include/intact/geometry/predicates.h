@@ -68,6 +68,13 @@ namespace intact
     return p[2] < q[2];
   }
 
+  /**
+   * Sign of the 2D orientation of (a, b, c) in the xy-plane (z ignored):
+   * +1 when c lies to the left of the directed line a -> b.
+   */
+  int
+  orient2d(const Point3 &a, const Point3 &b, const Point3 &c);
+
   /// True when the three points lie on one line (exactly).
   bool
   collinear(const Point3 &a, const Point3 &b, const Point3 &c);

@@ -1,0 +1,46 @@
+/**
+ * @file
+ * The star of a point to relocate, as the relocation module sees it (paper
+ * §4.2): the triangles of the star's boundary, oriented so that a valid
+ * position P makes every tet (a, b, c, P) strictly positive.
+ */
+#pragma once
+
+#include <intact/base/types.h>
+
+#include <array>
+#include <optional>
+#include <vector>
+
+namespace intact
+{
+  /// An oriented triangle (a, b, c); its positive side is where orient3d(a, b, c, x) > 0.
+  using Triangle3 = std::array<Point3, 3>;
+
+  /**
+   * Where a relocated point may go: strictly on the positive side of every
+   * face of the star boundary, of every extra constraint triangle (for
+   * instance "stay on this side of that facet"), and, if given, inside an
+   * axis-aligned box.
+   */
+  struct StarBoundary
+  {
+    std::vector<Triangle3> faces;
+    /// Further half-spaces, as oriented triangles; they bound but make no tet.
+    std::vector<Triangle3> constraints;
+    /// Optional closed box [lower, upper] the point must stay in.
+    std::optional<std::array<Point3, 2>> box;
+  };
+
+  /// Exact test: every tet (face, p) and every constraint strictly positive, and p in the box.
+  bool
+  is_valid_position(const StarBoundary &star, const Point3 &p);
+
+  /// The smallest gamma_quality() of the tets (face, p); negative if any is inverted.
+  double
+  min_quality(const StarBoundary &star, const Point3 &p);
+
+  /// The average of the distinct vertices of the star's faces.
+  Point3
+  star_vertex_centroid(const StarBoundary &star);
+} // namespace intact

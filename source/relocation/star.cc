@@ -1,0 +1,49 @@
+#include <intact/geometry/predicates.h>
+#include <intact/geometry/quality.h>
+#include <intact/relocation/star.h>
+
+#include <algorithm>
+#include <limits>
+
+namespace intact
+{
+  bool
+  is_valid_position(const StarBoundary &star, const Point3 &p)
+  {
+    if (star.box)
+      for (int k = 0; k < 3; ++k)
+        if (p[k] < (*star.box)[0][k] || p[k] > (*star.box)[1][k])
+          return false;
+    for (const auto *list : {&star.faces, &star.constraints})
+      for (const Triangle3 &f : *list)
+        if (orient3d(f[0], f[1], f[2], p) <= 0)
+          return false;
+    return true;
+  }
+
+  double
+  min_quality(const StarBoundary &star, const Point3 &p)
+  {
+    double q = std::numeric_limits<double>::max();
+    for (const Triangle3 &f : star.faces)
+      q = std::min(q, gamma_quality(f[0], f[1], f[2], p));
+    return q;
+  }
+
+  Point3
+  star_vertex_centroid(const StarBoundary &star)
+  {
+    std::vector<Point3> v;
+    for (const Triangle3 &f : star.faces)
+      v.insert(v.end(), f.begin(), f.end());
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    Point3 c{0, 0, 0};
+    for (const Point3 &x : v)
+      for (int k = 0; k < 3; ++k)
+        c[k] += x[k];
+    for (int k = 0; k < 3; ++k)
+      c[k] /= double(std::max<std::size_t>(v.size(), 1));
+    return c;
+  }
+} // namespace intact

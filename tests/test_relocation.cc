@@ -213,6 +213,45 @@ BOOST_AUTO_TEST_CASE(locked_and_degenerate_stars_are_values)
   BOOST_TEST(t.inradius < relocate_point(schonhardt_star(30), {0.3, 0, 0}, solver, lp_only).inradius);
 }
 
+BOOST_AUTO_TEST_CASE(coplanar_faces)
+{
+  // The star of a cube's centre: every square split into two coplanar
+  // triangles.  P on one square's plane (two flat tets at once).
+  const Point3 inside{0.5, 0.5, 0.5};
+  StarBoundary star;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const double side : {0.0, 1.0})
+      {
+        Point3 q[4];
+        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        for (int k = 0; k < 4; ++k)
+          {
+            q[k][axis] = side;
+            q[k][u] = (k == 1 || k == 2) ? 1.0 : 0.0;
+            q[k][v] = (k >= 2) ? 1.0 : 0.0;
+          }
+        add_face(star, q[0], q[1], q[2], inside);
+        add_face(star, q[0], q[2], q[3], inside);
+      }
+  BOOST_REQUIRE(star.faces.size() == 12u);
+  FeasibleRegionSolver solver;
+  const Point3 p{0.3, 0.6, 0.0};
+  BOOST_TEST(!is_valid_position(star, p));
+  for (const RegionPoint choice : {RegionPoint::chebyshev_centre, RegionPoint::barycentre, RegionPoint::best_quality})
+    {
+      RelocationOptions options;
+      options.laplacian_first = false;
+      options.region_point = choice;
+      const Relocation r = relocate_point(star, p, solver, options);
+      require_moved_and_valid(star, r);
+      // The region is the cube itself: inradius 1/2, centre and barycentre at its middle.
+      BOOST_TEST(std::abs(r.inradius - 0.5) < 1e-9);
+      if (choice != RegionPoint::best_quality)
+        for (int k = 0; k < 3; ++k)
+          BOOST_TEST(std::abs(r.position[k] - 0.5) < 1e-9);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(extra_constraints_and_box_are_honoured)
 {
   const StarBoundary base = radial_star(1, [](const auto &) { return 1.0; });

@@ -16,6 +16,9 @@ add_library(intact SHARED
   relocation/smart_laplacian.cc
   relocation/feasible_region.cc
   relocation/relocate_point.cc
+  recovery/relink_cavity.cc
+  recovery/flip_23.cc
+  recovery/flip_32.cc
 )
 add_library(intact::intact ALIAS intact)
 target_include_directories(intact PUBLIC

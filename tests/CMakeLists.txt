@@ -22,3 +22,4 @@ add_test(NAME install_consumer
 set_tests_properties(install_consumer PROPERTIES LABELS "unit")
 
 intact_test(test_relocation)
+intact_test(test_flips)

@@ -1,0 +1,97 @@
+#include <intact/mesh/constraints.h>
+#include <intact/recovery/relink_cavity.h>
+
+#include <deal.II/base/exceptions.h>
+
+#include <algorithm>
+
+namespace intact
+{
+  namespace
+  {
+    std::array<VertexId, 3>
+    face_key(const TetMesh &mesh, const TetId t, const unsigned int f)
+    {
+      const auto &fv = tet_numbering::face_vertex[f];
+      std::array<VertexId, 3> k{mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2])};
+      std::sort(k.begin(), k.end());
+      return k;
+    }
+  } // namespace
+
+  void
+  record_cavity(const TetMesh &mesh, const std::vector<TetId> &tets, std::vector<FaceRef> &outside,
+                std::vector<std::array<VertexId, 3>> &constrained_faces,
+                std::vector<std::array<VertexId, 2>> &constrained_edges)
+  {
+    outside.clear();
+    constrained_faces.clear();
+    constrained_edges.clear();
+    for (const TetId t : tets)
+      for (unsigned int f = 0; f < 4; ++f)
+        {
+          const FaceRef r = mesh.neighbor(t, f);
+          if (std::find(tets.begin(), tets.end(), tet_of(r)) == tets.end())
+            outside.push_back(r);
+          if (is_face_constrained(mesh, make_face(t, f)))
+            constrained_faces.push_back(face_key(mesh, t, f));
+        }
+    for (const TetId t : tets)
+      for (unsigned int e = 0; e < 6; ++e)
+        if (is_edge_constrained(mesh, t, e))
+          {
+            std::array<VertexId, 2> k{mesh.vertex(t, tet_numbering::edge_vertex[e][0]),
+                                      mesh.vertex(t, tet_numbering::edge_vertex[e][1])};
+            std::sort(k.begin(), k.end());
+            constrained_edges.push_back(k);
+          }
+  }
+
+  void
+  relink_cavity(TetMesh &mesh, const std::vector<TetId> &new_tets, const std::vector<FaceRef> &outside,
+                const std::vector<std::array<VertexId, 3>> &constrained_faces,
+                const std::vector<std::array<VertexId, 2>> &constrained_edges)
+  {
+    struct Side
+    {
+      std::array<VertexId, 3> key;
+      FaceRef face;
+      bool is_new;
+    };
+    std::vector<Side> sides;
+    for (const TetId t : new_tets)
+      for (unsigned int f = 0; f < 4; ++f)
+        sides.push_back({face_key(mesh, t, f), make_face(t, f), true});
+    for (const FaceRef r : outside)
+      sides.push_back({face_key(mesh, tet_of(r), face_of(r)), r, false});
+    std::sort(sides.begin(), sides.end(), [](const Side &a, const Side &b) {
+      return a.key != b.key ? a.key < b.key : a.face < b.face;
+    });
+    for (std::size_t i = 0; i + 1 < sides.size(); i += 2)
+      {
+        Assert(sides[i].key == sides[i + 1].key, dealii::ExcMessage("cavity faces do not pair up"));
+        Assert(sides[i].is_new || sides[i + 1].is_new, dealii::ExcInternalError());
+        mesh.link(sides[i].face, sides[i + 1].face);
+      }
+    for (const TetId t : new_tets)
+      {
+        std::uint16_t flags = mesh.flags(t);
+        for (unsigned int f = 0; f < 4; ++f)
+          if (std::find(constrained_faces.begin(), constrained_faces.end(), face_key(mesh, t, f)) !=
+              constrained_faces.end())
+            flags |= TetMesh::constrained_face_0 << f;
+        for (unsigned int e = 0; e < 6; ++e)
+          {
+            std::array<VertexId, 2> k{mesh.vertex(t, tet_numbering::edge_vertex[e][0]),
+                                      mesh.vertex(t, tet_numbering::edge_vertex[e][1])};
+            std::sort(k.begin(), k.end());
+            if (std::find(constrained_edges.begin(), constrained_edges.end(), k) != constrained_edges.end())
+              flags |= TetMesh::constrained_edge_0 << e;
+          }
+        mesh.set_flags(t, flags);
+        for (unsigned int i = 0; i < 4; ++i)
+          if (mesh.vertex(t, i) != infinite_vertex)
+            mesh.set_vertex_tet(mesh.vertex(t, i), t);
+      }
+  }
+} // namespace intact

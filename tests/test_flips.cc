@@ -1,0 +1,179 @@
+/**
+ * The 2-3 and 3-2 flips (paper §2): on hand-built bipyramids, and at random
+ * across a Delaunay mesh, where every successful 2-3 flip is undone by a
+ * 3-2 flip on the new edge and must give back the same tets.
+ */
+#define BOOST_TEST_MODULE flips
+#include <intact/delaunay/delaunay_tetrahedralize.h>
+#include <intact/mesh/build_from_tets.h>
+#include <intact/mesh/check_validity.h>
+#include <intact/mesh/constraints.h>
+#include <intact/recovery/flip_23.h>
+#include <intact/recovery/flip_32.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include "test_support.h"
+
+#include <algorithm>
+#include <random>
+
+using namespace intact;
+
+namespace
+{
+  std::vector<Point3>
+  bipyramid(double apex_x)
+  {
+    return {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {apex_x, 1, 2}, {apex_x, 1, -2}};
+  }
+
+  /// The shared face of the two tets of a bipyramid.
+  FaceRef
+  shared_face(const TetMesh &mesh)
+  {
+    for (unsigned int f = 0; f < 4; ++f)
+      if (!mesh.is_ghost(tet_of(mesh.neighbor(0, f))))
+        return make_face(0, f);
+    return invalid_face;
+  }
+
+  void
+  require_valid(const TetMesh &mesh, bool convex_hull = true)
+  {
+    const ValidityReport r = check_validity(mesh, {.convex_hull = convex_hull});
+    BOOST_TEST_INFO(r.summary());
+    BOOST_REQUIRE(r.valid());
+  }
+
+  /// Local edge of @p t joining vertices a and b.
+  unsigned int
+  edge_of(const TetMesh &mesh, TetId t, VertexId a, VertexId b)
+  {
+    const auto v = mesh.tet(t);
+    return local_edge(unsigned(std::find(v.begin(), v.end(), a) - v.begin()),
+                      unsigned(std::find(v.begin(), v.end(), b) - v.begin()));
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(bipyramid_23_and_back)
+{
+  TetMesh mesh = build_from_tets(bipyramid(1), {{0, 1, 2, 3}, {0, 1, 2, 4}});
+  const auto before = testing::tets_by_coordinates(mesh);
+  const Flip23Result r = flip_23(mesh, shared_face(mesh));
+  BOOST_REQUIRE((r.status == FlipStatus::done));
+  require_valid(mesh);
+  BOOST_TEST(mesh.n_real_tets() == 3u);
+  // Each new tet has the edge 3-4.
+  for (const TetId t : r.tets)
+    {
+      const auto v = mesh.tet(t);
+      BOOST_TEST(std::count(v.begin(), v.end(), 3u) == 1);
+      BOOST_TEST(std::count(v.begin(), v.end(), 4u) == 1);
+    }
+  const Flip32Result back = flip_32(mesh, r.tets[0], edge_of(mesh, r.tets[0], 3, 4));
+  BOOST_REQUIRE((back.status == FlipStatus::done));
+  require_valid(mesh);
+  BOOST_TEST((testing::tets_by_coordinates(mesh) == before));
+}
+
+BOOST_AUTO_TEST_CASE(refusals_change_nothing)
+{
+  // The apexes' edge misses the shared triangle: not convex.
+  TetMesh mesh = build_from_tets(bipyramid(5), {{0, 1, 2, 3}, {0, 1, 2, 4}});
+  const auto before = testing::tets_by_coordinates(mesh);
+  BOOST_TEST((flip_23(mesh, shared_face(mesh)).status == FlipStatus::not_convex));
+  BOOST_TEST((testing::tets_by_coordinates(mesh) == before));
+  require_valid(mesh, false); // the union of the two tets is not convex
+
+  // A constrained face is never removed.
+  TetMesh constrained = build_from_tets(bipyramid(1), {{0, 1, 2, 3}, {0, 1, 2, 4}});
+  set_face_constrained(constrained, shared_face(constrained));
+  BOOST_TEST((flip_23(constrained, shared_face(constrained)).status == FlipStatus::constrained));
+  BOOST_TEST(constrained.n_real_tets() == 2u);
+
+  // Hull faces border ghosts.
+  TetMesh hull = build_from_tets(bipyramid(1), {{0, 1, 2, 3}, {0, 1, 2, 4}});
+  FaceRef ghost_face = invalid_face;
+  for (unsigned int f = 0; f < 4; ++f)
+    if (hull.is_ghost(tet_of(hull.neighbor(0, f))))
+      ghost_face = make_face(0, f);
+  BOOST_TEST((flip_23(hull, ghost_face).status == FlipStatus::ghost));
+}
+
+BOOST_AUTO_TEST_CASE(constraint_marks_survive_a_flip)
+{
+  TetMesh mesh = build_from_tets(bipyramid(1), {{0, 1, 2, 3}, {0, 1, 2, 4}});
+  // Mark the outer face (0, 1, 3) of the upper tet.
+  FaceRef outer = invalid_face;
+  for (unsigned int f = 0; f < 4; ++f)
+    if (mesh.vertex(0, f) == 2)
+      outer = make_face(0, f);
+  set_face_constrained(mesh, outer);
+  BOOST_REQUIRE((flip_23(mesh, shared_face(mesh)).status == FlipStatus::done));
+  require_valid(mesh);
+  unsigned int marked_sides = 0;
+  for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+    if (!mesh.is_deleted(t))
+      for (unsigned int f = 0; f < 4; ++f)
+        if (is_face_constrained(mesh, make_face(t, f)))
+          {
+            const auto &fv = tet_numbering::face_vertex[f];
+            std::array<VertexId, 3> k{mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2])};
+            std::sort(k.begin(), k.end());
+            BOOST_TEST((k == std::array<VertexId, 3>{0, 1, 3}));
+            ++marked_sides;
+          }
+  BOOST_TEST(marked_sides == 2u); // the real side and the ghost side
+}
+
+BOOST_AUTO_TEST_CASE(random_flips_and_their_inverses)
+{
+  DelaunayResult d = delaunay_tetrahedralize(testing::random_points(400, 99));
+  TetMesh &mesh = d.mesh;
+  std::mt19937 g(4);
+  int done = 0, not_convex = 0, wrong = 0;
+  for (int trial = 0; trial < 3000; ++trial)
+    {
+      const TetId t = std::uniform_int_distribution<TetId>(0, TetId(mesh.n_tet_slots() - 1))(g);
+      if (mesh.is_deleted(t) || mesh.is_ghost(t))
+        continue;
+      const unsigned int f = g() % 4;
+      const FaceRef face = make_face(t, f);
+      if (mesh.is_ghost(tet_of(mesh.opposite(face))))
+        continue;
+      const VertexId apex0 = mesh.vertex(t, f), apex1 = mesh.vertex(tet_of(mesh.opposite(face)), face_of(mesh.opposite(face)));
+      const auto before = testing::tets_by_coordinates(mesh);
+      const Flip23Result r = flip_23(mesh, face);
+      if (r.status == FlipStatus::not_convex)
+        {
+          ++not_convex;
+          BOOST_REQUIRE((testing::tets_by_coordinates(mesh) == before));
+          continue;
+        }
+      BOOST_REQUIRE((r.status == FlipStatus::done));
+      ++done;
+      require_valid(mesh);
+      const Flip32Result back = flip_32(mesh, r.tets[1], edge_of(mesh, r.tets[1], apex0, apex1));
+      BOOST_REQUIRE((back.status == FlipStatus::done));
+      require_valid(mesh);
+      BOOST_REQUIRE((testing::tets_by_coordinates(mesh) == before));
+      // A 3-2 flip on an edge with more than three tets is refused.
+      const TetId s = back.tets[0];
+      for (unsigned int e = 0; e < 6; ++e)
+        {
+          const Flip32Result w = flip_32(mesh, s, e);
+          if (w.status == FlipStatus::wrong_configuration)
+            ++wrong;
+          else if (w.status == FlipStatus::done)
+            {
+              require_valid(mesh);
+              break; // the mesh changed; stop probing this tet
+            }
+        }
+    }
+  BOOST_TEST(done > 100);
+  BOOST_TEST(not_convex > 100);
+  BOOST_TEST(wrong > 100);
+  require_valid(mesh);
+}

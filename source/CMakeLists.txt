@@ -19,6 +19,8 @@ add_library(intact SHARED
   recovery/relink_cavity.cc
   recovery/flip_23.cc
   recovery/flip_32.cc
+  recovery/edge_ring.cc
+  recovery/remove_edge.cc
 )
 add_library(intact::intact ALIAS intact)
 target_include_directories(intact PUBLIC

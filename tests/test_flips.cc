@@ -10,6 +10,7 @@
 #include <intact/mesh/constraints.h>
 #include <intact/recovery/flip_23.h>
 #include <intact/recovery/flip_32.h>
+#include <intact/recovery/remove_edge.h>
 
 #include <boost/test/unit_test.hpp>
 
@@ -176,4 +177,56 @@ BOOST_AUTO_TEST_CASE(random_flips_and_their_inverses)
   BOOST_TEST(not_convex > 100);
   BOOST_TEST(wrong > 100);
   require_valid(mesh);
+}
+
+BOOST_AUTO_TEST_CASE(flip_44_on_an_octahedron)
+{
+  // Four tets around the axis (+z, -z) of an octahedron; removing the axis
+  // leaves four tets around a diagonal of the square.
+  const std::vector<Point3> p = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  TetMesh mesh = build_from_tets(p, {{4, 5, 0, 1}, {4, 5, 1, 2}, {4, 5, 2, 3}, {4, 5, 3, 0}});
+  const EdgeRemovalResult r = remove_edge(mesh, 0, edge_of(mesh, 0, 4, 5));
+  BOOST_REQUIRE((r.status == FlipStatus::done));
+  BOOST_TEST(r.n_removed == 4u);
+  BOOST_TEST(r.tets.size() == 4u);
+  require_valid(mesh);
+  BOOST_TEST(mesh.n_real_tets() == 4u);
+  for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+    if (!mesh.is_deleted(t) && !mesh.is_ghost(t))
+      {
+        const auto v = mesh.tet(t);
+        BOOST_TEST(!(std::count(v.begin(), v.end(), 4u) && std::count(v.begin(), v.end(), 5u)));
+      }
+}
+
+BOOST_AUTO_TEST_CASE(edge_removal_across_a_random_mesh)
+{
+  DelaunayResult d = delaunay_tetrahedralize(testing::random_points(300, 5));
+  TetMesh &mesh = d.mesh;
+  std::mt19937 g(8);
+  std::array<int, 17> done_by_ring{};
+  int refused = 0;
+  for (int trial = 0; trial < 2000; ++trial)
+    {
+      const TetId t = std::uniform_int_distribution<TetId>(0, TetId(mesh.n_tet_slots() - 1))(g);
+      if (mesh.is_deleted(t) || mesh.is_ghost(t))
+        continue;
+      const std::size_t before = mesh.n_real_tets();
+      const EdgeRemovalResult r = remove_edge(mesh, t, g() % 6);
+      if (r.status != FlipStatus::done)
+        {
+          ++refused;
+          BOOST_REQUIRE(mesh.n_real_tets() == before);
+          continue;
+        }
+      ++done_by_ring[r.n_removed];
+      BOOST_REQUIRE(r.tets.size() == 2 * r.n_removed - 4);
+      BOOST_REQUIRE(mesh.n_real_tets() == before + r.n_removed - 4);
+      BOOST_REQUIRE(r.min_quality > 0);
+      require_valid(mesh);
+    }
+  BOOST_TEST(done_by_ring[3] > 10);
+  BOOST_TEST(done_by_ring[4] + done_by_ring[5] + done_by_ring[6] > 10);
+  BOOST_TEST(refused > 10);
+  BOOST_TEST(testing::euler_characteristic(mesh) == 1);
 }

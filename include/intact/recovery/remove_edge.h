@@ -1,0 +1,41 @@
+/**
+ * @file
+ * Edge removal (the n -> 2n - 4 flip): the n tets around an edge are
+ * replaced by two tets per triangle of a triangulation of the edge's ring.
+ * The 3-2 flip is its n = 3 case and the 4-4 flip its n = 4 case.
+ */
+#pragma once
+
+#include <intact/mesh/tet_mesh.h>
+#include <intact/recovery/flip_status.h>
+
+#include <vector>
+
+namespace intact
+{
+  struct EdgeRemovalResult
+  {
+    FlipStatus status;
+    /// Tets around the edge before, and tets made (2n - 4) when done.
+    unsigned int n_removed = 0;
+    std::vector<TetId> tets;
+    /// The worst gamma-quality of the new tets (when done).
+    double min_quality = 0;
+  };
+
+  /**
+   * Removes local edge @p edge of tet @p t.  Among all triangulations of
+   * the ring polygon it takes, by dynamic programming over the ring
+   * (O(n^3)), the one whose new tets are all strictly positive (exact
+   * orient3d) and whose worst gamma-quality is largest; not_convex if no
+   * triangulation gives positive tets.
+   *
+   * @param min_quality_to_beat  Only flip if the new worst quality is
+   *   larger than this (pass the current worst quality to flip only for
+   *   improvement; the default accepts any valid result).
+   * @param max_ring  Rings larger than this are refused (wrong_configuration).
+   */
+  EdgeRemovalResult
+  remove_edge(TetMesh &mesh, TetId t, unsigned int edge, double min_quality_to_beat = -1.0,
+              unsigned int max_ring = 16);
+} // namespace intact

@@ -1,0 +1,57 @@
+#include <intact/mesh/constraints.h>
+#include <intact/recovery/edge_ring.h>
+
+namespace intact
+{
+  namespace
+  {
+    unsigned int
+    position(const TetMesh &mesh, const TetId t, const VertexId v)
+    {
+      unsigned int i = 0;
+      while (mesh.vertex(t, i) != v)
+        ++i;
+      return i;
+    }
+  } // namespace
+
+  FlipStatus
+  collect_edge_ring(const TetMesh &mesh, const TetId t, const unsigned int edge, EdgeRing &ring,
+                    const unsigned int max_tets, const bool allow_constrained)
+  {
+    ring.u = mesh.vertex(t, tet_numbering::edge_vertex[edge][0]);
+    ring.v = mesh.vertex(t, tet_numbering::edge_vertex[edge][1]);
+    ring.tets.clear();
+    ring.ring.clear();
+    TetId current = t;
+    VertexId came_from = invalid_vertex;
+    do
+      {
+        if (mesh.is_ghost(current))
+          return FlipStatus::ghost;
+        if (ring.tets.size() == max_tets)
+          return FlipStatus::wrong_configuration;
+        const unsigned int pu = position(mesh, current, ring.u), pv = position(mesh, current, ring.v);
+        if (!allow_constrained && is_edge_constrained(mesh, current, local_edge(pu, pv)))
+          return FlipStatus::constrained;
+        ring.tets.push_back(current);
+        // Each tet is (u, v, x, y), entered through face uvx (x shared with
+        // the previous tet) and left through face uvy, opposite x.
+        VertexId others[2];
+        unsigned int n = 0;
+        for (unsigned int i = 0; i < 4; ++i)
+          if (i != pu && i != pv)
+            others[n++] = mesh.vertex(current, i);
+        const VertexId entered = came_from == invalid_vertex ? others[0] : came_from;
+        const VertexId next = entered == others[0] ? others[1] : others[0];
+        const unsigned int f = position(mesh, current, entered);
+        if (!allow_constrained && is_face_constrained(mesh, make_face(current, f)))
+          return FlipStatus::constrained;
+        ring.ring.push_back(next);
+        came_from = next;
+        current = tet_of(mesh.neighbor(current, f));
+      }
+    while (current != t);
+    return FlipStatus::done;
+  }
+} // namespace intact

@@ -1,0 +1,118 @@
+#include <intact/geometry/predicates.h>
+#include <intact/geometry/quality.h>
+#include <intact/recovery/edge_ring.h>
+#include <intact/recovery/relink_cavity.h>
+#include <intact/recovery/remove_edge.h>
+
+#include <limits>
+
+namespace intact
+{
+  namespace
+  {
+    constexpr double invalid = -std::numeric_limits<double>::infinity();
+
+    /// The two tets on ring triangle (i, j, k), oriented; quality, or invalid.
+    struct TrianglePair
+    {
+      std::array<VertexId, 4> top, bottom;
+      double quality;
+    };
+
+    TrianglePair
+    pair_on(const TetMesh &mesh, const EdgeRing &r, const bool flip_order, unsigned int i, unsigned int j,
+            unsigned int k)
+    {
+      const VertexId a = r.ring[i], b = flip_order ? r.ring[k] : r.ring[j], c = flip_order ? r.ring[j] : r.ring[k];
+      TrianglePair p{{a, b, c, r.u}, {a, c, b, r.v}, invalid};
+      auto pt = [&](VertexId x) -> const Point3 & { return mesh.point(x); };
+      if (orient3d(pt(a), pt(b), pt(c), pt(r.u)) <= 0 || orient3d(pt(a), pt(c), pt(b), pt(r.v)) <= 0)
+        return p;
+      p.quality = std::min(gamma_quality(pt(a), pt(b), pt(c), pt(r.u)), gamma_quality(pt(a), pt(c), pt(b), pt(r.v)));
+      return p;
+    }
+  } // namespace
+
+  EdgeRemovalResult
+  remove_edge(TetMesh &mesh, const TetId t, const unsigned int edge, const double min_quality_to_beat,
+              const unsigned int max_ring)
+  {
+    EdgeRing r;
+    EdgeRemovalResult result;
+    result.status = collect_edge_ring(mesh, t, edge, r, max_ring);
+    if (result.status != FlipStatus::done)
+      return result;
+    const unsigned int n = static_cast<unsigned int>(r.ring.size());
+    result.n_removed = n;
+    // Sense of the ring around u -> v (see doc/architecture.md): ring-order
+    // triangles see u on their positive side when orient(u, v, r0, r1) < 0.
+    const bool flip_order = orient3d(mesh.point(r.u), mesh.point(r.v), mesh.point(r.ring[0]), mesh.point(r.ring[1])) > 0;
+
+    // best[i][j]: the best worst-quality of triangulating ring[i..j]; choice[i][j]: its apex.
+    std::vector<double> best(n * n, invalid);
+    std::vector<unsigned int> choice(n * n, 0);
+    for (unsigned int i = 0; i + 1 < n; ++i)
+      best[i * n + i + 1] = std::numeric_limits<double>::infinity();
+    for (unsigned int length = 2; length < n; ++length)
+      for (unsigned int i = 0; i + length < n; ++i)
+        {
+          const unsigned int j = i + length;
+          for (unsigned int k = i + 1; k < j; ++k)
+            {
+              const double sub = std::min(best[i * n + k], best[k * n + j]);
+              if (sub == invalid)
+                continue;
+              const double q = std::min(sub, pair_on(mesh, r, flip_order, i, k, j).quality);
+              if (q > best[i * n + j])
+                {
+                  best[i * n + j] = q;
+                  choice[i * n + j] = k;
+                }
+            }
+        }
+    const double q = best[0 * n + n - 1];
+    if (q == invalid || !(q > min_quality_to_beat))
+      {
+        result.status = FlipStatus::not_convex;
+        return result;
+      }
+
+    std::vector<std::array<VertexId, 4>> fresh;
+    std::vector<std::pair<unsigned int, unsigned int>> stack = {{0, n - 1}};
+    while (!stack.empty())
+      {
+        const auto [i, j] = stack.back();
+        stack.pop_back();
+        if (j - i < 2)
+          continue;
+        const unsigned int k = choice[i * n + j];
+        const TrianglePair p = pair_on(mesh, r, flip_order, i, k, j);
+        fresh.push_back(p.top);
+        fresh.push_back(p.bottom);
+        stack.push_back({i, k});
+        stack.push_back({k, j});
+      }
+
+    std::vector<FaceRef> outside;
+    std::vector<std::array<VertexId, 3>> faces;
+    std::vector<std::array<VertexId, 2>> edges;
+    record_cavity(mesh, r.tets, outside, faces, edges);
+    for (std::size_t i = 0; i < fresh.size(); ++i)
+      {
+        if (i < r.tets.size())
+          {
+            mesh.set_vertices(r.tets[i], fresh[i]);
+            mesh.set_flags(r.tets[i], 0);
+            result.tets.push_back(r.tets[i]);
+          }
+        else
+          result.tets.push_back(mesh.create_tet(fresh[i][0], fresh[i][1], fresh[i][2], fresh[i][3]));
+      }
+    for (std::size_t i = fresh.size(); i < r.tets.size(); ++i)
+      mesh.delete_tet(r.tets[i]);
+    relink_cavity(mesh, result.tets, outside, faces, edges);
+    result.status = FlipStatus::done;
+    result.min_quality = q;
+    return result;
+  }
+} // namespace intact

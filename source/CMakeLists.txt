@@ -21,6 +21,7 @@ add_library(intact SHARED
   recovery/flip_32.cc
   recovery/edge_ring.cc
   recovery/remove_edge.cc
+  recovery/find_missing_constraints.cc
 )
 add_library(intact::intact ALIAS intact)
 target_include_directories(intact PUBLIC

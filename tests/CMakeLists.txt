@@ -23,3 +23,4 @@ set_tests_properties(install_consumer PROPERTIES LABELS "unit")
 
 intact_test(test_relocation)
 intact_test(test_flips)
+intact_test(test_find_missing_constraints)

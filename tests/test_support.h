@@ -6,9 +6,12 @@
 #pragma once
 
 #include <intact/base/types.h>
+#include <intact/mesh/surface_mesh.h>
 #include <intact/mesh/tet_mesh.h>
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <array>
 #include <random>
 #include <set>
@@ -102,5 +105,58 @@ namespace intact::testing
           }
       }
     return long(vertices.size()) - long(edges.size()) + long(faces.size()) - n_tets;
+  }
+  /**
+   * A closed, star-shaped triangle surface around the origin: the
+   * octahedron subdivided @p levels times, each vertex pushed along its ray
+   * to radius(direction).  Radii that vary make it non-convex.
+   */
+  template <typename Radius>
+  SurfaceMesh
+  radial_surface(unsigned int levels, Radius radius)
+  {
+    using V = std::array<double, 3>;
+    std::vector<std::array<V, 3>> tris = {
+      {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}},   {{{0, 1, 0}, {-1, 0, 0}, {0, 0, 1}}},
+      {{{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}}}, {{{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}},
+      {{{0, 1, 0}, {1, 0, 0}, {0, 0, -1}}},  {{{-1, 0, 0}, {0, 1, 0}, {0, 0, -1}}},
+      {{{0, -1, 0}, {-1, 0, 0}, {0, 0, -1}}}, {{{1, 0, 0}, {0, -1, 0}, {0, 0, -1}}}};
+    auto unit = [](V v) {
+      const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      return V{v[0] / l, v[1] / l, v[2] / l};
+    };
+    for (unsigned int l = 0; l < levels; ++l)
+      {
+        std::vector<std::array<V, 3>> next;
+        for (const auto &t : tris)
+          {
+            auto mid = [&](int i, int j) { return unit({t[i][0] + t[j][0], t[i][1] + t[j][1], t[i][2] + t[j][2]}); };
+            const V a = mid(0, 1), b = mid(1, 2), c = mid(2, 0);
+            next.push_back({t[0], a, c});
+            next.push_back({a, t[1], b});
+            next.push_back({c, b, t[2]});
+            next.push_back({a, b, c});
+          }
+        tris = next;
+      }
+    SurfaceMesh s;
+    std::map<V, VertexId> index;
+    for (const auto &t : tris)
+      {
+        std::array<VertexId, 3> tri;
+        for (int i = 0; i < 3; ++i)
+          {
+            auto [it, fresh] = index.emplace(t[i], VertexId(s.points.size()));
+            if (fresh)
+              {
+                const double r = radius(t[i]);
+                s.points.push_back({r * t[i][0], r * t[i][1], r * t[i][2]});
+              }
+            tri[i] = it->second;
+          }
+        s.triangles.push_back(tri);
+        s.tags.push_back(0);
+      }
+    return s;
   }
 } // namespace intact::testing

@@ -1,0 +1,22 @@
+/**
+ * @file
+ * A triangle surface: the input of intact (closed shells, interfaces).
+ */
+#pragma once
+
+#include <intact/base/types.h>
+
+#include <array>
+#include <vector>
+
+namespace intact
+{
+  /// Points, triangles over them, and one tag per triangle (for example the
+  /// physical surface it belongs to).  Orientation is not trusted.
+  struct SurfaceMesh
+  {
+    std::vector<Point3> points;
+    std::vector<std::array<VertexId, 3>> triangles;
+    std::vector<int> tags;
+  };
+} // namespace intact

@@ -22,6 +22,7 @@ add_library(intact SHARED
   recovery/edge_ring.cc
   recovery/remove_edge.cc
   recovery/find_missing_constraints.cc
+  recovery/recover_edge_by_flips.cc
 )
 add_library(intact::intact ALIAS intact)
 target_include_directories(intact PUBLIC

@@ -1,0 +1,152 @@
+#include <intact/geometry/predicates.h>
+#include <intact/mesh/constraints.h>
+#include <intact/mesh/vertex_star.h>
+#include <intact/recovery/flip_23.h>
+#include <intact/recovery/recover_edge_by_flips.h>
+#include <intact/recovery/remove_edge.h>
+
+#include <algorithm>
+
+namespace intact
+{
+  namespace
+  {
+    unsigned int
+    position(const TetMesh &mesh, const TetId t, const VertexId x)
+    {
+      unsigned int i = 0;
+      while (mesh.vertex(t, i) != x)
+        ++i;
+      return i;
+    }
+
+    /// Marks u-v constrained in every tet of u's star that holds v; false if none does.
+    bool
+    mark_if_present(TetMesh &mesh, const VertexId u, const VertexId v, std::vector<TetId> &star)
+    {
+      star.clear();
+      collect_vertex_star(mesh, u, star);
+      bool present = false;
+      for (const TetId t : star)
+        {
+          const auto w = mesh.tet(t);
+          if (std::find(w.begin(), w.end(), v) == w.end())
+            continue;
+          present = true;
+          mesh.set_flags(t, mesh.flags(t) | (TetMesh::constrained_edge_0
+                                             << local_edge(position(mesh, t, u), position(mesh, t, v))));
+        }
+      return present;
+    }
+
+    /// Where the segment leaves u: a real tet of u's star and the signs of v
+    /// against its three faces through u (all >= 0: v is in the tet's cone).
+    struct Crossing
+    {
+      TetId tet = invalid_tet;
+      unsigned int face = 0; // opposite u
+      int sign[4] = {0, 0, 0, 0};
+      unsigned int n_zero = 0;
+    };
+
+    Crossing
+    find_crossing(const TetMesh &mesh, const VertexId u, const VertexId v, const std::vector<TetId> &star)
+    {
+      for (const TetId t : star)
+        {
+          if (mesh.is_ghost(t))
+            continue;
+          Crossing c;
+          c.tet = t;
+          c.face = position(mesh, t, u);
+          bool inside = true;
+          for (unsigned int j = 0; j < 4 && inside; ++j)
+            {
+              if (j == c.face)
+                continue;
+              std::array<Point3, 4> p;
+              for (unsigned int k = 0; k < 4; ++k)
+                p[k] = mesh.point(mesh.vertex(t, k));
+              p[j] = mesh.point(v);
+              c.sign[j] = orient3d(p[0], p[1], p[2], p[3]);
+              inside = c.sign[j] >= 0;
+              c.n_zero += c.sign[j] == 0;
+            }
+          if (inside)
+            return c;
+        }
+      return {};
+    }
+
+    /// Tries to remove the local edge of t opposite to the two positions given.
+    bool
+    try_remove_edge(TetMesh &mesh, const TetId t, const unsigned int a, const unsigned int b)
+    {
+      return remove_edge(mesh, t, local_edge(a, b)).status == FlipStatus::done;
+    }
+  } // namespace
+
+  EdgeRecovery
+  recover_edge_by_flips(TetMesh &mesh, const VertexId u, const VertexId v, const unsigned int max_flips)
+  {
+    EdgeRecovery result;
+    std::vector<TetId> star;
+    while (true)
+      {
+        if (mark_if_present(mesh, u, v, star))
+          {
+            result.status = EdgeRecovery::Status::recovered;
+            return result;
+          }
+        if (result.n_flips >= max_flips)
+          {
+            result.reason = "gave up after " + std::to_string(max_flips) + " flips";
+            return result;
+          }
+        const Crossing c = find_crossing(mesh, u, v, star);
+        if (c.tet == invalid_tet)
+          {
+            result.reason = "the segment leaves the convex hull";
+            result.status = EdgeRecovery::Status::blocked;
+            return result;
+          }
+        bool progress = false;
+        if (c.n_zero >= 2)
+          {
+            // v is on the line of an edge from u: the segment passes
+            // through the edge's other end, a vertex of the mesh.
+            result.status = EdgeRecovery::Status::blocked;
+            result.reason = "the segment passes through another vertex";
+            return result;
+          }
+        if (c.n_zero == 1)
+          {
+            // The segment runs through the face of t opposite the zero
+            // sign's vertex... and crosses the edge of the far face shared
+            // with it: remove that edge.
+            unsigned int zero = 0;
+            while (zero == c.face || c.sign[zero] != 0)
+              ++zero;
+            unsigned int others[2], n = 0;
+            for (unsigned int k = 0; k < 4; ++k)
+              if (k != c.face && k != zero)
+                others[n++] = k;
+            progress = try_remove_edge(mesh, c.tet, others[0], others[1]);
+          }
+        else
+          {
+            progress = flip_23(mesh, make_face(c.tet, c.face)).status == FlipStatus::done;
+            for (unsigned int a = 0; a < 4 && !progress; ++a)
+              for (unsigned int b = a + 1; b < 4 && !progress; ++b)
+                if (a != c.face && b != c.face)
+                  progress = try_remove_edge(mesh, c.tet, a, b);
+          }
+        if (!progress)
+          {
+            result.reason = "no flip removes the face or edge the segment crosses next";
+            return result;
+          }
+        ++result.n_flips;
+      }
+  }
+} // namespace intact

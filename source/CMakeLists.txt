@@ -23,6 +23,7 @@ add_library(intact SHARED
   recovery/remove_edge.cc
   recovery/find_missing_constraints.cc
   recovery/recover_edge_by_flips.cc
+  recovery/recover_face_by_flips.cc
 )
 add_library(intact::intact ALIAS intact)
 target_include_directories(intact PUBLIC

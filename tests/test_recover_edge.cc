@@ -9,6 +9,7 @@
 #include <intact/mesh/vertex_star.h>
 #include <intact/recovery/find_missing_constraints.h>
 #include <intact/recovery/recover_edge_by_flips.h>
+#include <intact/recovery/recover_face_by_flips.h>
 
 #include <boost/test/unit_test.hpp>
 
@@ -100,4 +101,25 @@ BOOST_AUTO_TEST_CASE(missing_edges_of_a_bumpy_surface)
   BOOST_TEST(recovered > 0u);
   BOOST_TEST_MESSAGE("missing edges after Delaunay " << before.missing_edges.size() << ", after flips "
                                                      << after.missing_edges.size());
+
+  // Then the triangles whose edges are all present.
+  std::size_t faces_recovered = 0, attempted = 0;
+  for (const std::size_t k : after.missing_triangles)
+    {
+      const auto &t = s.triangles[k];
+      const FaceRecovery r = recover_face_by_flips(d.mesh, t[0], t[1], t[2]);
+      if (r.status == FaceRecovery::Status::missing_edge)
+        continue;
+      ++attempted;
+      faces_recovered += r.status == FaceRecovery::Status::recovered;
+    }
+  BOOST_TEST(check_validity(d.mesh, {.convex_hull = true}).valid());
+  const MissingConstraints last = find_missing_constraints(d.mesh, s, true);
+  BOOST_TEST(last.missing_triangles.size() <= after.missing_triangles.size() - faces_recovered);
+  BOOST_TEST(last.missing_edges.size() <= after.missing_edges.size()); // constraints were kept
+  BOOST_TEST(faces_recovered > 0u);
+  BOOST_TEST_MESSAGE("missing faces after Delaunay " << before.missing_triangles.size() << ", after edge flips "
+                                                     << after.missing_triangles.size() << ", after face flips "
+                                                     << last.missing_triangles.size() << " (" << attempted
+                                                     << " attempted)");
 }

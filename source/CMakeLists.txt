@@ -7,6 +7,7 @@ add_library(intact SHARED
   mesh/check_validity.cc
   mesh/vertex_star.cc
   mesh/renumber_vertices.cc
+  mesh/find_simplex.cc
   delaunay/spatial_sort.cc
   delaunay/locate_point.cc
   delaunay/insert_point.cc

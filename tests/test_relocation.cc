@@ -11,6 +11,8 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "test_support.h"
+
 #include <cmath>
 #include <random>
 
@@ -29,51 +31,22 @@ namespace
   }
 
   /**
-   * A star-shaped polyhedron around the origin: the octahedron's faces
-   * subdivided @p levels times, each vertex pushed to radius r(direction).
-   * Scaling the vertices of a star-shaped surface along their rays keeps
-   * the origin in its kernel, so the origin is always a valid position.
+   * A star-shaped polyhedron around @p centre (testing::radial_surface,
+   * scaled and moved).  Scaling the vertices of a star-shaped surface along
+   * their rays keeps the centre in its kernel, so the centre is always a
+   * valid position.
    */
   template <typename Radius>
   StarBoundary
   radial_star(unsigned int levels, Radius radius, double scale = 1.0, Point3 centre = {0, 0, 0})
   {
-    std::vector<std::array<std::array<double, 3>, 3>> tris = {
-      {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}},   {{{0, 1, 0}, {-1, 0, 0}, {0, 0, 1}}},
-      {{{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}}}, {{{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}},
-      {{{0, 1, 0}, {1, 0, 0}, {0, 0, -1}}},  {{{-1, 0, 0}, {0, 1, 0}, {0, 0, -1}}},
-      {{{0, -1, 0}, {-1, 0, 0}, {0, 0, -1}}}, {{{1, 0, 0}, {0, -1, 0}, {0, 0, -1}}}};
-    auto unit = [](std::array<double, 3> v) {
-      const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-      return std::array<double, 3>{v[0] / l, v[1] / l, v[2] / l};
+    const SurfaceMesh s = testing::radial_surface(levels, radius);
+    auto place = [&](const Point3 &p) {
+      return Point3{centre[0] + scale * p[0], centre[1] + scale * p[1], centre[2] + scale * p[2]};
     };
-    for (unsigned int l = 0; l < levels; ++l)
-      {
-        decltype(tris) next;
-        for (const auto &t : tris)
-          {
-            auto mid = [&](int i, int j) {
-              return unit({t[i][0] + t[j][0], t[i][1] + t[j][1], t[i][2] + t[j][2]});
-            };
-            const auto a = mid(0, 1), b = mid(1, 2), c = mid(2, 0);
-            next.push_back({t[0], a, c});
-            next.push_back({a, t[1], b});
-            next.push_back({c, b, t[2]});
-            next.push_back({a, b, c});
-          }
-        tris = next;
-      }
     StarBoundary star;
-    for (const auto &t : tris)
-      {
-        Triangle3 f;
-        for (int i = 0; i < 3; ++i)
-          {
-            const double r = radius(t[i]) * scale;
-            f[i] = {centre[0] + r * t[i][0], centre[1] + r * t[i][1], centre[2] + r * t[i][2]};
-          }
-        add_face(star, f[0], f[1], f[2], centre);
-      }
+    for (const auto &t : s.triangles)
+      add_face(star, place(s.points[t[0]]), place(s.points[t[1]]), place(s.points[t[2]]), centre);
     return star;
   }
 

@@ -3,18 +3,6 @@
 
 namespace intact
 {
-  namespace
-  {
-    unsigned int
-    position(const TetMesh &mesh, const TetId t, const VertexId v)
-    {
-      unsigned int i = 0;
-      while (mesh.vertex(t, i) != v)
-        ++i;
-      return i;
-    }
-  } // namespace
-
   FlipStatus
   collect_edge_ring(const TetMesh &mesh, const TetId t, const unsigned int edge, EdgeRing &ring,
                     const unsigned int max_tets, const bool allow_constrained)
@@ -31,7 +19,7 @@ namespace intact
           return FlipStatus::ghost;
         if (ring.tets.size() == max_tets)
           return FlipStatus::wrong_configuration;
-        const unsigned int pu = position(mesh, current, ring.u), pv = position(mesh, current, ring.v);
+        const unsigned int pu = mesh.local_index(current, ring.u), pv = mesh.local_index(current, ring.v);
         if (!allow_constrained && is_edge_constrained(mesh, current, local_edge(pu, pv)))
           return FlipStatus::constrained;
         ring.tets.push_back(current);
@@ -44,7 +32,7 @@ namespace intact
             others[n++] = mesh.vertex(current, i);
         const VertexId entered = came_from == invalid_vertex ? others[0] : came_from;
         const VertexId next = entered == others[0] ? others[1] : others[0];
-        const unsigned int f = position(mesh, current, entered);
+        const unsigned int f = mesh.local_index(current, entered);
         if (!allow_constrained && is_face_constrained(mesh, make_face(current, f)))
           return FlipStatus::constrained;
         ring.ring.push_back(next);

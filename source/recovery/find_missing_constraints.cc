@@ -1,5 +1,5 @@
 #include <intact/mesh/constraints.h>
-#include <intact/mesh/vertex_star.h>
+#include <intact/mesh/find_simplex.h>
 #include <intact/recovery/find_missing_constraints.h>
 
 #include <deal.II/base/exceptions.h>
@@ -8,27 +8,6 @@
 
 namespace intact
 {
-  namespace
-  {
-    bool
-    has(const TetMesh &mesh, const TetId t, const VertexId v)
-    {
-      for (unsigned int i = 0; i < 4; ++i)
-        if (mesh.vertex(t, i) == v)
-          return true;
-      return false;
-    }
-
-    unsigned int
-    position(const TetMesh &mesh, const TetId t, const VertexId v)
-    {
-      unsigned int i = 0;
-      while (mesh.vertex(t, i) != v)
-        ++i;
-      return i;
-    }
-  } // namespace
-
   MissingConstraints
   find_missing_constraints(TetMesh &mesh, const SurfaceMesh &surface, const bool mark)
   {
@@ -45,44 +24,18 @@ namespace intact
     result.n_edges = edges.size();
 
     std::vector<TetId> star;
-    for (std::size_t i = 0; i < edges.size();)
+    for (const auto &e : edges)
       {
-        const VertexId u = edges[i][0];
-        Assert(mesh.vertex_tet(u) != invalid_tet, dealii::ExcMessage("surface vertex unused by the mesh"));
-        star.clear();
-        collect_vertex_star(mesh, u, star);
-        for (; i < edges.size() && edges[i][0] == u; ++i)
-          {
-            const VertexId v = edges[i][1];
-            bool present = false;
-            for (const TetId t : star)
-              if (has(mesh, t, v))
-                {
-                  present = true;
-                  if (mark)
-                    mesh.set_flags(t, mesh.flags(t) | (TetMesh::constrained_edge_0
-                                                       << local_edge(position(mesh, t, u), position(mesh, t, v))));
-                }
-            if (!present)
-              result.missing_edges.push_back(edges[i]);
-          }
+        Assert(mesh.vertex_tet(e[0]) != invalid_tet, dealii::ExcMessage("surface vertex unused by the mesh"));
+        const bool present = mark ? mark_edge_constrained(mesh, e[0], e[1], star)
+                                  : find_edge_tet(mesh, e[0], e[1], star) != invalid_tet;
+        if (!present)
+          result.missing_edges.push_back(e);
       }
-
     for (std::size_t k = 0; k < surface.triangles.size(); ++k)
       {
         const auto &tri = surface.triangles[k];
-        star.clear();
-        collect_vertex_star(mesh, tri[0], star);
-        FaceRef face = invalid_face;
-        for (const TetId t : star)
-          if (has(mesh, t, tri[1]) && has(mesh, t, tri[2]))
-            {
-              // The face is opposite the tet's fourth vertex.
-              for (unsigned int f = 0; f < 4; ++f)
-                if (mesh.vertex(t, f) != tri[0] && mesh.vertex(t, f) != tri[1] && mesh.vertex(t, f) != tri[2])
-                  face = make_face(t, f);
-              break;
-            }
+        const FaceRef face = find_face(mesh, tri[0], tri[1], tri[2], star);
         if (face == invalid_face)
           result.missing_triangles.push_back(k);
         else if (mark)

@@ -1,5 +1,6 @@
 #include <intact/geometry/predicates.h>
 #include <intact/mesh/constraints.h>
+#include <intact/mesh/find_simplex.h>
 #include <intact/mesh/vertex_star.h>
 #include <intact/recovery/flip_23.h>
 #include <intact/recovery/recover_edge_by_flips.h>
@@ -11,34 +12,6 @@ namespace intact
 {
   namespace
   {
-    unsigned int
-    position(const TetMesh &mesh, const TetId t, const VertexId x)
-    {
-      unsigned int i = 0;
-      while (mesh.vertex(t, i) != x)
-        ++i;
-      return i;
-    }
-
-    /// Marks u-v constrained in every tet of u's star that holds v; false if none does.
-    bool
-    mark_if_present(TetMesh &mesh, const VertexId u, const VertexId v, std::vector<TetId> &star)
-    {
-      star.clear();
-      collect_vertex_star(mesh, u, star);
-      bool present = false;
-      for (const TetId t : star)
-        {
-          const auto w = mesh.tet(t);
-          if (std::find(w.begin(), w.end(), v) == w.end())
-            continue;
-          present = true;
-          mesh.set_flags(t, mesh.flags(t) | (TetMesh::constrained_edge_0
-                                             << local_edge(position(mesh, t, u), position(mesh, t, v))));
-        }
-      return present;
-    }
-
     /// Where the segment leaves u: a real tet of u's star and the signs of v
     /// against its three faces through u (all >= 0: v is in the tet's cone).
     struct Crossing
@@ -58,7 +31,7 @@ namespace intact
             continue;
           Crossing c;
           c.tet = t;
-          c.face = position(mesh, t, u);
+          c.face = mesh.local_index(t, u);
           bool inside = true;
           for (unsigned int j = 0; j < 4 && inside; ++j)
             {
@@ -93,7 +66,7 @@ namespace intact
     std::vector<TetId> star;
     while (true)
       {
-        if (mark_if_present(mesh, u, v, star))
+        if (mark_edge_constrained(mesh, u, v, star))
           {
             result.status = EdgeRecovery::Status::recovered;
             return result;

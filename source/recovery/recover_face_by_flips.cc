@@ -1,5 +1,6 @@
 #include <intact/geometry/predicates.h>
 #include <intact/mesh/constraints.h>
+#include <intact/mesh/find_simplex.h>
 #include <intact/mesh/vertex_star.h>
 #include <intact/recovery/edge_ring.h>
 #include <intact/recovery/recover_face_by_flips.h>
@@ -11,57 +12,16 @@ namespace intact
 {
   namespace
   {
-    unsigned int
-    position(const TetMesh &mesh, const TetId t, const VertexId x)
-    {
-      unsigned int i = 0;
-      while (mesh.vertex(t, i) != x)
-        ++i;
-      return i;
-    }
-
-    /// A real tet with vertices p and q, or invalid_tet.
-    TetId
-    tet_with_edge(TetMesh &mesh, const VertexId p, const VertexId q, std::vector<TetId> &star)
-    {
-      star.clear();
-      collect_vertex_star(mesh, p, star);
-      for (const TetId t : star)
-        {
-          const auto w = mesh.tet(t);
-          if (!mesh.is_ghost(t) && std::find(w.begin(), w.end(), q) != w.end())
-            return t;
-        }
-      return invalid_tet;
-    }
-
-    /// The face (a, b, c) if present.
-    FaceRef
-    find_face(TetMesh &mesh, const VertexId a, const VertexId b, const VertexId c, std::vector<TetId> &star)
-    {
-      star.clear();
-      collect_vertex_star(mesh, a, star);
-      for (const TetId t : star)
-        {
-          const auto w = mesh.tet(t);
-          if (std::find(w.begin(), w.end(), b) != w.end() && std::find(w.begin(), w.end(), c) != w.end())
-            for (unsigned int f = 0; f < 4; ++f)
-              if (w[f] != a && w[f] != b && w[f] != c)
-                return make_face(t, f);
-        }
-      return invalid_face;
-    }
-
     /// Around edge p-q, removes the edge that crosses triangle (p, q, r); true if done.
     bool
     remove_crossing_edge(TetMesh &mesh, const VertexId p, const VertexId q, const VertexId r,
                          std::vector<TetId> &star)
     {
-      const TetId start = tet_with_edge(mesh, p, q, star);
+      const TetId start = find_edge_tet(mesh, p, q, star, true);
       if (start == invalid_tet)
         return false;
       EdgeRing ring;
-      if (collect_edge_ring(mesh, start, local_edge(position(mesh, start, p), position(mesh, start, q)), ring, 64,
+      if (collect_edge_ring(mesh, start, local_edge(mesh.local_index(start, p), mesh.local_index(start, q)), ring, 64,
                             true) != FlipStatus::done)
         return false; // a hull edge: its wedge toward r may be outside the mesh
       auto pt = [&](VertexId x) -> const Point3 & { return mesh.point(x); };
@@ -80,7 +40,7 @@ namespace intact
           if (orient3d(pt(p), pt(q), pt(x), pt(r)) != orient3d(pt(p), pt(q), pt(x), pt(y)) ||
               orient3d(pt(p), pt(q), pt(y), pt(r)) != orient3d(pt(p), pt(q), pt(y), pt(x)))
             continue;
-          return remove_edge(mesh, t, local_edge(position(mesh, t, x), position(mesh, t, y))).status ==
+          return remove_edge(mesh, t, local_edge(mesh.local_index(t, x), mesh.local_index(t, y))).status ==
                  FlipStatus::done;
         }
       return false;
@@ -103,7 +63,7 @@ namespace intact
             return result;
           }
         for (unsigned int i = 0; i < 3; ++i)
-          if (tet_with_edge(mesh, v[i], v[(i + 1) % 3], star) == invalid_tet)
+          if (find_edge_tet(mesh, v[i], v[(i + 1) % 3], star, true) == invalid_tet)
             {
               result.status = FaceRecovery::Status::missing_edge;
               result.reason = "edge " + std::to_string(v[i]) + "-" + std::to_string(v[(i + 1) % 3]) + " is missing";

@@ -214,6 +214,20 @@ namespace intact
       return {v[0], v[1], v[2], v[3]};
     }
 
+    /// The local index (0..3) of vertex @p v in tet @p t, or 4 if absent.
+    unsigned int
+    local_index(const TetId t, const VertexId v) const
+    {
+      const VertexId *w = records_[t].vertices;
+      return w[0] == v ? 0 : w[1] == v ? 1 : w[2] == v ? 2 : w[3] == v ? 3 : 4;
+    }
+
+    bool
+    has_vertex(const TetId t, const VertexId v) const
+    {
+      return local_index(t, v) != 4;
+    }
+
     void
     set_vertex(const TetId t, const unsigned int i, const VertexId v)
     {

@@ -8,6 +8,7 @@ add_library(intact SHARED
   mesh/vertex_star.cc
   mesh/renumber_vertices.cc
   mesh/find_simplex.cc
+  mesh/edge_ring.cc
   delaunay/spatial_sort.cc
   delaunay/locate_point.cc
   delaunay/insert_point.cc
@@ -20,7 +21,6 @@ add_library(intact SHARED
   recovery/relink_cavity.cc
   recovery/flip_23.cc
   recovery/flip_32.cc
-  recovery/edge_ring.cc
   recovery/remove_edge.cc
   recovery/find_missing_constraints.cc
   recovery/recover_edge_by_flips.cc

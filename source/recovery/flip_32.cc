@@ -1,4 +1,4 @@
-#include <intact/recovery/edge_ring.h>
+#include <intact/mesh/edge_ring.h>
 #include <intact/recovery/flip_32.h>
 #include <intact/recovery/remove_edge.h>
 

@@ -2,7 +2,7 @@
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/find_simplex.h>
 #include <intact/mesh/vertex_star.h>
-#include <intact/recovery/edge_ring.h>
+#include <intact/mesh/edge_ring.h>
 #include <intact/recovery/recover_face_by_flips.h>
 #include <intact/recovery/remove_edge.h>
 
@@ -22,7 +22,7 @@ namespace intact
         return false;
       EdgeRing ring;
       if (collect_edge_ring(mesh, start, local_edge(mesh.local_index(start, p), mesh.local_index(start, q)), ring, 64,
-                            true) != FlipStatus::done)
+                            true) != EdgeRingStatus::complete)
         return false; // a hull edge: its wedge toward r may be outside the mesh
       auto pt = [&](VertexId x) -> const Point3 & { return mesh.point(x); };
       for (std::size_t i = 0; i < ring.tets.size(); ++i)

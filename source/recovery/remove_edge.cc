@@ -1,6 +1,6 @@
 #include <intact/geometry/predicates.h>
 #include <intact/geometry/quality.h>
-#include <intact/recovery/edge_ring.h>
+#include <intact/mesh/edge_ring.h>
 #include <intact/recovery/relink_cavity.h>
 #include <intact/recovery/remove_edge.h>
 
@@ -39,9 +39,20 @@ namespace intact
   {
     EdgeRing r;
     EdgeRemovalResult result;
-    result.status = collect_edge_ring(mesh, t, edge, r, max_ring);
-    if (result.status != FlipStatus::done)
-      return result;
+    switch (collect_edge_ring(mesh, t, edge, r, max_ring))
+      {
+        case EdgeRingStatus::complete:
+          break;
+        case EdgeRingStatus::ghost:
+          result.status = FlipStatus::ghost;
+          return result;
+        case EdgeRingStatus::constrained:
+          result.status = FlipStatus::constrained;
+          return result;
+        case EdgeRingStatus::too_long:
+          result.status = FlipStatus::wrong_configuration;
+          return result;
+      }
     const unsigned int n = static_cast<unsigned int>(r.ring.size());
     result.n_removed = n;
     // Sense of the ring around u -> v (see doc/architecture.md): ring-order

@@ -12,6 +12,7 @@ add_library(intact SHARED
   delaunay/spatial_sort.cc
   delaunay/locate_point.cc
   delaunay/insert_point.cc
+  delaunay/shrink_cavity.cc
   delaunay/delaunay_tetrahedralize.cc
   geometry/quality.cc
   relocation/star.cc

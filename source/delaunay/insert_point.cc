@@ -1,6 +1,7 @@
 #include <intact/delaunay/insert_point.h>
 #include <intact/delaunay/locate_point.h>
 
+#include "delaunay/cavity.h"
 #include "geometry/exact_predicates.h"
 
 #include <deal.II/base/exceptions.h>
@@ -11,8 +12,8 @@ namespace intact
 {
   namespace
   {
-    constexpr std::uint16_t in_cavity = TetMesh::mark_a;
-    constexpr std::uint16_t known_outside = TetMesh::mark_b;
+    using internal::in_cavity;
+    using internal::known_outside;
 
     /// The two local vertices other than f and g (f != g): the edge shared
     /// by faces f and g.
@@ -82,6 +83,8 @@ namespace intact
             {
               const FaceRef r = mesh.neighbor(t, f);
               const TetId u = tet_of(r);
+              if (ws.respect_constraints && (mesh.flags(t) & (TetMesh::constrained_face_0 << f)))
+                continue; // never cross a constraint; the shrink step rebuilds the boundary
               const std::uint16_t fl = mesh.flags(u);
               if (fl & in_cavity)
                 continue;
@@ -97,11 +100,7 @@ namespace intact
                   mesh.set_flags(u, fl | known_outside);
                   ws.tested_outside.push_back(u);
                 }
-              auto &b = ws.boundary.emplace_back();
-              b.vertices = mesh.tet(t);
-              b.vertices[f] = v;
-              b.outside = r;
-              b.face = f;
+              internal::add_boundary_face(mesh, ws, t, f, v);
             }
         }
     }
@@ -286,10 +285,10 @@ namespace intact
             {
               t = ws.cavity[i];
               mesh.set_vertices(t, nv);
-              mesh.set_flags(t, 0);
             }
           else
             t = mesh.create_tet(nv[0], nv[1], nv[2], nv[3]);
+          mesh.set_flags(t, ws.boundary[i].flags);
           ws.new_tets[i] = t;
           mesh.link(make_face(t, ws.boundary[i].face), ws.boundary[i].outside);
         }
@@ -322,6 +321,8 @@ namespace intact
     if (where.kind == LocateResult::Kind::on_vertex)
       return {InsertResult::Status::duplicate, where.vertex, where.tet, 0, 0, where.steps};
     find_cavity(mesh, v, where.tet, ws);
+    if (ws.respect_constraints && !internal::shrink_cavity_to_constraints(mesh, v, where.tet, ws))
+      return {InsertResult::Status::rejected, invalid_vertex, where.tet, 0, 0, where.steps};
     const auto n_removed = static_cast<std::uint32_t>(ws.cavity.size());
     const auto n_created = static_cast<std::uint32_t>(ws.boundary.size());
     const TetId t = fill_cavity(mesh, ws);

@@ -30,6 +30,15 @@ namespace intact
     bool maintain_vertex_tets = true;
 
     /**
+     * Constrained insertion (the paper's §3 "enhanced Delaunay insertion"):
+     * the cavity never crosses a constrained face and never swallows a
+     * constrained edge, and it is shrunk until the new vertex sees every
+     * face of its boundary, so the result is valid but not Delaunay across
+     * constraints.
+     */
+    bool respect_constraints = false;
+
+    /**
      * A face of the cavity boundary, recorded as the new tet it will carry:
      * the cavity tet's vertices with the new vertex at position `face`,
      * and the outside face glued to it.  Recorded during the search, while
@@ -40,6 +49,8 @@ namespace intact
       std::array<VertexId, 4> vertices;
       FaceRef outside;
       unsigned int face;
+      /// Constraint marks the new tet inherits: the face's, and its edges'.
+      std::uint16_t flags;
     };
     std::vector<TetId> cavity;
     std::vector<BoundaryFace> boundary;
@@ -80,6 +91,10 @@ namespace intact
       inserted,
       /// The point coincides with an existing vertex; nothing changed.
       duplicate,
+      /// With respect_constraints: no cavity around the point keeps every
+      /// constraint and is star-shaped (the point lies on a constrained
+      /// face, for instance); nothing changed.
+      rejected,
     };
     Status status;
     /// For a duplicate: the vertex with the same coordinates.
@@ -107,8 +122,10 @@ namespace intact
    * and coplanar input, so every new real tet is strictly positive.
    *
    * @pre The mesh is a Delaunay tetrahedralization closed by ghosts
-   * (check_validity() with delaunay and convex_hull).  Constraint flags are
-   * not honoured: that is the recovery module's insertion.
+   * (check_validity() with delaunay and convex_hull), or, with
+   * InsertWorkspace::respect_constraints, a valid mesh that is Delaunay
+   * except across constrained faces.  Constraint marks on the cavity's
+   * boundary faces and edges are carried over to the new tets.
    */
   InsertResult
   insert_point(TetMesh &mesh, VertexId v, TetId hint, InsertWorkspace &workspace);

@@ -1,0 +1,139 @@
+#include <intact/mesh/constraints.h>
+#include <intact/mesh/edge_ring.h>
+
+#include "delaunay/cavity.h"
+#include "geometry/exact_predicates.h"
+
+namespace intact::internal
+{
+  namespace
+  {
+    bool
+    marked(const TetMesh &mesh, const TetId t)
+    {
+      return (mesh.flags(t) & in_cavity) != 0;
+    }
+
+    void
+    unmark(TetMesh &mesh, const TetId t)
+    {
+      mesh.set_flags(t, mesh.flags(t) & ~in_cavity);
+    }
+
+    /// Would the tet made on face f of t (vertex f replaced by p) be flat or inverted?
+    bool
+    bad_new_tet(const TetMesh &mesh, const TetId t, const unsigned int f, const Point3 &p)
+    {
+      const VertexId *v = mesh.vertices(t);
+      for (unsigned int i = 0; i < 4; ++i)
+        if (i != f && v[i] == infinite_vertex)
+          return false; // the new tet is a ghost: nothing to check
+      const Point3 *q[4];
+      for (unsigned int i = 0; i < 4; ++i)
+        q[i] = i == f ? &p : &mesh.point(v[i]);
+      return exact::orient3d(*q[0], *q[1], *q[2], *q[3]) <= 0;
+    }
+
+    /// Does the cavity swallow a constrained edge of t (every tet around it marked)?
+    bool
+    swallows_constrained_edge(const TetMesh &mesh, const TetId t)
+    {
+      EdgeRing ring;
+      for (unsigned int e = 0; e < 6; ++e)
+        {
+          if (!is_edge_constrained(mesh, t, e))
+            continue;
+          collect_edge_ring(mesh, t, e, ring, 1024, true, true);
+          bool all_inside = true;
+          for (const TetId u : ring.tets)
+            all_inside = all_inside && marked(mesh, u);
+          if (all_inside)
+            return true;
+        }
+      return false;
+    }
+
+    /// For the seed, a constrained face to another cavity tet, or a
+    /// swallowed constrained edge, is the other tets' problem: one of them
+    /// leaves instead.
+    bool
+    must_leave(const TetMesh &mesh, const TetId t, const Point3 &p, const bool is_seed)
+    {
+      for (unsigned int f = 0; f < 4; ++f)
+        {
+          const TetId u = tet_of(mesh.neighbor(t, f));
+          if (marked(mesh, u) ? !is_seed && is_face_constrained(mesh, make_face(t, f)) : bad_new_tet(mesh, t, f, p))
+            return true;
+        }
+      return !is_seed && (mesh.flags(t) & (0x3Fu << 4)) != 0 && swallows_constrained_edge(mesh, t);
+    }
+
+    /**
+     * Keeps only the marked tets connected to the seed (through faces that
+     * are not constraints), and lists them in breadth-first order.
+     * Survivors are tagged with mark_b while the search runs: cavity tets
+     * never carry it otherwise (it marks tets tested outside).
+     */
+    void
+    keep_seed_component(TetMesh &mesh, const TetId seed, InsertWorkspace &ws)
+    {
+      for (const TetId t : ws.cavity)
+        if (marked(mesh, t))
+          mesh.set_flags(t, (mesh.flags(t) & ~in_cavity) | known_outside);
+      ws.cavity.assign(1, seed);
+      mesh.set_flags(seed, (mesh.flags(seed) & ~known_outside) | in_cavity);
+      for (std::size_t i = 0; i < ws.cavity.size(); ++i)
+        for (unsigned int f = 0; f < 4; ++f)
+          {
+            const TetId t = ws.cavity[i], u = tet_of(mesh.neighbor(t, f));
+            if ((mesh.flags(u) & known_outside) && !is_face_constrained(mesh, make_face(t, f)))
+              {
+                mesh.set_flags(u, (mesh.flags(u) & ~known_outside) | in_cavity);
+                ws.cavity.push_back(u);
+              }
+          }
+    }
+  } // namespace
+
+  bool
+  shrink_cavity_to_constraints(TetMesh &mesh, const VertexId v, const TetId seed, InsertWorkspace &ws)
+  {
+    const Point3 &p = mesh.point(v);
+    // Tets tested outside lose their mark now: the survivor search below
+    // borrows it.
+    for (const TetId u : ws.tested_outside)
+      mesh.set_flags(u, mesh.flags(u) & ~known_outside);
+    ws.tested_outside.clear();
+    for (bool changed = true; changed;)
+      {
+        changed = false;
+        for (const TetId t : ws.cavity)
+          if (marked(mesh, t) && must_leave(mesh, t, p, t == seed))
+            {
+              if (t == seed)
+                {
+                  for (const TetId u : ws.cavity)
+                    unmark(mesh, u);
+                  ws.cavity.clear();
+                  ws.boundary.clear();
+                  return false;
+                }
+              unmark(mesh, t);
+              changed = true;
+            }
+        if (changed)
+          {
+            const std::vector<TetId> before = ws.cavity;
+            keep_seed_component(mesh, seed, ws);
+            for (const TetId t : before) // survivors the search did not reach
+              mesh.set_flags(t, mesh.flags(t) & ~known_outside);
+          }
+      }
+    ws.boundary.clear();
+    for (const TetId t : ws.cavity)
+      for (unsigned int f = 0; f < 4; ++f)
+        if (!marked(mesh, tet_of(mesh.neighbor(t, f))))
+          add_boundary_face(mesh, ws, t, f, v);
+    return true;
+  }
+} // namespace intact::internal

@@ -26,6 +26,7 @@ add_library(intact SHARED
   recovery/find_missing_constraints.cc
   recovery/recover_edge_by_flips.cc
   recovery/recover_face_by_flips.cc
+  recovery/recover_segment.cc
 )
 add_library(intact::intact ALIAS intact)
 target_include_directories(intact PUBLIC

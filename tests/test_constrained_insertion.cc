@@ -10,6 +10,7 @@
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/find_simplex.h>
 #include <intact/recovery/find_missing_constraints.h>
+#include <intact/recovery/recover_segment.h>
 
 #include <boost/test/unit_test.hpp>
 
@@ -129,4 +130,46 @@ BOOST_AUTO_TEST_CASE(unconstrained_mesh_stays_delaunay)
       hint = r.new_tet;
     }
   BOOST_TEST(check_validity(d.mesh, {.delaunay = true, .convex_hull = true}).valid());
+}
+
+BOOST_AUTO_TEST_CASE(every_missing_edge_of_a_bumpy_surface_is_recovered_with_steiner_points)
+{
+  std::mt19937 g(31);
+  std::uniform_real_distribution<double> u(0.3, 1.0);
+  std::map<std::array<double, 3>, double> radii;
+  const SurfaceMesh s = testing::radial_surface(3, [&](const std::array<double, 3> &d) {
+    auto [it, fresh] = radii.emplace(d, 0.0);
+    if (fresh)
+      it->second = u(g);
+    return it->second;
+  });
+  DelaunayResult d = delaunay_tetrahedralize(s.points);
+  TetMesh &mesh = d.mesh;
+  const MissingConstraints missing = find_missing_constraints(mesh, s, true);
+  const auto before = constraints_of(mesh);
+  InsertWorkspace ws;
+  std::size_t steiner = 0, max_per_edge = 0;
+  std::vector<TetId> scratch;
+  for (const auto &e : missing.missing_edges)
+    {
+      const SegmentRecovery r = recover_segment(mesh, e[0], e[1], ws);
+      BOOST_TEST_INFO(r.reason);
+      BOOST_REQUIRE(r.recovered);
+      BOOST_REQUIRE(r.chain.front() == e[0] && r.chain.back() == e[1]);
+      for (std::size_t i = 0; i + 1 < r.chain.size(); ++i)
+        BOOST_REQUIRE(find_edge_tet(mesh, r.chain[i], r.chain[i + 1], scratch) != invalid_tet);
+      steiner += r.chain.size() - 2;
+      max_per_edge = std::max(max_per_edge, r.chain.size() - 2);
+    }
+  const ValidityReport report = check_validity(mesh, {.convex_hull = true});
+  BOOST_TEST_INFO(report.summary());
+  BOOST_TEST(report.valid());
+  const auto after = constraints_of(mesh);
+  for (const auto &f : before.first) // the input triangles present before are still there
+    BOOST_TEST(after.first.count(f) == 1u);
+  for (const auto &e : before.second)
+    BOOST_TEST(after.second.count(e) == 1u);
+  BOOST_TEST(steiner > 0u);
+  BOOST_TEST_MESSAGE(missing.missing_edges.size() << " missing edges recovered with " << steiner
+                                                  << " Steiner points, at most " << max_per_edge << " on one edge");
 }

@@ -53,8 +53,43 @@ namespace intact::internal
       return false;
     }
 
-    /// For the seed, a constrained face to another cavity tet, or a
-    /// swallowed constrained edge, is the other tets' problem: one of them
+    /**
+     * The tets whose closure holds p: the located tet, and, when p lies on
+     * one of its faces or edges, the tets across that face or around that
+     * edge.  They must all stay in the cavity, or a new tet would be flat.
+     */
+    std::vector<TetId>
+    tets_holding(const TetMesh &mesh, const TetId seed, const Point3 &p)
+    {
+      std::vector<TetId> holding = {seed};
+      std::vector<unsigned int> zero;
+      for (unsigned int f = 0; f < 4 && !mesh.is_ghost(seed); ++f)
+          {
+            const VertexId *v = mesh.vertices(seed);
+            const Point3 *q[4];
+            for (unsigned int i = 0; i < 4; ++i)
+              q[i] = i == f ? &p : &mesh.point(v[i]);
+            if (exact::orient3d(*q[0], *q[1], *q[2], *q[3]) == 0)
+              zero.push_back(f);
+          }
+      if (zero.size() == 1)
+        holding.push_back(tet_of(mesh.neighbor(seed, zero[0])));
+      else if (zero.size() == 2)
+        {
+          // p is on the edge shared by the two faces: the edge opposite both.
+          unsigned int ends[2], n = 0;
+          for (unsigned int i = 0; i < 4; ++i)
+            if (i != zero[0] && i != zero[1])
+              ends[n++] = i;
+          EdgeRing ring;
+          collect_edge_ring(mesh, seed, local_edge(ends[0], ends[1]), ring, 1024, true, true);
+          holding = ring.tets;
+        }
+      return holding;
+    }
+
+    /// For a tet that holds p, a constrained face to another cavity tet, or
+    /// a swallowed constrained edge, is the other tets' problem: one of them
     /// leaves instead.
     bool
     must_leave(const TetMesh &mesh, const TetId t, const Point3 &p, const bool is_seed)
@@ -99,6 +134,22 @@ namespace intact::internal
   shrink_cavity_to_constraints(TetMesh &mesh, const VertexId v, const TetId seed, InsertWorkspace &ws)
   {
     const Point3 &p = mesh.point(v);
+    const std::vector<TetId> holding = tets_holding(mesh, seed, p);
+    auto holds = [&](TetId t) { return std::find(holding.begin(), holding.end(), t) != holding.end(); };
+    for (const TetId t : holding)
+      if (!marked(mesh, t))
+        {
+          // p is on a constrained face or edge: it cannot go in without
+          // splitting that constraint.
+          for (const TetId u : ws.cavity)
+            unmark(mesh, u);
+          for (const TetId u : ws.tested_outside)
+            mesh.set_flags(u, mesh.flags(u) & ~known_outside);
+          ws.cavity.clear();
+          ws.boundary.clear();
+          ws.tested_outside.clear();
+          return false;
+        }
     // Tets tested outside lose their mark now: the survivor search below
     // borrows it.
     for (const TetId u : ws.tested_outside)
@@ -108,9 +159,9 @@ namespace intact::internal
       {
         changed = false;
         for (const TetId t : ws.cavity)
-          if (marked(mesh, t) && must_leave(mesh, t, p, t == seed))
+          if (marked(mesh, t) && must_leave(mesh, t, p, holds(t)))
             {
-              if (t == seed)
+              if (holds(t))
                 {
                   for (const TetId u : ws.cavity)
                     unmark(mesh, u);

@@ -118,6 +118,17 @@ namespace intact
       return points_[v];
     }
 
+    /**
+     * Moves vertex @p v to @p p.
+     * @warning Moving a used vertex may invert its tets: callers check the
+     * star first (the relocation module does).
+     */
+    void
+    set_point(const VertexId v, const Point3 &p)
+    {
+      points_[v] = p;
+    }
+
     const std::vector<Point3> &
     points() const
     {

@@ -56,15 +56,7 @@ namespace
 
 BOOST_AUTO_TEST_CASE(steiner_points_keep_every_constraint)
 {
-  std::mt19937 g(31);
-  std::uniform_real_distribution<double> u(0.3, 1.0);
-  std::map<std::array<double, 3>, double> radii;
-  const SurfaceMesh s = testing::radial_surface(3, [&](const std::array<double, 3> &d) {
-    auto [it, fresh] = radii.emplace(d, 0.0);
-    if (fresh)
-      it->second = u(g);
-    return it->second;
-  });
+  const SurfaceMesh s = testing::bumpy_surface(3, 31);
   DelaunayResult d = delaunay_tetrahedralize(s.points);
   TetMesh &mesh = d.mesh;
   const MissingConstraints missing = find_missing_constraints(mesh, s, true);
@@ -78,6 +70,7 @@ BOOST_AUTO_TEST_CASE(steiner_points_keep_every_constraint)
       const Point3 &a = mesh.point(e[0]), &b = mesh.point(e[1]);
       steiner.push_back({(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2});
     }
+  std::mt19937 g(32);
   std::uniform_real_distribution<double> box(-0.9, 0.9);
   for (int i = 0; i < 300; ++i)
     steiner.push_back({box(g), box(g), box(g)});
@@ -134,15 +127,7 @@ BOOST_AUTO_TEST_CASE(unconstrained_mesh_stays_delaunay)
 
 BOOST_AUTO_TEST_CASE(every_missing_edge_of_a_bumpy_surface_is_recovered_with_steiner_points)
 {
-  std::mt19937 g(31);
-  std::uniform_real_distribution<double> u(0.3, 1.0);
-  std::map<std::array<double, 3>, double> radii;
-  const SurfaceMesh s = testing::radial_surface(3, [&](const std::array<double, 3> &d) {
-    auto [it, fresh] = radii.emplace(d, 0.0);
-    if (fresh)
-      it->second = u(g);
-    return it->second;
-  });
+  const SurfaceMesh s = testing::bumpy_surface(3, 31);
   DelaunayResult d = delaunay_tetrahedralize(s.points);
   TetMesh &mesh = d.mesh;
   const MissingConstraints missing = find_missing_constraints(mesh, s, true);

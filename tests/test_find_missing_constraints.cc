@@ -105,18 +105,9 @@ BOOST_AUTO_TEST_CASE(convex_surface_misses_nothing)
 
 BOOST_AUTO_TEST_CASE(non_convex_surfaces_match_brute_force_and_get_marked)
 {
-  std::mt19937 g(31);
-  std::uniform_real_distribution<double> u(0.3, 1.0);
-  std::map<std::array<double, 3>, double> radii;
-  auto bumpy = [&](const std::array<double, 3> &d) {
-    auto [it, fresh] = radii.emplace(d, 0.0);
-    if (fresh)
-      it->second = u(g);
-    return it->second;
-  };
   for (unsigned int levels = 2; levels <= 3; ++levels)
     {
-      const SurfaceMesh s = testing::radial_surface(levels, bumpy);
+      const SurfaceMesh s = testing::bumpy_surface(levels, 31);
       DelaunayResult d = delaunay_tetrahedralize(s.points);
       const MissingConstraints m = find_missing_constraints(d.mesh, s, true);
       require_same(m, brute_force(d.mesh, s));

@@ -79,15 +79,7 @@ BOOST_AUTO_TEST_CASE(random_segments)
 
 BOOST_AUTO_TEST_CASE(missing_edges_of_a_bumpy_surface)
 {
-  std::mt19937 g(31);
-  std::uniform_real_distribution<double> u(0.3, 1.0);
-  std::map<std::array<double, 3>, double> radii;
-  const SurfaceMesh s = testing::radial_surface(3, [&](const std::array<double, 3> &d) {
-    auto [it, fresh] = radii.emplace(d, 0.0);
-    if (fresh)
-      it->second = u(g);
-    return it->second;
-  });
+  const SurfaceMesh s = testing::bumpy_surface(3, 31);
   DelaunayResult d = delaunay_tetrahedralize(s.points);
   const MissingConstraints before = find_missing_constraints(d.mesh, s, true);
   BOOST_TEST_REQUIRE(!before.missing_edges.empty());

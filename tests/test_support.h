@@ -159,4 +159,18 @@ namespace intact::testing
       }
     return s;
   }
+  /// A non-convex radial surface with radii drawn in [0.3, 1] (seeded).
+  inline SurfaceMesh
+  bumpy_surface(unsigned int levels, unsigned int seed)
+  {
+    std::mt19937 g(seed);
+    std::uniform_real_distribution<double> u(0.3, 1.0);
+    std::map<std::array<double, 3>, double> radii;
+    return radial_surface(levels, [&](const std::array<double, 3> &d) {
+      auto [it, fresh] = radii.emplace(d, 0.0);
+      if (fresh)
+        it->second = u(g);
+      return it->second;
+    });
+  }
 } // namespace intact::testing

@@ -92,15 +92,16 @@ namespace intact::internal
     /// a swallowed constrained edge, is the other tets' problem: one of them
     /// leaves instead.
     bool
-    must_leave(const TetMesh &mesh, const TetId t, const Point3 &p, const bool is_seed)
+    must_leave(const TetMesh &mesh, const TetId t, const Point3 &p, const bool holds_point)
     {
       for (unsigned int f = 0; f < 4; ++f)
         {
           const TetId u = tet_of(mesh.neighbor(t, f));
-          if (marked(mesh, u) ? !is_seed && is_face_constrained(mesh, make_face(t, f)) : bad_new_tet(mesh, t, f, p))
+          if (marked(mesh, u) ? !holds_point && is_face_constrained(mesh, make_face(t, f))
+                              : bad_new_tet(mesh, t, f, p))
             return true;
         }
-      return !is_seed && (mesh.flags(t) & (0x3Fu << 4)) != 0 && swallows_constrained_edge(mesh, t);
+      return !holds_point && (mesh.flags(t) & (0x3Fu << 4)) != 0 && swallows_constrained_edge(mesh, t);
     }
 
     /**
@@ -136,25 +137,21 @@ namespace intact::internal
     const Point3 &p = mesh.point(v);
     const std::vector<TetId> holding = tets_holding(mesh, seed, p);
     auto holds = [&](TetId t) { return std::find(holding.begin(), holding.end(), t) != holding.end(); };
-    for (const TetId t : holding)
-      if (!marked(mesh, t))
-        {
-          // p is on a constrained face or edge: it cannot go in without
-          // splitting that constraint.
-          for (const TetId u : ws.cavity)
-            unmark(mesh, u);
-          for (const TetId u : ws.tested_outside)
-            mesh.set_flags(u, mesh.flags(u) & ~known_outside);
-          ws.cavity.clear();
-          ws.boundary.clear();
-          ws.tested_outside.clear();
-          return false;
-        }
     // Tets tested outside lose their mark now: the survivor search below
     // borrows it.
     for (const TetId u : ws.tested_outside)
       mesh.set_flags(u, mesh.flags(u) & ~known_outside);
     ws.tested_outside.clear();
+    auto give_up = [&]() {
+      for (const TetId u : ws.cavity)
+        unmark(mesh, u);
+      ws.cavity.clear();
+      ws.boundary.clear();
+      return false;
+    };
+    for (const TetId t : holding)
+      if (!marked(mesh, t))
+        return give_up(); // p is on a constrained face or edge: that constraint must be split first
     for (bool changed = true; changed;)
       {
         changed = false;
@@ -162,13 +159,7 @@ namespace intact::internal
           if (marked(mesh, t) && must_leave(mesh, t, p, holds(t)))
             {
               if (holds(t))
-                {
-                  for (const TetId u : ws.cavity)
-                    unmark(mesh, u);
-                  ws.cavity.clear();
-                  ws.boundary.clear();
-                  return false;
-                }
+                return give_up();
               unmark(mesh, t);
               changed = true;
             }

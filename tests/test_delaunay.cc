@@ -302,3 +302,21 @@ BOOST_AUTO_TEST_CASE(same_input_same_output)
         BOOST_REQUIRE(a.mesh.neighbor(t, f) == b.mesh.neighbor(t, f));
     }
 }
+
+BOOST_AUTO_TEST_CASE(huge_cavity_takes_the_hash_linking)
+{
+  // The centre of exactly cospherical points conflicts with every tet: its
+  // cavity has all 150 points on its boundary, beyond the dense half-edge
+  // table (64 local vertices), so the new tets are linked through the hash.
+  DelaunayResult d = delaunay_tetrahedralize(testing::integer_sphere_points(225));
+  const std::size_t n_before = d.mesh.n_real_tets();
+  InsertWorkspace ws;
+  TetId hint = 0;
+  while (d.mesh.is_deleted(hint))
+    ++hint;
+  const InsertResult r = insert_point(d.mesh, d.mesh.add_vertex({0, 0, 0}), hint, ws);
+  BOOST_REQUIRE((r.status == InsertResult::Status::inserted));
+  BOOST_TEST(r.n_removed >= n_before); // every real tet was in the cavity
+  require_delaunay(d.mesh);
+  require_globally_empty_spheres(d.mesh);
+}

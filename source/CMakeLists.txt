@@ -27,6 +27,8 @@ add_library(intact SHARED
   recovery/recover_edge_by_flips.cc
   recovery/recover_face_by_flips.cc
   recovery/recover_segment.cc
+  io/triangulate_polygon.cc
+  io/read_off.cc
 )
 add_library(intact::intact ALIAS intact)
 target_include_directories(intact PUBLIC
@@ -36,9 +38,9 @@ target_include_directories(intact PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${GLPK_INC
 target_compile_features(intact PUBLIC cxx_std_20)
 target_compile_options(intact PRIVATE -Wall -Wextra -fno-semantic-interposition)
 target_link_libraries(intact PRIVATE CGAL::CGAL ${GLPK_LIBRARY} $<BUILD_INTERFACE:intact_dealii_private>)
-# Branch-free maxima in the static filters of CGAL's predicates: their branchy
-# default mispredicts on every other call in a cavity search.
-target_compile_definitions(intact PRIVATE CGAL_USE_SSE2_MAX)
+# Not CGAL_USE_SSE2_MAX: in CGAL 5.5 it makes side_of_oriented_sphere return
+# +1 for exactly cospherical points (tests/test_predicates.cc, regression
+# from cgal/cheese.off), although it is 10-15% faster.
 # In Release the core calls nothing of deal.II (its Assert is compiled out),
 # so the loader need not map deal.II, Trilinos and PETSc at start-up.
 target_link_options(intact PRIVATE -Wl,--as-needed)

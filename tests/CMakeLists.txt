@@ -26,3 +26,14 @@ intact_test(test_flips)
 intact_test(test_find_missing_constraints)
 intact_test(test_recover_edge)
 intact_test(test_constrained_insertion)
+intact_test(test_io_off)
+# Tests read the shared corpus in place (never copied into the repository).
+get_filename_component(INTACT_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" ABSOLUTE)
+target_compile_definitions(test_io_off PRIVATE INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")
+
+# Corpus runs: label "corpus" (ctest -L corpus); CI runs every label.
+add_executable(test_corpus_edge_recovery test_corpus_edge_recovery.cc)
+target_link_libraries(test_corpus_edge_recovery PRIVATE intact Boost::unit_test_framework)
+target_compile_definitions(test_corpus_edge_recovery PRIVATE BOOST_TEST_DYN_LINK INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")
+add_test(NAME test_corpus_edge_recovery COMMAND test_corpus_edge_recovery --color_output=no --log_level=message)
+set_tests_properties(test_corpus_edge_recovery PROPERTIES LABELS "corpus")

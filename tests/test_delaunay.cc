@@ -320,3 +320,18 @@ BOOST_AUTO_TEST_CASE(huge_cavity_takes_the_hash_linking)
   require_delaunay(d.mesh);
   require_globally_empty_spheres(d.mesh);
 }
+
+BOOST_AUTO_TEST_CASE(regression_cheese_five_points)
+{
+  // bug-insphere-1 (see test_predicates): these five points once gave a
+  // non-Delaunay result and, in other orders, a broken mesh.
+  const std::vector<Point3> p = {{0.043749999300000002, 0.0125000002, 0.03125},
+                                 {0.043719999500000002, 0.0118869999, 0.0312799998},
+                                 {0.0312799998, 0.0131130004, 0.0312799998},
+                                 {0.0312799998, 0.0118869999, 0.0312799998},
+                                 {0.03125, 0.0125000002, 0.03125}};
+  DelaunayOptions unsorted;
+  unsorted.spatial_sort = false;
+  require_delaunay(delaunay_tetrahedralize(p, unsorted).mesh);
+  require_delaunay(delaunay_tetrahedralize(p).mesh);
+}

@@ -223,3 +223,41 @@ BOOST_AUTO_TEST_CASE(collinearity)
   BOOST_TEST(collinear(Point3{0, 0, 0}, Point3{1, 1, 1}, Point3{1e9, 1e9, 1e9}));
   BOOST_TEST(!collinear(Point3{0, 0, 0}, Point3{1, 1, 1}, Point3{1, 1, std::nextafter(1.0, 2.0)}));
 }
+
+BOOST_AUTO_TEST_CASE(regression_cocircular_quad_from_cheese)
+{
+  // bug-insphere-1: five points of cgal/cheese.off.  Points 0, 1, 3, 4 are
+  // coplanar and cocircular, so both spheres below pass through the fifth
+  // point (exact value 0, checked with rationals).  CGAL 5.5 built with
+  // CGAL_USE_SSE2_MAX answered +1 for both, which broke the Delaunay
+  // tetrahedralization of that model.
+  const Point3 p[5] = {{0.043749999300000002, 0.0125000002, 0.03125},
+                       {0.043719999500000002, 0.0118869999, 0.0312799998},
+                       {0.0312799998, 0.0131130004, 0.0312799998},
+                       {0.0312799998, 0.0118869999, 0.0312799998},
+                       {0.03125, 0.0125000002, 0.03125}};
+  BOOST_TEST(orient3d(p[0], p[1], p[3], p[4]) == 0);
+  BOOST_TEST(insphere(p[0], p[1], p[2], p[3], p[4]) == 0);
+  BOOST_TEST(insphere(p[4], p[1], p[2], p[3], p[0]) == 0);
+}
+
+BOOST_AUTO_TEST_CASE(insphere_exact_at_small_dyadic_scales)
+{
+  // Integer grids scaled by 2^-30 and 2^-40: the signs are those of the
+  // integer determinants (scaling by a power of two is exact), so the
+  // filters are checked away from unit magnitudes too.
+  std::mt19937 g(13);
+  for (const double scale : {std::ldexp(1.0, -30), std::ldexp(1.0, -40), std::ldexp(1.0, 20)})
+    for (int trial = 0; trial < 50000; ++trial)
+      {
+        const int n = trial % 2 ? 4 : 1024;
+        Point3 q[5];
+        for (auto &x : q)
+          x = random_grid_point(g, n);
+        const int expected = insphere_reference(q[0], q[1], q[2], q[3], q[4], false);
+        Point3 s[5];
+        for (int i = 0; i < 5; ++i)
+          s[i] = {q[i][0] * scale + 1.0 * scale * 4096, q[i][1] * scale, q[i][2] * scale};
+        BOOST_REQUIRE_EQUAL(insphere(s[0], s[1], s[2], s[3], s[4]), expected);
+      }
+}

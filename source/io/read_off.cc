@@ -1,0 +1,161 @@
+#include <intact/io/read_off.h>
+#include <intact/io/triangulate_polygon.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace intact
+{
+  namespace
+  {
+    std::string
+    located(const std::string &file, const std::size_t line, const std::string &problem)
+    {
+      std::string s = file;
+      if (line != 0)
+        s.append(":").append(std::to_string(line));
+      return s.append(": ").append(problem);
+    }
+  } // namespace
+
+  InputError::InputError(const std::string &file_, const std::size_t line_, const std::string &problem_)
+    : Error(located(file_, line_, problem_))
+    , file(file_)
+    , line(line_)
+    , problem(problem_)
+  {}
+
+  namespace
+  {
+    /// Lines of a text file without comments, with their 1-based numbers.
+    class LineReader
+    {
+    public:
+      explicit LineReader(const std::string &path)
+        : path(path)
+        , in(path)
+      {
+        if (!in)
+          throw InputError(path, 0, "cannot open the file");
+      }
+
+      /// The next line with content, or false at the end of the file.
+      bool
+      next(std::string &line)
+      {
+        while (std::getline(in, line))
+          {
+            ++number;
+            if (const auto hash = line.find('#'); hash != std::string::npos)
+              line.erase(hash);
+            if (line.find_first_not_of(" \t\r") != std::string::npos)
+              return true;
+          }
+        return false;
+      }
+
+      void
+      require(std::string &line, const std::string &what)
+      {
+        if (!next(line))
+          fail("the file ends before " + what);
+      }
+
+      [[noreturn]] void
+      fail(const std::string &problem) const
+      {
+        throw InputError(path, number, problem);
+      }
+
+      const std::string path;
+      std::size_t number = 0;
+
+    private:
+      std::ifstream in;
+    };
+
+    /// Reads whitespace-separated numbers of one line.
+    template <typename T>
+    bool
+    parse(std::istringstream &s, T &value)
+    {
+      std::string token;
+      if (!(s >> token))
+        return false;
+      const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+      return error == std::errc() && end == token.data() + token.size();
+    }
+  } // namespace
+
+  SurfaceMesh
+  read_off(const std::string &path)
+  {
+    LineReader reader(path);
+    std::string line;
+    reader.require(line, "the OFF header");
+    std::istringstream header(line);
+    std::string keyword;
+    header >> keyword;
+    if (keyword != "OFF" && keyword != "COFF" && keyword != "NOFF" && keyword != "CNOFF" && keyword != "NCOFF")
+      reader.fail("not an OFF file (header '" + keyword + "')");
+    // The counts may follow the keyword on the same line.
+    std::string rest;
+    std::getline(header, rest);
+    if (rest.find_first_not_of(" \t\r") == std::string::npos)
+      reader.require(line, "the counts");
+    else
+      line = rest;
+    std::istringstream counts(line);
+    long long n_vertices = -1, n_faces = -1;
+    if (!parse(counts, n_vertices) || !parse(counts, n_faces))
+      reader.fail("expected the vertex and facet counts");
+    if (n_vertices < 0 || n_faces < 0)
+      reader.fail("negative count");
+
+    SurfaceMesh surface;
+    // Never reserve from an unchecked count: the vectors grow as lines come.
+    for (long long i = 0; i < n_vertices; ++i)
+      {
+        reader.require(line, "vertex " + std::to_string(i) + " of " + std::to_string(n_vertices));
+        std::istringstream s(line);
+        Point3 p;
+        for (double &x : p)
+          if (!parse(s, x))
+            reader.fail("vertex " + std::to_string(i) + ": expected three numbers");
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+          reader.fail("vertex " + std::to_string(i) + " has a non-finite coordinate " + to_string(p));
+        surface.points.push_back(p);
+      }
+    for (long long f = 0; f < n_faces; ++f)
+      {
+        reader.require(line, "facet " + std::to_string(f) + " of " + std::to_string(n_faces));
+        std::istringstream s(line);
+        long long k = 0;
+        if (!parse(s, k) || k < 0)
+          reader.fail("facet " + std::to_string(f) + ": expected its vertex count");
+        std::vector<VertexId> polygon;
+        for (long long j = 0; j < k; ++j)
+          {
+            long long index = -1;
+            if (!parse(s, index))
+              reader.fail("facet " + std::to_string(f) + ": expected " + std::to_string(k) + " vertex indices");
+            if (index < 0 || index >= n_vertices)
+              reader.fail("facet " + std::to_string(f) + " names vertex " + std::to_string(index) + ", outside 0.." +
+                          std::to_string(n_vertices - 1));
+            polygon.push_back(static_cast<VertexId>(index));
+          }
+        std::string why;
+        const auto triangles = triangulate_polygon(surface.points, polygon, why);
+        if (!triangles)
+          reader.fail("facet " + std::to_string(f) + ": " + why);
+        for (const auto &t : *triangles)
+          {
+            surface.triangles.push_back(t);
+            surface.tags.push_back(static_cast<int>(f));
+          }
+      }
+    return surface;
+  }
+} // namespace intact

@@ -1,0 +1,142 @@
+/**
+ * The OFF reader: corpus files read as the manifest says, and malformed
+ * files made here rejected with the file, the line and the element named.
+ */
+#define BOOST_TEST_MODULE io_off
+#include <intact/io/read_off.h>
+#include <intact/io/triangulate_polygon.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace intact;
+
+namespace
+{
+  const std::string corpus = INTACT_CORPUS_DIR;
+
+  std::string
+  write_temp(const std::string &name, const std::string &text)
+  {
+    const auto dir = std::filesystem::temp_directory_path() / "intact_test_io_off";
+    std::filesystem::create_directories(dir);
+    const auto path = (dir / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  /// Reads a malformed file and returns the error (line, problem).
+  InputError
+  error_of(const std::string &name, const std::string &text)
+  {
+    const std::string path = write_temp(name, text);
+    try
+      {
+        read_off(path);
+      }
+    catch (const InputError &e)
+      {
+        BOOST_TEST(e.file == path);
+        return e;
+      }
+    BOOST_FAIL("accepted a malformed file: " + name);
+    throw;
+  }
+
+  double
+  area(const SurfaceMesh &s)
+  {
+    double a = 0;
+    for (const auto &t : s.triangles)
+      {
+        const Point3 &p = s.points[t[0]], &q = s.points[t[1]], &r = s.points[t[2]];
+        const double ux = q[0] - p[0], uy = q[1] - p[1], uz = q[2] - p[2];
+        const double vx = r[0] - p[0], vy = r[1] - p[1], vz = r[2] - p[2];
+        a += 0.5 * std::sqrt((uy * vz - uz * vy) * (uy * vz - uz * vy) + (uz * vx - ux * vz) * (uz * vx - ux * vz) +
+                             (ux * vy - uy * vx) * (ux * vy - uy * vx));
+      }
+    return a;
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(corpus_files_read_as_the_manifest_says)
+{
+  const SurfaceMesh cube = read_off(corpus + "/cgal/cube.off");
+  BOOST_TEST(cube.points.size() == 8u);
+  BOOST_TEST(cube.triangles.size() == 12u);
+  // 3torus.off has 23 quadrilateral facets: 46 triangles (MANIFEST.tsv).
+  const SurfaceMesh torus = read_off(corpus + "/cgal/3torus.off");
+  BOOST_TEST(torus.points.size() == 19u);
+  BOOST_TEST(torus.triangles.size() == 46u);
+  BOOST_TEST(torus.tags.back() == 22);
+}
+
+BOOST_AUTO_TEST_CASE(non_convex_planar_facet_is_triangulated_without_new_vertices)
+{
+  // An L-shaped hexagon of area 3.
+  const std::string path = write_temp("l_shape.off", "OFF\n6 1 0\n0 0 0\n2 0 0\n2 1 0\n1 1 0\n1 2 0\n0 2 0\n6 0 1 2 3 4 5\n");
+  const SurfaceMesh s = read_off(path);
+  BOOST_TEST(s.points.size() == 6u);
+  BOOST_TEST(s.triangles.size() == 4u);
+  BOOST_TEST(std::abs(area(s) - 3.0) < 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(malformed_files_are_named_precisely)
+{
+  {
+    const std::string missing = (std::filesystem::temp_directory_path() / "intact_no_such_file.off").string();
+    BOOST_CHECK_THROW(read_off(missing), InputError);
+  }
+  const InputError header = error_of("header.off", "PLY\n3 1 0\n");
+  BOOST_TEST(header.line == 1u);
+  BOOST_TEST(header.problem.find("not an OFF file") != std::string::npos);
+
+  const InputError empty = error_of("empty.off", "");
+  BOOST_TEST(empty.problem.find("ends before the OFF header") != std::string::npos);
+
+  const InputError negative = error_of("negative.off", "OFF\n-3 1 0\n");
+  BOOST_TEST(negative.problem.find("negative") != std::string::npos);
+
+  // A count far larger than the file: an error at the end, no huge allocation.
+  const InputError truncated = error_of("truncated.off", "OFF\n2000000000 1 0\n0 0 0\n1 0 0\n");
+  BOOST_TEST(truncated.problem.find("ends before vertex 2 of 2000000000") != std::string::npos);
+
+  const InputError nan = error_of("nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n");
+  BOOST_TEST(nan.line == 4u);
+  BOOST_TEST(nan.problem.find("vertex 1") != std::string::npos);
+
+  const InputError word = error_of("word.off", "OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n");
+  BOOST_TEST(word.problem.find("vertex 1: expected three numbers") != std::string::npos);
+
+  const InputError range = error_of("range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  BOOST_TEST(range.line == 6u);
+  BOOST_TEST(range.problem.find("facet 0 names vertex 7") != std::string::npos);
+
+  const InputError negative_index = error_of("neg_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n");
+  BOOST_TEST(negative_index.problem.find("names vertex -1") != std::string::npos);
+
+  const InputError bent = error_of("bent.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0.5\n4 0 1 2 3\n");
+  BOOST_TEST(bent.problem.find("not planar") != std::string::npos);
+
+  const InputError two = error_of("two.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n");
+  BOOST_TEST(two.problem.find("three vertices") != std::string::npos);
+
+  const InputError short_facet = error_of("short.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n");
+  BOOST_TEST(short_facet.problem.find("expected 3 vertex indices") != std::string::npos);
+
+  const InputError no_facets = error_of("no_facets.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  BOOST_TEST(no_facets.problem.find("ends before facet 1 of 2") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(comments_colours_and_counts_on_the_header_line)
+{
+  const std::string path =
+    write_temp("coff.off", "COFF 3 1 0 # counts on the header line\n# a comment\n0 0 0 255 0 0 255\n\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2 10 20 30\n");
+  const SurfaceMesh s = read_off(path);
+  BOOST_TEST(s.points.size() == 3u);
+  BOOST_TEST(s.triangles.size() == 1u);
+  BOOST_TEST(s.points[1][0] == 1.0);
+}

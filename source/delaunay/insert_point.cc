@@ -3,6 +3,7 @@
 
 #include "delaunay/cavity.h"
 #include "geometry/exact_predicates.h"
+#include "mesh/orient_replacing.h"
 
 #include <deal.II/base/exceptions.h>
 
@@ -36,10 +37,7 @@ namespace intact
       if (k == 4)
         return exact::insphere_perturbed(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]),
                                          p) > 0;
-      const Point3 *q[4];
-      for (unsigned int i = 0; i < 4; ++i)
-        q[i] = i == k ? &p : &mesh.point(v[i]);
-      const int o = exact::orient3d(*q[0], *q[1], *q[2], *q[3]);
+      const int o = internal::orient_replacing(mesh, t, k, p);
       if (o != 0)
         return o > 0;
       // p is in the plane of the hull face: it conflicts with the ghost

@@ -1,12 +1,14 @@
 #include <intact/base/exceptions.h>
 #include <intact/delaunay/locate_point.h>
 
-#include "geometry/exact_predicates.h"
+#include "mesh/orient_replacing.h"
 
 #include <deal.II/base/exceptions.h>
 
 namespace intact
 {
+  using internal::orient_replacing;
+
   namespace
   {
     inline std::uint32_t
@@ -36,16 +38,6 @@ namespace intact
         if (mesh.point(mesh.vertex(t, i)) == p)
           return {LocateResult::Kind::on_vertex, t, mesh.vertex(t, i), steps};
       return {LocateResult::Kind::inside, t, invalid_vertex, steps};
-    }
-
-    /// Sign of the tet @p t with its vertex @p f replaced by @p p.
-    inline int
-    orient_replacing(const TetMesh &mesh, const TetId t, const unsigned int f, const Point3 &p)
-    {
-      const VertexId *v = mesh.vertices(t);
-      const Point3 *q[4] = {&mesh.point(v[0]), &mesh.point(v[1]), &mesh.point(v[2]), &mesh.point(v[3])};
-      q[f] = &p;
-      return exact::orient3d(*q[0], *q[1], *q[2], *q[3]);
     }
 
     /// The fallback of a walk that did not end: test every tet.

@@ -2,7 +2,9 @@
 #include <intact/mesh/edge_ring.h>
 
 #include "delaunay/cavity.h"
-#include "geometry/exact_predicates.h"
+#include "mesh/orient_replacing.h"
+
+#include <algorithm>
 
 namespace intact::internal
 {
@@ -28,10 +30,7 @@ namespace intact::internal
       for (unsigned int i = 0; i < 4; ++i)
         if (i != f && v[i] == infinite_vertex)
           return false; // the new tet is a ghost: nothing to check
-      const Point3 *q[4];
-      for (unsigned int i = 0; i < 4; ++i)
-        q[i] = i == f ? &p : &mesh.point(v[i]);
-      return exact::orient3d(*q[0], *q[1], *q[2], *q[3]) <= 0;
+      return orient_replacing(mesh, t, f, p) <= 0;
     }
 
     /// Does the cavity swallow a constrained edge of t (every tet around it marked)?
@@ -64,14 +63,8 @@ namespace intact::internal
       std::vector<TetId> holding = {seed};
       std::vector<unsigned int> zero;
       for (unsigned int f = 0; f < 4 && !mesh.is_ghost(seed); ++f)
-          {
-            const VertexId *v = mesh.vertices(seed);
-            const Point3 *q[4];
-            for (unsigned int i = 0; i < 4; ++i)
-              q[i] = i == f ? &p : &mesh.point(v[i]);
-            if (exact::orient3d(*q[0], *q[1], *q[2], *q[3]) == 0)
-              zero.push_back(f);
-          }
+        if (orient_replacing(mesh, seed, f, p) == 0)
+          zero.push_back(f);
       if (zero.size() == 1)
         holding.push_back(tet_of(mesh.neighbor(seed, zero[0])));
       else if (zero.size() == 2)
@@ -101,7 +94,7 @@ namespace intact::internal
                               : bad_new_tet(mesh, t, f, p))
             return true;
         }
-      return !holds_point && (mesh.flags(t) & (0x3Fu << 4)) != 0 && swallows_constrained_edge(mesh, t);
+      return !holds_point && (mesh.flags(t) & TetMesh::constrained_edges) != 0 && swallows_constrained_edge(mesh, t);
     }
 
     /**

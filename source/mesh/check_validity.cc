@@ -1,6 +1,7 @@
 #include <intact/mesh/check_validity.h>
 
 #include "geometry/exact_predicates.h"
+#include "mesh/orient_replacing.h"
 
 #include <algorithm>
 
@@ -159,12 +160,7 @@ namespace intact
             const VertexId w = mesh.vertex(tet_of(r), face_of(r));
             if (w == infinite_vertex)
               continue; // reported by the adjacency check
-            std::array<VertexId, 4> v = mesh.tet(g);
-            std::array<Point3, 4> p;
-            v[k] = w;
-            for (unsigned int i = 0; i < 4; ++i)
-              p[i] = mesh.point(v[i]);
-            if (exact::orient3d(p[0], p[1], p[2], p[3]) > 0)
+            if (internal::orient_replacing(mesh, g, k, mesh.point(w)) > 0)
               problem("hull is not convex at ghost tet " + std::to_string(g) + ": vertex " + std::to_string(w) +
                       " lies beyond its hull face");
           }

@@ -1,10 +1,10 @@
-#include <intact/geometry/predicates.h>
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/find_simplex.h>
-#include <intact/mesh/vertex_star.h>
 #include <intact/recovery/flip_23.h>
 #include <intact/recovery/recover_edge_by_flips.h>
 #include <intact/recovery/remove_edge.h>
+
+#include "mesh/orient_replacing.h"
 
 #include <algorithm>
 
@@ -37,11 +37,7 @@ namespace intact
             {
               if (j == c.face)
                 continue;
-              std::array<Point3, 4> p;
-              for (unsigned int k = 0; k < 4; ++k)
-                p[k] = mesh.point(mesh.vertex(t, k));
-              p[j] = mesh.point(v);
-              c.sign[j] = orient3d(p[0], p[1], p[2], p[3]);
+              c.sign[j] = internal::orient_replacing(mesh, t, j, mesh.point(v));
               inside = c.sign[j] >= 0;
               c.n_zero += c.sign[j] == 0;
             }
@@ -51,7 +47,7 @@ namespace intact
       return {};
     }
 
-    /// Tries to remove the local edge of t opposite to the two positions given.
+    /// Tries to remove the edge of t between its local vertices a and b.
     bool
     try_remove_edge(TetMesh &mesh, const TetId t, const unsigned int a, const unsigned int b)
     {
@@ -94,9 +90,9 @@ namespace intact
           }
         if (c.n_zero == 1)
           {
-            // The segment runs through the face of t opposite the zero
-            // sign's vertex... and crosses the edge of the far face shared
-            // with it: remove that edge.
+            // The segment runs inside the face of t opposite the zero-sign
+            // vertex, which holds u, and leaves it through that face's far
+            // edge: remove that edge.
             unsigned int zero = 0;
             while (zero == c.face || c.sign[zero] != 0)
               ++zero;

@@ -1,7 +1,6 @@
 #include <intact/geometry/predicates.h>
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/find_simplex.h>
-#include <intact/mesh/vertex_star.h>
 #include <intact/mesh/edge_ring.h>
 #include <intact/recovery/recover_face_by_flips.h>
 #include <intact/recovery/remove_edge.h>

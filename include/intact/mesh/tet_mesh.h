@@ -86,6 +86,8 @@ namespace intact
       constrained_face_0 = 1u << 0,
       /// Bits 4-9: edge e is a constraint edge, one bit per local edge.
       constrained_edge_0 = 1u << 4,
+      /// All six edge bits.
+      constrained_edges = 0x3Fu << 4,
       /// The slot is on the free list.
       deleted = 1u << 10,
       /// Scratch marks for local algorithms; always clear between operations.

@@ -1,1 +1,5 @@
 add_subdirectory(benchmarks)
+
+add_executable(intact-mesh intact_mesh/intact_mesh.cc)
+target_link_libraries(intact-mesh PRIVATE intact)
+install(TARGETS intact-mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -27,8 +27,17 @@ add_library(intact SHARED
   recovery/recover_edge_by_flips.cc
   recovery/recover_face_by_flips.cc
   recovery/recover_segment.cc
+  recovery/boundary_constraints.cc
+  recovery/recover_facet.cc
+  recovery/remove_exterior.cc
+  recovery/suppress_steiner_point.cc
+  recovery/suppression_order.cc
+  recovery/relocate_suppressed.cc
+  recovery/recover_boundary.cc
   io/triangulate_polygon.cc
   io/read_off.cc
+  io/write_atomically.cc
+  io/write_msh.cc
 )
 add_library(intact::intact ALIAS intact)
 target_include_directories(intact PUBLIC

@@ -37,3 +37,7 @@ target_link_libraries(test_corpus_edge_recovery PRIVATE intact Boost::unit_test_
 target_compile_definitions(test_corpus_edge_recovery PRIVATE BOOST_TEST_DYN_LINK INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")
 add_test(NAME test_corpus_edge_recovery COMMAND test_corpus_edge_recovery --color_output=no --log_level=message)
 set_tests_properties(test_corpus_edge_recovery PROPERTIES LABELS "corpus")
+
+intact_test(test_steiner_suppression)
+intact_test(test_recover_boundary)
+target_compile_definitions(test_recover_boundary PRIVATE INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")

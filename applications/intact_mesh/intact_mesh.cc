@@ -1,0 +1,194 @@
+// intact-mesh: the volume inside closed triangle surfaces, every input
+// triangle kept as a face and no Steiner point left on the boundary.
+//
+// Exit codes: 0 success, 1 usage or I/O error, 2 invalid input, 3 the
+// boundary recovery could not finish (nothing is written then).
+
+#include <intact/io/input_error.h>
+#include <intact/io/read_off.h>
+#include <intact/io/write_atomically.h>
+#include <intact/io/write_msh.h>
+#include <intact/recovery/recover_boundary.h>
+
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <unistd.h>
+
+namespace
+{
+  const char *usage = R"(usage: intact-mesh INPUT -o OUTPUT [options]
+
+Tetrahedralizes the volume bounded by the closed triangle surface(s) in
+INPUT.  Every input triangle is a face of the result, every boundary face
+is an input triangle, and no vertex other than an input vertex lies on the
+boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
+
+  INPUT                 surface mesh: .off (OFF, COFF, NOFF)
+  -o, --output FILE     volume mesh: .msh (Gmsh 4.1) or .mesh (MEDIT);
+                        written only on success, atomically
+  --stats FILE          the run report (the paper's Table 2) as JSON;
+                        written on failure too
+  --steiner-order ORDER paper (default) or random: the order in which
+                        Steiner points leave the boundary
+  --seed N              seed of the random order (default 1)
+  -q, --quiet           no progress and no summary
+  -h, --help            this text
+
+Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
+3 the recovery could not finish.
+)";
+
+  struct Arguments
+  {
+    std::string input, output, stats;
+    intact::RecoveryOptions options;
+    bool quiet = false;
+  };
+
+  bool
+  parse(int argc, char **argv, Arguments &a, std::string &error)
+  {
+    for (int i = 1; i < argc; ++i)
+      {
+        const std::string arg = argv[i];
+        auto value = [&]() -> std::string {
+          if (i + 1 >= argc)
+            throw std::invalid_argument(arg + " needs a value");
+          return argv[++i];
+        };
+        try
+          {
+            if (arg == "-h" || arg == "--help")
+              {
+                std::cout << usage;
+                std::exit(0);
+              }
+            else if (arg == "-o" || arg == "--output")
+              a.output = value();
+            else if (arg == "--stats")
+              a.stats = value();
+            else if (arg == "--steiner-order")
+              {
+                const std::string v = value();
+                if (v != "paper" && v != "random")
+                  throw std::invalid_argument("--steiner-order takes paper or random, not '" + v + "'");
+                a.options.steiner_order = v == "paper" ? intact::SteinerOrder::paper : intact::SteinerOrder::random;
+              }
+            else if (arg == "--seed")
+              a.options.random_seed = static_cast<std::uint32_t>(std::stoul(value()));
+            else if (arg == "-q" || arg == "--quiet")
+              a.quiet = true;
+            else if (!arg.empty() && arg[0] == '-')
+              throw std::invalid_argument("unknown option " + arg);
+            else if (a.input.empty())
+              a.input = arg;
+            else
+              throw std::invalid_argument("more than one input: '" + a.input + "' and '" + arg + "'");
+          }
+        catch (const std::exception &e)
+          {
+            error = e.what();
+            return false;
+          }
+      }
+    auto ends_with = [](const std::string &s, const std::string &e) {
+      return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+    };
+    if (a.input.empty() || a.output.empty())
+      error = a.input.empty() ? "no input file" : "no output file (-o)";
+    else if (!ends_with(a.output, ".msh") && !ends_with(a.output, ".mesh"))
+      error = "unknown output format '" + a.output + "': use .msh (Gmsh 4.1) or .mesh (MEDIT)";
+    return error.empty();
+  }
+
+  void
+  print_summary(const intact::RecoveryReport &r)
+  {
+    std::fprintf(stderr,
+                 "intact-mesh: %s\n"
+                 "  input              %zu vertices, %zu triangles\n"
+                 "  missing            edges %zu -> %zu after flips, faces %zu -> %zu after flips\n"
+                 "  Steiner points     %zu on edges (max %zu per edge), %zu on faces (max %zu per face)\n"
+                 "  suppression        %zu iterations, %zu locked, relocated %zu by Laplacian, %zu by LP\n"
+                 "  boundary Steiner   %zu remaining\n"
+                 "  output             %zu tets, %zu points (%zu interior), %zu regions\n"
+                 "  time               %.3f s\n",
+                 r.success ? "boundary recovered" : "FAILED", r.input_vertices, r.input_triangles,
+                 r.missing_edges_after_delaunay, r.missing_edges_after_flips, r.missing_faces_after_delaunay,
+                 r.missing_faces_after_flips, r.steiner_points_on_edges, r.max_steiner_per_edge,
+                 r.steiner_points_on_faces, r.max_steiner_per_face, r.suppression_iterations, r.locked_points,
+                 r.relocations_laplacian, r.relocations_lp, r.boundary_steiner_points_remaining, r.tets, r.points,
+                 r.interior_points, r.regions, r.seconds.count("total") ? r.seconds.at("total") : 0.0);
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Arguments args;
+  std::string error;
+  if (!parse(argc, argv, args, error))
+    {
+      std::cerr << "intact-mesh: " << error << "\n\n" << usage;
+      return 1;
+    }
+  const bool show_progress = !args.quiet && ::isatty(STDERR_FILENO);
+  if (show_progress)
+    args.options.progress = [last = std::string()](const std::string &phase, std::size_t done,
+                                                     std::size_t total) mutable {
+      if (total > 0 && (done % 256 == 0 || phase != last))
+        std::fprintf(stderr, "\r%-20s %3zu%%", phase.c_str(), 100 * done / total);
+      last = phase;
+    };
+  intact::SurfaceMesh surface;
+  try
+    {
+      surface = intact::read_off(args.input);
+    }
+  catch (const intact::InputError &e)
+    {
+      std::cerr << "intact-mesh: invalid input: " << e.what() << "\n";
+      return e.line == 0 && std::strstr(e.what(), "cannot open") ? 1 : 2;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "intact-mesh: " << e.what() << "\n";
+      return 1;
+    }
+  intact::BoundaryRecovery result;
+  try
+    {
+      result = intact::recover_boundary(surface, args.options);
+    }
+  catch (const intact::Error &e)
+    {
+      std::cerr << "\nintact-mesh: invalid input '" << args.input << "': " << e.what() << "\n";
+      return 2;
+    }
+  if (show_progress)
+    std::fprintf(stderr, "\r%-30s\r", "");
+  try
+    {
+      if (!args.stats.empty())
+        intact::write_atomically(args.stats, [&](std::ostream &o) { o << result.report.to_json(); });
+      if (result.report.success)
+        intact::write_volume_mesh(args.output, result.mesh, surface);
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "intact-mesh: " << e.what() << "\n";
+      return 1;
+    }
+  if (!args.quiet)
+    print_summary(result.report);
+  if (!result.report.success)
+    {
+      for (const std::string &f : result.report.failures)
+        std::cerr << "  " << f << "\n";
+      std::cerr << "intact-mesh: no output written\n";
+      return 3;
+    }
+  return 0;
+}

@@ -1,0 +1,79 @@
+/**
+ * @file
+ * The whole of Algorithm 1: a tetrahedral mesh of the volume bounded by
+ * closed triangle surfaces in which every input triangle is a face, every
+ * boundary face is an input triangle and no Steiner point is left on the
+ * boundary.
+ */
+#pragma once
+
+#include <intact/recovery/suppression_order.h>
+#include <intact/relocation/relocate_point.h>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace intact
+{
+  struct RecoveryOptions
+  {
+    SteinerOrder steiner_order = SteinerOrder::paper;
+    std::uint32_t random_seed = 1;
+    RelocationOptions relocation;
+    unsigned int max_steiner_per_edge = 64;
+    unsigned int max_steiner_per_facet = 64;
+    /// Called at each phase with (phase, done, total); never required.
+    std::function<void(const std::string &, std::size_t, std::size_t)> progress;
+  };
+
+  /// The paper's Table 2 figures for one run, and how it ended.
+  struct RecoveryReport
+  {
+    bool success = false;
+    /// What is wrong when it failed: remaining Steiner points with their
+    /// positions, triangles that could not be recovered.
+    std::vector<std::string> failures;
+    std::size_t input_vertices = 0, input_triangles = 0;
+    std::size_t missing_edges_after_delaunay = 0, missing_faces_after_delaunay = 0;
+    std::size_t missing_edges_after_flips = 0, missing_faces_after_flips = 0;
+    std::size_t steiner_points_on_edges = 0, steiner_points_on_faces = 0;
+    std::size_t max_steiner_per_edge = 0, max_steiner_per_face = 0;
+    std::size_t suppression_iterations = 0, locked_points = 0;
+    std::size_t relocations_laplacian = 0, relocations_lp = 0;
+    std::size_t boundary_steiner_points_remaining = 0;
+    std::size_t interior_points = 0, tets = 0, points = 0, regions = 0;
+    /// Wall seconds per phase, and "total".
+    std::map<std::string, double> seconds;
+
+    /// The report as one JSON object (keys as above).
+    std::string
+    to_json() const;
+  };
+
+  /// The output: points (the input points first, same indices), positive tets, a region per tet.
+  struct VolumeMesh
+  {
+    std::vector<Point3> points;
+    std::vector<std::array<VertexId, 4>> tets;
+    std::vector<int> regions;
+  };
+
+  struct BoundaryRecovery
+  {
+    RecoveryReport report;
+    /// Empty unless report.success: a mesh that breaks the boundary is never returned.
+    VolumeMesh mesh;
+  };
+
+  /**
+   * Runs Algorithm 1 on @p surface (closed, possibly several nested or
+   * touching shells; orientation not used).  Throws intact::Error for input
+   * that is not a surface it can mesh (index out of range, degenerate
+   * triangle, duplicate points); returns report.success == false, with the
+   * reasons, when the recovery itself cannot finish.
+   */
+  BoundaryRecovery
+  recover_boundary(const SurfaceMesh &surface, const RecoveryOptions &options = {});
+} // namespace intact

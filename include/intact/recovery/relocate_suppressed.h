@@ -1,0 +1,48 @@
+/**
+ * @file
+ * Opening the flat tets of suppressed Steiner points (Algorithm 1, Steps 6
+ * and 8; paper §4): each point is moved into the interior, by smart
+ * Laplacian first and the LP feasible region second, in rounds: a point
+ * that is locked (§3 definition: no direction keeps all its tets
+ * non-negative) waits until its neighbours have moved.
+ */
+#pragma once
+
+#include <intact/recovery/boundary_constraints.h>
+#include <intact/relocation/relocate_point.h>
+
+#include <vector>
+
+namespace intact
+{
+  /// The star of vertex v as the relocation module sees it.
+  StarBoundary
+  star_boundary(TetMesh &mesh, VertexId v, std::vector<TetId> &scratch);
+
+  /// Is v locked: does its star's feasible region have no interior?
+  bool
+  is_locked(TetMesh &mesh, VertexId v, FeasibleRegionSolver &solver, std::vector<TetId> &scratch);
+
+  struct RelocationRounds
+  {
+    /// Rounds that moved at least one point (the paper's iterations).
+    unsigned int iterations = 0;
+    /// Points locked before the first round.
+    unsigned int locked = 0;
+    unsigned int by_laplacian = 0;
+    unsigned int by_linear_programming = 0;
+    /// Points that could not be moved at all.
+    std::vector<VertexId> remaining;
+  };
+
+  /**
+   * Relocates @p points (suppressed Steiner points, in this order within a
+   * round) until every one is interior or a round moves none.  A point
+   * whose star is already strictly positive is interior without moving.
+   * Moved points get state interior in @p bc.
+   */
+  RelocationRounds
+  relocate_suppressed(TetMesh &mesh, BoundaryConstraints &bc, const std::vector<VertexId> &points,
+                      FeasibleRegionSolver &solver, const RelocationOptions &options = {},
+                      unsigned int max_rounds = 64);
+} // namespace intact

@@ -1,0 +1,147 @@
+#include <intact/base/exceptions.h>
+#include <intact/io/write_atomically.h>
+#include <intact/io/write_msh.h>
+#include <intact/recovery/boundary_constraints.h>
+
+#include <algorithm>
+#include <tuple>
+#include <map>
+#include <unordered_map>
+
+namespace intact
+{
+  namespace
+  {
+    /// Per input triangle: the regions of the tets on its two sides (0 = none).
+    std::vector<std::array<int, 2>>
+    triangle_sides(const VolumeMesh &volume, const SurfaceMesh &surface)
+    {
+      std::unordered_map<FaceKey, std::uint32_t, FaceKeyHash> index;
+      for (std::uint32_t k = 0; k < surface.triangles.size(); ++k)
+        {
+          const auto &t = surface.triangles[k];
+          index[make_face_key(t[0], t[1], t[2])] = k;
+        }
+      std::vector<std::array<int, 2>> sides(surface.triangles.size(), {0, 0});
+      for (std::size_t i = 0; i < volume.tets.size(); ++i)
+        for (const auto &fv : tet_numbering::face_vertex)
+          {
+            const auto &t = volume.tets[i];
+            const auto it = index.find(make_face_key(t[fv[0]], t[fv[1]], t[fv[2]]));
+            if (it != index.end())
+              sides[it->second][sides[it->second][0] != 0] = volume.regions[i];
+          }
+      return sides;
+    }
+
+    /// A surface group: an input tag, and whether its triangles are between two regions.
+    struct Group
+    {
+      int tag;
+      bool interface;
+      bool
+      operator<(const Group &o) const
+      {
+        return std::tie(tag, interface) < std::tie(o.tag, o.interface);
+      }
+    };
+  } // namespace
+
+  void
+  write_msh(std::ostream &out, const VolumeMesh &volume, const SurfaceMesh &surface)
+  {
+    out.precision(17);
+    const auto sides = triangle_sides(volume, surface);
+    std::map<Group, std::vector<std::uint32_t>> groups;
+    for (std::uint32_t k = 0; k < surface.triangles.size(); ++k)
+      groups[{surface.tags.empty() ? 0 : surface.tags[k], sides[k][1] != 0}].push_back(k);
+    std::map<int, std::vector<std::size_t>> regions;
+    for (std::size_t i = 0; i < volume.tets.size(); ++i)
+      regions[volume.regions[i]].push_back(i);
+
+    out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n" << groups.size() + regions.size() << "\n";
+    int entity = 0;
+    for (const auto &[g, list] : groups)
+      out << "2 " << ++entity << " \"" << (g.interface ? "interface_" : "surface_") << g.tag << "\"\n";
+    for (const auto &[r, list] : regions)
+      out << "3 " << r << " \"region_" << r << "\"\n";
+    out << "$EndPhysicalNames\n$Entities\n0 0 " << groups.size() << " " << regions.size() << "\n";
+    Point3 lo = volume.points.front(), hi = lo;
+    for (const Point3 &p : volume.points)
+      for (unsigned int d = 0; d < 3; ++d)
+        lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
+    auto box = [&]() { return std::to_string(lo[0]) + " " + std::to_string(lo[1]) + " " + std::to_string(lo[2]) +
+                              " " + std::to_string(hi[0]) + " " + std::to_string(hi[1]) + " " + std::to_string(hi[2]); };
+    for (std::size_t s = 1; s <= groups.size(); ++s)
+      out << s << " " << box() << " 1 " << s << " 0\n";
+    for (const auto &[r, list] : regions)
+      out << r << " " << box() << " 1 " << r << " 0\n";
+    out << "$EndEntities\n$Nodes\n1 " << volume.points.size() << " 1 " << volume.points.size() << "\n";
+    out << "3 " << (regions.empty() ? 1 : regions.begin()->first) << " 0 " << volume.points.size() << "\n";
+    for (std::size_t v = 0; v < volume.points.size(); ++v)
+      out << v + 1 << "\n";
+    for (const Point3 &p : volume.points)
+      out << p[0] << " " << p[1] << " " << p[2] << "\n";
+    out << "$EndNodes\n$Elements\n"
+        << groups.size() + regions.size() << " " << surface.triangles.size() + volume.tets.size() << " 1 "
+        << surface.triangles.size() + volume.tets.size() << "\n";
+    std::size_t element = 0;
+    entity = 0;
+    for (const auto &[g, list] : groups)
+      {
+        out << "2 " << ++entity << " 2 " << list.size() << "\n";
+        for (const std::uint32_t k : list)
+          {
+            const auto &t = surface.triangles[k];
+            out << ++element << " " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+          }
+      }
+    for (const auto &[r, list] : regions)
+      {
+        out << "3 " << r << " 4 " << list.size() << "\n";
+        for (const std::size_t i : list)
+          {
+            const auto &t = volume.tets[i];
+            out << ++element << " " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " " << t[3] + 1 << "\n";
+          }
+      }
+    out << "$EndElements\n";
+  }
+
+  void
+  write_medit(std::ostream &out, const VolumeMesh &volume, const SurfaceMesh &surface)
+  {
+    out.precision(17);
+    out << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << volume.points.size() << "\n";
+    for (const Point3 &p : volume.points)
+      out << p[0] << " " << p[1] << " " << p[2] << " 0\n";
+    out << "Triangles\n" << surface.triangles.size() << "\n";
+    for (std::size_t k = 0; k < surface.triangles.size(); ++k)
+      {
+        const auto &t = surface.triangles[k];
+        out << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " " << (surface.tags.empty() ? 0 : surface.tags[k])
+            << "\n";
+      }
+    out << "Tetrahedra\n" << volume.tets.size() << "\n";
+    for (std::size_t i = 0; i < volume.tets.size(); ++i)
+      {
+        const auto &t = volume.tets[i];
+        out << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " " << t[3] + 1 << " " << volume.regions[i] << "\n";
+      }
+    out << "End\n";
+  }
+
+  void
+  write_volume_mesh(const std::string &path, const VolumeMesh &volume, const SurfaceMesh &surface)
+  {
+    auto ends_with = [&](const std::string &e) {
+      return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
+    };
+    if (ends_with(".msh"))
+      write_atomically(path, [&](std::ostream &o) { write_msh(o, volume, surface); });
+    else if (ends_with(".mesh"))
+      write_atomically(path, [&](std::ostream &o) { write_medit(o, volume, surface); });
+    else
+      throw Error("unknown output format for '" + path + "': use .msh (Gmsh 4.1) or .mesh (MEDIT)");
+  }
+} // namespace intact

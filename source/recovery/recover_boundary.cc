@@ -1,0 +1,366 @@
+#include <intact/delaunay/delaunay_tetrahedralize.h>
+#include <intact/geometry/predicates.h>
+#include <intact/mesh/check_validity.h>
+#include <intact/mesh/constraints.h>
+#include <intact/mesh/find_simplex.h>
+#include <intact/recovery/find_missing_constraints.h>
+#include <intact/recovery/recover_boundary.h>
+#include <intact/recovery/recover_edge_by_flips.h>
+#include <intact/recovery/recover_face_by_flips.h>
+#include <intact/recovery/recover_facet.h>
+#include <intact/recovery/recover_segment.h>
+#include <intact/recovery/relocate_suppressed.h>
+#include <intact/recovery/remove_exterior.h>
+#include <intact/recovery/suppress_steiner_point.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+namespace intact
+{
+  namespace
+  {
+    using Clock = std::chrono::steady_clock;
+
+    struct Run
+    {
+      const SurfaceMesh &surface;
+      const RecoveryOptions &options;
+      RecoveryReport &report;
+      TetMesh mesh;
+      BoundaryConstraints bc;
+      InsertWorkspace workspace;
+      std::vector<int> tet_region;
+      std::vector<TetId> scratch;
+      Clock::time_point phase_start = Clock::now();
+
+      void
+      phase_done(const std::string &name)
+      {
+        const auto now = Clock::now();
+        report.seconds[name] += std::chrono::duration<double>(now - phase_start).count();
+        phase_start = now;
+      }
+      void
+      progress(const std::string &phase, std::size_t done, std::size_t total) const
+      {
+        if (options.progress)
+          options.progress(phase, done, total);
+      }
+    };
+
+    void
+    check_input(const SurfaceMesh &surface)
+    {
+      for (std::size_t k = 0; k < surface.triangles.size(); ++k)
+        {
+          const auto &t = surface.triangles[k];
+          for (const VertexId v : t)
+            if (v >= surface.points.size())
+              throw Error("triangle " + std::to_string(k) + " names vertex " + std::to_string(v) + " of " +
+                          std::to_string(surface.points.size()));
+          if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
+              collinear(surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]))
+            throw Error("triangle " + std::to_string(k) + " (" + std::to_string(t[0]) + " " + std::to_string(t[1]) +
+                        " " + std::to_string(t[2]) + ") is degenerate: its corners are collinear");
+        }
+      if (surface.triangles.empty())
+        throw Error("the surface has no triangles");
+    }
+
+    /// Steps 2-3: Delaunay of the points, then flips.
+    void
+    delaunay_and_flips(Run &run)
+    {
+      DelaunayOptions dopt;
+      dopt.duplicates = DuplicatePolicy::reject;
+      dopt.progress = [&](std::size_t d, std::size_t n) { run.progress("delaunay", d, n); };
+      run.mesh = std::move(delaunay_tetrahedralize(run.surface.points, dopt).mesh);
+      run.phase_done("delaunay");
+      const MissingConstraints m0 = find_missing_constraints(run.mesh, run.surface, true);
+      run.report.missing_edges_after_delaunay = m0.missing_edges.size();
+      run.report.missing_faces_after_delaunay = m0.missing_triangles.size();
+      for (const auto &e : m0.missing_edges)
+        if (recover_edge_by_flips(run.mesh, e[0], e[1]).status == EdgeRecovery::Status::recovered)
+          mark_edge_constrained(run.mesh, e[0], e[1], run.scratch);
+      for (const std::size_t k : m0.missing_triangles)
+        {
+          const auto &t = run.surface.triangles[k];
+          recover_face_by_flips(run.mesh, t[0], t[1], t[2]);
+        }
+      const MissingConstraints m1 = find_missing_constraints(run.mesh, run.surface, true);
+      run.report.missing_edges_after_flips = m1.missing_edges.size();
+      run.report.missing_faces_after_flips = m1.missing_triangles.size();
+      run.phase_done("flips");
+    }
+
+    /// Step 4: Steiner points on the edges, then on the triangles still missing.
+    bool
+    insert_steiner_points(Run &run)
+    {
+      auto &bc = run.bc;
+      bc = BoundaryConstraints::from_surface(run.surface);
+      std::vector<std::uint32_t> missing;
+      for (std::uint32_t e = 0; e < bc.edges.size(); ++e)
+        if (find_edge_tet(run.mesh, bc.edges[e][0], bc.edges[e][1], run.scratch) == invalid_tet)
+          missing.push_back(e);
+      for (std::size_t i = 0; i < missing.size(); ++i)
+        {
+          run.progress("edge recovery", i, missing.size());
+          const std::uint32_t e = missing[i];
+          const SegmentRecovery r =
+            recover_segment(run.mesh, bc.edges[e][0], bc.edges[e][1], run.workspace, run.options.max_steiner_per_edge);
+          if (!r.recovered)
+            {
+              run.report.failures.push_back("input edge " + std::to_string(bc.edges[e][0]) + "-" +
+                                            std::to_string(bc.edges[e][1]) + " not recovered: " + r.reason);
+              continue;
+            }
+          bc.chains[e] = r.chain;
+          for (std::size_t j = 0; j + 1 < r.chain.size(); ++j)
+            mark_edge_constrained(run.mesh, r.chain[j], r.chain[j + 1], run.scratch);
+          for (std::size_t j = 1; j + 1 < r.chain.size(); ++j)
+            bc.add_steiner(r.chain[j], SteinerKind::edge, e);
+          run.report.max_steiner_per_edge = std::max(run.report.max_steiner_per_edge, r.chain.size() - 2);
+        }
+      run.report.steiner_points_on_edges = bc.steiner.size();
+      if (!run.report.failures.empty())
+        return false;
+      for (std::uint32_t k = 0; k < run.surface.triangles.size(); ++k)
+        {
+          const auto &t = run.surface.triangles[k];
+          const FaceRef r = find_face(run.mesh, t[0], t[1], t[2], run.scratch);
+          if (r != invalid_face)
+            {
+              set_face_constrained(run.mesh, r);
+              bc.subfaces[make_face_key(t[0], t[1], t[2])] = k;
+            }
+        }
+      for (std::uint32_t k = 0; k < run.surface.triangles.size(); ++k)
+        {
+          const auto &t = run.surface.triangles[k];
+          if (bc.subfaces.count(make_face_key(t[0], t[1], t[2])))
+            continue;
+          run.progress("facet recovery", k, run.surface.triangles.size());
+          const FacetRecovery r = recover_facet(run.mesh, bc, run.surface, k, run.workspace,
+                                                run.options.max_steiner_per_facet);
+          run.report.max_steiner_per_face = std::max<std::size_t>(run.report.max_steiner_per_face, r.n_steiner);
+          if (!r.recovered)
+            run.report.failures.push_back("input triangle " + std::to_string(k) + " not recovered: " + r.reason);
+        }
+      run.report.steiner_points_on_faces = bc.steiner.size() - run.report.steiner_points_on_edges;
+      run.phase_done("steiner insertion");
+      return run.report.failures.empty();
+    }
+
+    /// Suppresses @p order (skipping points no longer on the boundary) and
+    /// relocates what it suppressed; repeats for points that could not be
+    /// suppressed while that makes progress.
+    void
+    suppress_and_relocate(Run &run, const std::vector<VertexId> &order, FeasibleRegionSolver &solver)
+    {
+      std::vector<VertexId> todo = order;
+      for (unsigned int pass = 0; pass < 8 && !todo.empty(); ++pass)
+        {
+          std::vector<VertexId> suppressed, failed;
+          for (std::size_t i = 0; i < todo.size(); ++i)
+            {
+              run.progress("suppression", i, todo.size());
+              const Suppression s = suppress_steiner_point(run.mesh, run.bc, run.surface, todo[i], run.tet_region);
+              if (s.done)
+                suppressed.insert(suppressed.end(), s.points.begin(), s.points.end());
+              else
+                failed.push_back(todo[i]);
+            }
+          const RelocationRounds r = relocate_suppressed(run.mesh, run.bc, suppressed, solver, run.options.relocation);
+          run.report.suppression_iterations += r.iterations;
+          run.report.locked_points += r.locked;
+          run.report.relocations_laplacian += r.by_laplacian;
+          run.report.relocations_lp += r.by_linear_programming;
+          if (failed.size() == todo.size() && r.iterations == 0)
+            break;
+          todo.swap(failed);
+        }
+    }
+
+    /// Steps 5-8: edge points in the order of §3.1.2, then facet points by weight (§3.2.2).
+    void
+    suppress_steiner_points(Run &run)
+    {
+      FeasibleRegionSolver solver;
+      std::mt19937 random(run.options.random_seed);
+      std::vector<VertexId> order;
+      for (const auto &chain : run.bc.chains)
+        for (const VertexId v : edge_suppression_order(chain, run.options.steiner_order, random))
+          order.push_back(v);
+      suppress_and_relocate(run, order, solver);
+      run.phase_done("edge suppression");
+      for (std::uint32_t k = 0; k < run.bc.facet_steiner.size(); ++k)
+        {
+          if (run.bc.facet_steiner[k].empty())
+            continue;
+          // Ascending weight, recomputed as the points leave; ties by id.
+          std::vector<VertexId> facet_order;
+          if (run.options.steiner_order == SteinerOrder::random)
+            {
+              facet_order = run.bc.facet_steiner[k];
+              std::shuffle(facet_order.begin(), facet_order.end(), random);
+            }
+          else
+            {
+              std::vector<std::pair<unsigned int, VertexId>> weighted;
+              for (const VertexId s : run.bc.facet_steiner[k])
+                weighted.emplace_back(steiner_weight(run.mesh, run.bc, k, s, run.scratch), s);
+              std::sort(weighted.begin(), weighted.end());
+              for (const auto &w : weighted)
+                facet_order.push_back(w.second);
+            }
+          suppress_and_relocate(run, facet_order, solver);
+        }
+      run.phase_done("facet suppression");
+    }
+
+    /// The final checks of the boundary; failures are listed in the report.
+    void
+    verify(Run &run)
+    {
+      auto &report = run.report;
+      for (const SteinerPoint &s : run.bc.steiner)
+        if (s.state != SteinerState::interior && run.mesh.vertex_tet(s.vertex) != invalid_tet)
+          {
+            ++report.boundary_steiner_points_remaining;
+            if (report.failures.size() < 50)
+              report.failures.push_back(
+                std::string(s.state == SteinerState::on_boundary ? "boundary Steiner point " : "flat tets at Steiner point ") +
+                std::to_string(s.vertex) + " at " + to_string(run.mesh.point(s.vertex)) + " on input " +
+                (s.kind == SteinerKind::edge ? "edge " + std::to_string(run.bc.edges[s.host][0]) + "-" +
+                                                 std::to_string(run.bc.edges[s.host][1])
+                                             : "triangle " + std::to_string(s.host)));
+          }
+      for (std::uint32_t k = 0; k < run.surface.triangles.size(); ++k)
+        {
+          const auto &t = run.surface.triangles[k];
+          if (find_face(run.mesh, t[0], t[1], t[2], run.scratch) == invalid_face && report.failures.size() < 50)
+            report.failures.push_back("input triangle " + std::to_string(k) + " is not a face");
+        }
+      const ValidityReport v = check_validity(run.mesh);
+      if (!v.valid())
+        report.failures.push_back("the mesh is invalid: " + v.summary());
+      report.success = report.failures.empty();
+    }
+
+    /// The domain tets, input points first with their own indices.
+    VolumeMesh
+    extract(const Run &run)
+    {
+      VolumeMesh out;
+      const TetMesh &mesh = run.mesh;
+      std::vector<VertexId> id(mesh.n_vertices(), invalid_vertex);
+      const std::size_t n_input = run.surface.points.size();
+      out.points.assign(run.surface.points.begin(), run.surface.points.end());
+      for (VertexId v = 0; v < n_input; ++v)
+        id[v] = v;
+      for (VertexId v = static_cast<VertexId>(n_input); v < mesh.n_vertices(); ++v)
+        if (mesh.vertex_tet(v) != invalid_tet)
+          {
+            id[v] = static_cast<VertexId>(out.points.size());
+            out.points.push_back(mesh.point(v));
+          }
+      for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+        if (!mesh.is_deleted(t) && !mesh.is_ghost(t))
+          {
+            const auto v = mesh.tet(t);
+            out.tets.push_back({id[v[0]], id[v[1]], id[v[2]], id[v[3]]});
+            out.regions.push_back(run.tet_region[t]);
+          }
+      return out;
+    }
+  } // namespace
+
+  BoundaryRecovery
+  recover_boundary(const SurfaceMesh &surface, const RecoveryOptions &options)
+  {
+    check_input(surface);
+    BoundaryRecovery result;
+    RecoveryReport &report = result.report;
+    report.input_vertices = surface.points.size();
+    report.input_triangles = surface.triangles.size();
+    const auto start = Clock::now();
+    Run run{surface, options, report, {}, {}, {}, {}, {}};
+    delaunay_and_flips(run);
+    if (insert_steiner_points(run))
+      {
+        const RegionAssignment regions = remove_exterior(run.mesh, run.bc, surface, run.tet_region);
+        report.regions = regions.n_regions;
+        if (!regions.problem.empty())
+          report.failures.push_back(regions.problem);
+        run.phase_done("exterior removal");
+        if (report.failures.empty())
+          {
+            suppress_steiner_points(run);
+            verify(run);
+          }
+      }
+    report.seconds["total"] = std::chrono::duration<double>(Clock::now() - start).count();
+    if (!report.success)
+      return result;
+    result.mesh = extract(run);
+    report.tets = result.mesh.tets.size();
+    report.points = result.mesh.points.size();
+    report.interior_points = report.points - surface.points.size();
+    return result;
+  }
+
+  std::string
+  RecoveryReport::to_json() const
+  {
+    std::ostringstream o;
+    o.precision(6);
+    o << "{\n  \"success\": " << (success ? "true" : "false");
+    const std::pair<const char *, std::size_t> counts[] = {
+      {"input_vertices", input_vertices},
+      {"input_triangles", input_triangles},
+      {"missing_edges_after_delaunay", missing_edges_after_delaunay},
+      {"missing_faces_after_delaunay", missing_faces_after_delaunay},
+      {"missing_edges_after_flips", missing_edges_after_flips},
+      {"missing_faces_after_flips", missing_faces_after_flips},
+      {"steiner_points_on_edges", steiner_points_on_edges},
+      {"steiner_points_on_faces", steiner_points_on_faces},
+      {"max_steiner_per_edge", max_steiner_per_edge},
+      {"max_steiner_per_face", max_steiner_per_face},
+      {"suppression_iterations", suppression_iterations},
+      {"locked_points", locked_points},
+      {"relocations_laplacian", relocations_laplacian},
+      {"relocations_lp", relocations_lp},
+      {"boundary_steiner_points_remaining", boundary_steiner_points_remaining},
+      {"interior_points", interior_points},
+      {"tets", tets},
+      {"points", points},
+      {"regions", regions}};
+    for (const auto &[key, value] : counts)
+      o << ",\n  \"" << key << "\": " << value;
+    o << ",\n  \"seconds\": {";
+    bool first = true;
+    for (const auto &[phase, s] : seconds)
+      {
+        o << (first ? "" : ", ") << "\"" << phase << "\": " << s;
+        first = false;
+      }
+    o << "},\n  \"failures\": [";
+    for (std::size_t i = 0; i < failures.size(); ++i)
+      {
+        o << (i ? ",\n    \"" : "\n    \"");
+        for (const char c : failures[i])
+          {
+            if (c == '"' || c == '\\')
+              o << '\\';
+            o << c;
+          }
+        o << '"';
+      }
+    o << (failures.empty() ? "]" : "\n  ]") << "\n}\n";
+    return o.str();
+  }
+} // namespace intact

@@ -1,0 +1,236 @@
+#include <intact/mesh/constraints.h>
+#include <intact/mesh/edge_ring.h>
+#include <intact/mesh/find_simplex.h>
+#include <intact/recovery/recover_facet.h>
+
+#include "recovery/facet_plane.h"
+
+#include <algorithm>
+#include <map>
+
+namespace intact
+{
+  namespace
+  {
+    using internal::FacetPlane;
+    using DirectedEdge = std::pair<VertexId, VertexId>;
+
+    struct Tiling
+    {
+      bool complete = false;
+      std::vector<std::array<VertexId, 3>> faces;
+      DirectedEdge stuck{invalid_vertex, invalid_vertex};
+    };
+
+    /// The vertices around mesh edge (x, y), in ring order; empty if the edge is absent.
+    std::vector<VertexId>
+    edge_ring_vertices(TetMesh &mesh, const VertexId x, const VertexId y, std::vector<TetId> &scratch)
+    {
+      const TetId t = find_edge_tet(mesh, x, y, scratch);
+      if (t == invalid_tet)
+        return {};
+      EdgeRing ring;
+      collect_edge_ring(mesh, t, local_edge(mesh.local_index(t, x), mesh.local_index(t, y)), ring, 4096, true, true);
+      return ring.ring;
+    }
+
+    /**
+     * Grows the triangle's subfaces from its boundary: an open directed
+     * edge x->y has the unfilled part of the triangle on its left.
+     */
+    Tiling
+    find_tiling(TetMesh &mesh, const std::vector<VertexId> &points, const FacetPlane &plane,
+                const std::vector<DirectedEdge> &boundary, const std::map<VertexId, unsigned int> &on_edges,
+                std::vector<TetId> &scratch)
+    {
+      // Three points of one edge chain are collinear up to rounding: never a subface.
+      auto chain_mask = [&](VertexId v) {
+        const auto it = on_edges.find(v);
+        return it == on_edges.end() ? 0u : it->second;
+      };
+      Tiling tiling;
+      std::map<DirectedEdge, bool> open;
+      std::vector<DirectedEdge> stack(boundary.rbegin(), boundary.rend());
+      for (const auto &e : boundary)
+        open[e] = true;
+      auto on_facet = [&](VertexId z) { return std::binary_search(points.begin(), points.end(), z); };
+      auto is_open = [&](const DirectedEdge &e) {
+        const auto it = open.find(e);
+        return it != open.end() && it->second;
+      };
+      const std::size_t max_faces = 2 * points.size() + 4;
+      while (!stack.empty())
+        {
+          const DirectedEdge e = stack.back();
+          stack.pop_back();
+          if (!is_open(e))
+            continue;
+          const auto [x, y] = e;
+          VertexId best = invalid_vertex;
+          int best_closes = -1;
+          for (const VertexId z : edge_ring_vertices(mesh, x, y, scratch))
+            if (z != infinite_vertex && on_facet(z) && (chain_mask(x) & chain_mask(y) & chain_mask(z)) == 0 &&
+                plane.side2d(mesh.point(x), mesh.point(y), mesh.point(z)) > 0)
+              {
+                const int closes = int(is_open({y, z})) + int(is_open({z, x}));
+                if (closes > best_closes)
+                  best = z, best_closes = closes;
+              }
+          if (best == invalid_vertex || tiling.faces.size() == max_faces)
+            {
+              tiling.stuck = e;
+              return tiling;
+            }
+          open[e] = false;
+          tiling.faces.push_back({x, y, best});
+          for (const DirectedEdge &side : {DirectedEdge{y, best}, DirectedEdge{best, x}})
+            if (is_open(side))
+              open[side] = false;
+            else
+              {
+                const DirectedEdge inner{side.second, side.first};
+                if (open.count(inner))
+                  {
+                    tiling.stuck = inner; // the same side filled twice: the faces overlap
+                    return tiling;
+                  }
+                open[inner] = true;
+                stack.push_back(inner);
+              }
+        }
+      tiling.complete = true;
+      return tiling;
+    }
+
+    /// Where a mesh edge around x->y crosses the triangle on its inner
+    /// side, as barycentric coordinates kept a little inside the triangle.
+    std::array<double, 3>
+    crossing_point(TetMesh &mesh, const FacetPlane &plane, const std::vector<VertexId> &points, const VertexId x,
+                   const VertexId y, unsigned int &n_fallback, std::vector<TetId> &scratch)
+    {
+      const auto ring = edge_ring_vertices(mesh, x, y, scratch);
+      auto distance = [&](const Point3 &p) {
+        const auto &a = plane.corners[0], &b = plane.corners[1], &c = plane.corners[2];
+        const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
+                     w[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
+        return w[0] * (u[1] * v[2] - u[2] * v[1]) + w[1] * (u[2] * v[0] - u[0] * v[2]) +
+               w[2] * (u[0] * v[1] - u[1] * v[0]);
+      };
+      auto inside = [](std::array<double, 3> l) {
+        constexpr double margin = 1e-9;
+        for (double &c : l)
+          c = std::max(c, margin);
+        const double s = l[0] + l[1] + l[2];
+        return std::array<double, 3>{l[0] / s, l[1] / s, l[2] / s};
+      };
+      for (std::size_t i = 0; i < ring.size(); ++i)
+        {
+          const VertexId p = ring[i], q = ring[(i + 1) % ring.size()];
+          // Points of the facet lie on it only up to rounding: an edge
+          // from one of them does not cross it.
+          if (p == infinite_vertex || q == infinite_vertex || std::binary_search(points.begin(), points.end(), p) ||
+              std::binary_search(points.begin(), points.end(), q))
+            continue;
+          const int sp = plane.side3d(mesh.point(p)), sq = plane.side3d(mesh.point(q));
+          if (sp * sq >= 0)
+            continue;
+          const Point3 &a = mesh.point(p), &b = mesh.point(q);
+          const double da = distance(a), db = distance(b), t = da / (da - db);
+          const Point3 X{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
+          const auto l = plane.barycentric(X);
+          if (plane.side2d(mesh.point(x), mesh.point(y), X) <= 0)
+            continue;
+          if (l[0] > 0 && l[1] > 0 && l[2] > 0)
+            {
+              // Not X itself, which lies on the edge p-q up to rounding (the
+              // edge could survive the insertion beside the new point), but
+              // the centroid of the section (x, y, X) of tet (x, y, p, q):
+              // strictly inside that tet, so that face (x, y, s) appears.
+              const auto lx = plane.barycentric(mesh.point(x)), ly = plane.barycentric(mesh.point(y));
+              std::array<double, 3> c;
+              for (unsigned int k = 0; k < 3; ++k)
+                c[k] = (lx[k] + ly[k] + l[k]) / 3;
+              return inside(c);
+            }
+        }
+      // No crossing found: the facet's points are coplanar only up to
+      // rounding, and near them the signs above are noise.  A point beside
+      // x->y towards the centroid, closer each time this edge stays stuck.
+      const auto lx = plane.barycentric(mesh.point(x)), ly = plane.barycentric(mesh.point(y));
+      const double f = 0.3 / (1.0 + n_fallback++);
+      std::array<double, 3> l;
+      for (unsigned int k = 0; k < 3; ++k)
+        l[k] = (1 - f) * 0.5 * (lx[k] + ly[k]) + f / 3;
+      return inside(l);
+    }
+  } // namespace
+
+  FacetRecovery
+  recover_facet(TetMesh &mesh, BoundaryConstraints &bc, const SurfaceMesh &surface, const std::uint32_t facet,
+                InsertWorkspace &workspace, const unsigned int max_steiner)
+  {
+    FacetRecovery result;
+    const auto &tri = surface.triangles[facet];
+    const FacetPlane plane(surface.points[tri[0]], surface.points[tri[1]], surface.points[tri[2]]);
+    std::vector<DirectedEdge> boundary;
+    std::map<VertexId, unsigned int> on_edges;
+    for (unsigned int k = 0; k < 3; ++k)
+      {
+        const auto &chain = bc.chains[bc.facet_edges[facet][k]];
+        for (const VertexId v : chain)
+          on_edges[v] |= 1u << k;
+        const bool forward = chain.front() == tri[k];
+        for (std::size_t i = 0; i + 1 < chain.size(); ++i)
+          boundary.push_back(forward ? DirectedEdge{chain[i], chain[i + 1]}
+                                     : DirectedEdge{chain[chain.size() - 1 - i], chain[chain.size() - 2 - i]});
+      }
+    std::vector<TetId> scratch;
+    unsigned int n_fallback = 0;
+    const bool respected = workspace.respect_constraints;
+    workspace.respect_constraints = true;
+    for (;;)
+      {
+        const std::vector<VertexId> points = bc.facet_points(surface, facet);
+        const Tiling tiling = find_tiling(mesh, points, plane, boundary, on_edges, scratch);
+        if (tiling.complete)
+          {
+            for (const auto &f : tiling.faces)
+              {
+                set_face_constrained(mesh, find_face(mesh, f[0], f[1], f[2], scratch));
+                bc.subfaces[make_face_key(f[0], f[1], f[2])] = facet;
+              }
+            result.recovered = true;
+            result.n_subfaces = static_cast<unsigned int>(tiling.faces.size());
+            break;
+          }
+        if (result.n_steiner == max_steiner)
+          {
+            result.reason = "more than " + std::to_string(max_steiner) + " Steiner points on one triangle";
+            break;
+          }
+        const auto [x, y] = tiling.stuck;
+        std::array<double, 3> l = crossing_point(mesh, plane, points, x, y, n_fallback, scratch);
+        const VertexId s = mesh.add_vertex(plane.at(l));
+        bool inserted = false;
+        for (unsigned int attempt = 0; attempt < 8 && !inserted; ++attempt)
+          {
+            if (attempt > 0) // towards the centroid: off a plane of the mesh that blocked it
+              for (double &c : l)
+                c = 0.85 * c + 0.05;
+            mesh.set_point(s, plane.at(l));
+            inserted = insert_point(mesh, s, mesh.vertex_tet(x), workspace).status == InsertResult::Status::inserted;
+          }
+        if (!inserted)
+          {
+            result.reason = "no Steiner point could be inserted beside subsegment " + std::to_string(x) + "-" +
+                            std::to_string(y) + " without breaking a constraint";
+            break; // vertex s stays unused
+          }
+        bc.add_steiner(s, SteinerKind::face, facet);
+        bc.facet_steiner[facet].push_back(s);
+        ++result.n_steiner;
+      }
+    workspace.respect_constraints = respected;
+    return result;
+  }
+} // namespace intact

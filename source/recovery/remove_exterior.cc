@@ -1,0 +1,170 @@
+#include <intact/mesh/constraints.h>
+#include <intact/recovery/remove_exterior.h>
+
+#include "recovery/facet_plane.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace intact
+{
+  namespace
+  {
+    /// Cell ids by flood fill across faces that are not constrained.
+    std::vector<int>
+    find_cells(const TetMesh &mesh, int &n_cells)
+    {
+      std::vector<int> cell(mesh.n_tet_slots(), -1);
+      std::vector<TetId> stack;
+      n_cells = 0;
+      // Cell 0 is the exterior: flooded from the ghosts first.
+      for (int pass = 0; pass < 2; ++pass)
+        for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+          {
+            if (mesh.is_deleted(t) || cell[t] >= 0 || (pass == 0 && !mesh.is_ghost(t)))
+              continue;
+            if (pass == 0 && n_cells > 0)
+              continue; // every ghost is already in cell 0
+            const int c = n_cells++;
+            cell[t] = c;
+            stack.assign(1, t);
+            while (!stack.empty())
+              {
+                const TetId u = stack.back();
+                stack.pop_back();
+                for (unsigned int f = 0; f < 4; ++f)
+                  {
+                    const TetId w = tet_of(mesh.neighbor(u, f));
+                    if (cell[w] < 0 && !is_face_constrained(mesh, make_face(u, f)))
+                      {
+                        cell[w] = c;
+                        stack.push_back(w);
+                      }
+                  }
+              }
+          }
+      return cell;
+    }
+
+    /// The ghost on the far side of face f of real tet t: same face, reversed.
+    std::array<VertexId, 4>
+    ghost_on(const TetMesh &mesh, const TetId t, const unsigned int f)
+    {
+      const auto &fv = tet_numbering::face_vertex[f];
+      return {mesh.vertex(t, fv[0]), mesh.vertex(t, fv[2]), mesh.vertex(t, fv[1]), infinite_vertex};
+    }
+  } // namespace
+
+  RegionAssignment
+  remove_exterior(TetMesh &mesh, const BoundaryConstraints &bc, const SurfaceMesh &surface,
+                  std::vector<int> &tet_region)
+  {
+    RegionAssignment result;
+    int n_cells = 0;
+    const std::vector<int> cell = find_cells(mesh, n_cells);
+
+    // Order the inner cells by (smallest input triangle on the boundary, side).
+    constexpr std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
+    std::vector<std::uint64_t> key(n_cells, none);
+    for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+      if (!mesh.is_deleted(t) && cell[t] > 0)
+        for (unsigned int f = 0; f < 4; ++f)
+          if (is_face_constrained(mesh, make_face(t, f)))
+            {
+              const auto &fv = tet_numbering::face_vertex[f];
+              const auto it =
+                bc.subfaces.find(make_face_key(mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2])));
+              if (it == bc.subfaces.end())
+                continue;
+              const auto &tri = surface.triangles[it->second];
+              const internal::FacetPlane plane(surface.points[tri[0]], surface.points[tri[1]], surface.points[tri[2]]);
+              const std::uint64_t k = 2 * std::uint64_t(it->second) + (plane.side3d(mesh.point(mesh.vertex(t, f))) > 0);
+              key[cell[t]] = std::min(key[cell[t]], k);
+            }
+    std::vector<int> order;
+    for (int c = 1; c < n_cells; ++c)
+      order.push_back(c);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
+    std::vector<int> region_of_cell(n_cells, 0);
+    for (std::size_t i = 0; i < order.size(); ++i)
+      region_of_cell[order[i]] = static_cast<int>(i + 1);
+    result.n_regions = static_cast<unsigned int>(order.size());
+
+    // New ghosts on the faces between the domain and the exterior.
+    struct GhostEdge
+    {
+      std::uint64_t key;
+      FaceRef face;
+    };
+    std::vector<GhostEdge> ghost_edges;
+    std::vector<std::pair<FaceRef, std::array<VertexId, 4>>> boundary;
+    for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+      if (!mesh.is_deleted(t) && cell[t] > 0)
+        for (unsigned int f = 0; f < 4; ++f)
+          if (cell[tet_of(mesh.neighbor(t, f))] == 0)
+            boundary.emplace_back(make_face(t, f), ghost_on(mesh, t, f));
+    for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+      if (!mesh.is_deleted(t) && cell[t] == 0)
+        {
+          mesh.delete_tet(t);
+          ++result.n_removed_tets;
+        }
+    tet_region.assign(mesh.n_tet_slots(), 0);
+    for (TetId t = 0; t < cell.size(); ++t)
+      if (!mesh.is_deleted(t) && cell[t] > 0)
+        tet_region[t] = region_of_cell[cell[t]];
+    for (const auto &[inner, g] : boundary)
+      {
+        const TetId ghost = mesh.create_tet(g[0], g[1], g[2], g[3]);
+        mesh.link(make_face(ghost, 3), inner);
+        set_face_constrained(mesh, inner);
+        // Constrained edges are marked on every tet around them.
+        const TetId t = tet_of(inner);
+        std::uint16_t flags = mesh.flags(ghost);
+        for (unsigned int e = 0; e < 6; ++e)
+          {
+            const VertexId a = g[tet_numbering::edge_vertex[e][0]], b = g[tet_numbering::edge_vertex[e][1]];
+            if (a == infinite_vertex || b == infinite_vertex)
+              continue;
+            if (is_edge_constrained(mesh, t, local_edge(mesh.local_index(t, a), mesh.local_index(t, b))))
+              flags |= TetMesh::constrained_edge_0 << e;
+          }
+        mesh.set_flags(ghost, flags);
+        for (unsigned int f = 0; f < 3; ++f)
+          {
+            const auto &fv = tet_numbering::face_vertex[f];
+            VertexId a = invalid_vertex, b = invalid_vertex;
+            for (unsigned int i = 0; i < 3; ++i)
+              if (g[fv[i]] != infinite_vertex)
+                (a == invalid_vertex ? a : b) = g[fv[i]];
+            ghost_edges.push_back({(std::uint64_t(std::min(a, b)) << 32) | std::max(a, b), make_face(ghost, f)});
+          }
+        if (tet_region.size() < mesh.n_tet_slots())
+          tet_region.resize(mesh.n_tet_slots(), 0);
+        tet_region[ghost] = 0;
+      }
+    std::sort(ghost_edges.begin(), ghost_edges.end(),
+              [](const GhostEdge &a, const GhostEdge &b) { return a.key != b.key ? a.key < b.key : a.face < b.face; });
+    for (std::size_t i = 0; i < ghost_edges.size(); i += 2)
+      {
+        if (i + 1 >= ghost_edges.size() || ghost_edges[i].key != ghost_edges[i + 1].key ||
+            (i + 2 < ghost_edges.size() && ghost_edges[i + 2].key == ghost_edges[i].key))
+          {
+            const std::uint64_t k = ghost_edges[i].key;
+            result.problem = "the outer boundary is not a closed manifold surface at edge " +
+                             std::to_string(k >> 32) + "-" + std::to_string(k & 0xFFFFFFFFu);
+            return result;
+          }
+        mesh.link(ghost_edges[i].face, ghost_edges[i + 1].face);
+      }
+    // Incident tets: vertices of deleted tets may have lost theirs.
+    for (VertexId v = 0; v < mesh.n_vertices(); ++v)
+      mesh.set_vertex_tet(v, invalid_tet);
+    for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+      if (!mesh.is_deleted(t))
+        for (unsigned int i = 0; i < 4; ++i)
+          if (mesh.vertex(t, i) != infinite_vertex)
+            mesh.set_vertex_tet(mesh.vertex(t, i), t);
+    return result;
+  }
+} // namespace intact

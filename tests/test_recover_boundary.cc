@@ -1,0 +1,110 @@
+// Algorithm 1 end to end: hand-built surfaces with exact coordinates and
+// models of the shared corpus; every result is checked from its arrays
+// alone (tests/mesh_properties.h).
+#define BOOST_TEST_MODULE recover_boundary
+#include <intact/io/read_off.h>
+#include <intact/recovery/recover_boundary.h>
+
+#include "mesh_properties.h"
+
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+
+using namespace intact;
+
+namespace
+{
+  /// Schönhardt's twisted prism: each side quad split along its reflex
+  /// diagonal, so that no tetrahedralization without a Steiner point exists.
+  SurfaceMesh
+  schoenhardt(const double twist_degrees)
+  {
+    SurfaceMesh s;
+    const double pi = std::acos(-1.0), t = twist_degrees * pi / 180;
+    for (unsigned int i = 0; i < 3; ++i)
+      s.points.push_back({std::cos(2 * pi * i / 3), std::sin(2 * pi * i / 3), 0});
+    for (unsigned int i = 0; i < 3; ++i)
+      s.points.push_back({std::cos(2 * pi * i / 3 + t), std::sin(2 * pi * i / 3 + t), 1});
+    s.triangles = {{0, 2, 1}, {3, 4, 5}};
+    for (VertexId i = 0; i < 3; ++i)
+      {
+        const VertexId j = (i + 1) % 3;
+        s.triangles.push_back({i, j, VertexId(3 + j)});
+        s.triangles.push_back({i, VertexId(3 + j), VertexId(3 + i)});
+      }
+    return s;
+  }
+
+  SurfaceMesh
+  unit_cube()
+  {
+    SurfaceMesh s;
+    for (int i = 0; i < 8; ++i)
+      s.points.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
+    s.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                   {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    return s;
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(cube_is_recovered_without_steiner_points_left)
+{
+  const SurfaceMesh s = unit_cube();
+  const BoundaryRecovery r = recover_boundary(s);
+  BOOST_TEST_REQUIRE(r.report.success);
+  testing::check_recovered_mesh(s, r.mesh);
+  BOOST_TEST(r.report.boundary_steiner_points_remaining == 0u);
+  BOOST_TEST(r.report.regions == 1u);
+}
+
+BOOST_AUTO_TEST_CASE(schoenhardt_prism_needs_one_interior_point)
+{
+  const SurfaceMesh s = schoenhardt(30);
+  const BoundaryRecovery r = recover_boundary(s);
+  BOOST_TEST_MESSAGE(r.report.to_json());
+  BOOST_TEST_REQUIRE(r.report.success);
+  testing::check_recovered_mesh(s, r.mesh);
+  // Six points admit no tetrahedralization of this prism: a Steiner point
+  // was needed, and it ended in the interior.
+  BOOST_TEST(r.report.missing_edges_after_flips > 0u);
+  BOOST_TEST(r.report.interior_points >= 1u);
+}
+
+BOOST_AUTO_TEST_CASE(same_input_same_output)
+{
+  const SurfaceMesh s = schoenhardt(30);
+  const BoundaryRecovery a = recover_boundary(s), b = recover_boundary(s);
+  BOOST_TEST_REQUIRE(a.report.success);
+  BOOST_TEST(a.mesh.points == b.mesh.points);
+  BOOST_TEST(a.mesh.tets == b.mesh.tets);
+}
+
+BOOST_AUTO_TEST_CASE(bad_triangles_are_named)
+{
+  SurfaceMesh s = unit_cube();
+  s.triangles[3] = {5, 7, 99};
+  BOOST_CHECK_EXCEPTION(recover_boundary(s), Error, [](const Error &e) {
+    return std::string(e.what()).find("triangle 3") != std::string::npos;
+  });
+  s = unit_cube();
+  s.triangles[4] = {0, 1, 1};
+  BOOST_CHECK_THROW(recover_boundary(s), Error);
+}
+
+// Corpus models on which the whole pipeline succeeds today: each result
+// must keep every property.  (The corpus run of all valid models, with the
+// failures, is in test_corpus_recovery.)
+BOOST_AUTO_TEST_CASE(corpus_models)
+{
+  for (const char *name : {"cgal/cube.off", "cgal/star.off", "cgal/3torus.off", "cgal/P.off", "cgal/elephant.off"})
+    {
+      BOOST_TEST_CONTEXT(name)
+      {
+        const SurfaceMesh s = read_off(std::string(INTACT_CORPUS_DIR) + "/" + name);
+        const BoundaryRecovery r = recover_boundary(s);
+        BOOST_TEST_REQUIRE(r.report.success);
+        testing::check_recovered_mesh(s, r.mesh);
+      }
+    }
+}

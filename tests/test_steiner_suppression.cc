@@ -1,0 +1,140 @@
+// The paper's edge configuration of Fig. 3 with exact coordinates: the
+// suppression orders and the locked points they leave (§3.1.2), then the
+// relocation rounds (§4) that open every flat tet.
+#define BOOST_TEST_MODULE steiner_suppression
+#include <intact/geometry/predicates.h>
+#include <intact/mesh/build_from_tets.h>
+#include <intact/mesh/check_validity.h>
+#include <intact/mesh/constraints.h>
+#include <intact/mesh/find_simplex.h>
+#include <intact/recovery/relocate_suppressed.h>
+#include <intact/recovery/remove_exterior.h>
+#include <intact/recovery/suppress_steiner_point.h>
+#include <intact/recovery/suppression_order.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+
+using namespace intact;
+
+namespace
+{
+  /// Tet A B C D with edge AB split by S1, S2, S3 (exactly on it): the
+  /// semi-constrained mesh of Fig. 3, boundary recovered with Steiner points.
+  struct EdgeWithThreeSteinerPoints
+  {
+    SurfaceMesh surface;
+    TetMesh mesh;
+    BoundaryConstraints bc;
+    std::vector<int> regions;
+    static constexpr VertexId A = 0, B = 1, C = 2, D = 3, S1 = 4, S2 = 5, S3 = 6;
+
+    EdgeWithThreeSteinerPoints()
+    {
+      surface.points = {{0, 0, 0}, {4, 0, 0}, {2, 3, -1}, {2, 3, 1}};
+      surface.triangles = {{A, B, C}, {A, B, D}, {A, C, D}, {B, C, D}};
+      std::vector<Point3> points = surface.points;
+      points.insert(points.end(), {{1, 0, 0}, {2, 0, 0}, {3, 0, 0}});
+      const VertexId chain[5] = {A, S1, S2, S3, B};
+      std::vector<std::array<VertexId, 4>> tets;
+      for (unsigned int i = 0; i < 4; ++i)
+        tets.push_back({chain[i], chain[i + 1], C, D});
+      mesh = build_from_tets(points, tets);
+      bc = BoundaryConstraints::from_surface(surface);
+      const std::uint32_t ab = bc.edge_index(A, B);
+      bc.chains[ab].assign(chain, chain + 5);
+      for (const VertexId s : {S1, S2, S3})
+        bc.add_steiner(s, SteinerKind::edge, ab);
+      std::vector<TetId> scratch;
+      auto constrain = [&](VertexId a, VertexId b, VertexId c, std::uint32_t facet) {
+        set_face_constrained(mesh, find_face(mesh, a, b, c, scratch));
+        bc.subfaces[make_face_key(a, b, c)] = facet;
+      };
+      for (unsigned int i = 0; i < 4; ++i)
+        {
+          constrain(chain[i], chain[i + 1], C, 0);
+          constrain(chain[i], chain[i + 1], D, 1);
+          BOOST_REQUIRE(mark_edge_constrained(mesh, chain[i], chain[i + 1], scratch));
+        }
+      constrain(A, C, D, 2);
+      constrain(B, C, D, 3);
+      for (const auto &e : {std::array<VertexId, 2>{A, C}, {A, D}, {B, C}, {B, D}, {C, D}})
+        BOOST_REQUIRE(mark_edge_constrained(mesh, e[0], e[1], scratch));
+      const RegionAssignment r = remove_exterior(mesh, bc, surface, regions);
+      BOOST_REQUIRE(r.problem.empty());
+      BOOST_REQUIRE_EQUAL(r.n_regions, 1u);
+    }
+
+    /// Suppresses in @p order; returns the points locked afterwards.
+    std::vector<VertexId>
+    suppress(const std::vector<VertexId> &order, FeasibleRegionSolver &solver)
+    {
+      for (const VertexId s : order)
+        {
+          const Suppression r = suppress_steiner_point(mesh, bc, surface, s, regions);
+          BOOST_REQUIRE_MESSAGE(r.done, r.reason);
+          BOOST_REQUIRE_EQUAL(r.points.size(), 1u); // one region: no copies
+        }
+      std::vector<VertexId> locked;
+      std::vector<TetId> scratch;
+      for (const VertexId s : {S1, S2, S3})
+        if (is_locked(mesh, s, solver, scratch))
+          locked.push_back(s);
+      return locked;
+    }
+  };
+} // namespace
+
+BOOST_AUTO_TEST_CASE(paper_order_is_s1_s3_s2)
+{
+  std::mt19937 random(1);
+  const std::vector<VertexId> chain = {0, 4, 5, 6, 1};
+  BOOST_TEST(edge_suppression_order(chain, SteinerOrder::paper, random) == (std::vector<VertexId>{4, 6, 5}),
+             boost::test_tools::per_element());
+  const std::vector<VertexId> five = {0, 10, 11, 12, 13, 14, 1};
+  BOOST_TEST(edge_suppression_order(five, SteinerOrder::paper, random) == (std::vector<VertexId>{10, 12, 14, 11, 13}),
+             boost::test_tools::per_element());
+}
+
+BOOST_AUTO_TEST_CASE(paper_order_leaves_one_locked_point)
+{
+  EdgeWithThreeSteinerPoints m;
+  FeasibleRegionSolver solver;
+  const auto locked = m.suppress({m.S1, m.S3, m.S2}, solver);
+  BOOST_TEST(locked == (std::vector<VertexId>{m.S2}), boost::test_tools::per_element());
+  // The boundary is the input again: every input triangle a constrained face.
+  std::vector<TetId> scratch;
+  for (const auto &t : m.surface.triangles)
+    BOOST_TEST(is_face_constrained(m.mesh, find_face(m.mesh, t[0], t[1], t[2], scratch)));
+  BOOST_TEST(find_edge_tet(m.mesh, m.A, m.B, scratch) != invalid_tet);
+  // Two rounds: S1 and S3 move first, then S2 (Fig. 4).
+  const RelocationRounds r = relocate_suppressed(m.mesh, m.bc, {m.S1, m.S3, m.S2}, solver);
+  BOOST_TEST(r.locked == 1u);
+  BOOST_TEST(r.iterations == 2u);
+  BOOST_TEST(r.remaining.empty());
+  const ValidityReport v = check_validity(m.mesh);
+  BOOST_TEST(v.valid(), v.summary());
+  BOOST_TEST(m.bc.count(SteinerState::interior) == 3u);
+}
+
+BOOST_AUTO_TEST_CASE(four_of_six_orders_leave_two_locked_points)
+{
+  std::vector<VertexId> order = {4, 5, 6};
+  unsigned int two_locked = 0, one_locked = 0;
+  do
+    {
+      EdgeWithThreeSteinerPoints m;
+      FeasibleRegionSolver solver;
+      const std::size_t n = m.suppress(order, solver).size();
+      two_locked += n == 2;
+      one_locked += n == 1;
+      // Every order ends with all three inside and every tet positive.
+      const RelocationRounds r = relocate_suppressed(m.mesh, m.bc, order, solver);
+      BOOST_TEST(r.remaining.empty());
+      BOOST_TEST(r.iterations == n + 1);
+      BOOST_TEST(check_validity(m.mesh).valid());
+  } while (std::next_permutation(order.begin(), order.end()));
+  BOOST_TEST(two_locked == 4u);
+  BOOST_TEST(one_locked == 2u);
+}

@@ -28,6 +28,7 @@ add_library(intact SHARED
   recovery/recover_face_by_flips.cc
   recovery/recover_segment.cc
   recovery/boundary_constraints.cc
+  recovery/split_edge.cc
   recovery/recover_facet.cc
   recovery/remove_exterior.cc
   recovery/suppress_steiner_point.cc

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -70,6 +71,31 @@ namespace intact
         throw Error("the surface has no triangles");
     }
 
+    /**
+     * The input points and the 8 corners of their bounding box grown by
+     * half its diagonal.  With the corners, no input face lies on the
+     * convex hull: a CAD model's flat sides are then interior planes where
+     * the 4-4 flip and edge removal work, instead of hull faces beside
+     * ghost tets that no flip may touch.  The corners lie in the exterior
+     * and leave with it (Step 9).
+     */
+    std::vector<Point3>
+    points_in_a_box(const std::vector<Point3> &points)
+    {
+      Point3 lo = points.front(), hi = lo;
+      for (const Point3 &p : points)
+        for (unsigned int d = 0; d < 3; ++d)
+          lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
+      const double margin =
+        0.5 * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                        (hi[2] - lo[2]) * (hi[2] - lo[2]));
+      std::vector<Point3> all = points;
+      for (unsigned int c = 0; c < 8; ++c)
+        all.push_back({c & 1 ? hi[0] + margin : lo[0] - margin, c & 2 ? hi[1] + margin : lo[1] - margin,
+                       c & 4 ? hi[2] + margin : lo[2] - margin});
+      return all;
+    }
+
     /// Steps 2-3: Delaunay of the points, then flips.
     void
     delaunay_and_flips(Run &run)
@@ -77,7 +103,7 @@ namespace intact
       DelaunayOptions dopt;
       dopt.duplicates = DuplicatePolicy::reject;
       dopt.progress = [&](std::size_t d, std::size_t n) { run.progress("delaunay", d, n); };
-      run.mesh = std::move(delaunay_tetrahedralize(run.surface.points, dopt).mesh);
+      run.mesh = std::move(delaunay_tetrahedralize(points_in_a_box(run.surface.points), dopt).mesh);
       run.phase_done("delaunay");
       const MissingConstraints m0 = find_missing_constraints(run.mesh, run.surface, true);
       run.report.missing_edges_after_delaunay = m0.missing_edges.size();

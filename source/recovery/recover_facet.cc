@@ -2,6 +2,7 @@
 #include <intact/mesh/edge_ring.h>
 #include <intact/mesh/find_simplex.h>
 #include <intact/recovery/recover_facet.h>
+#include <intact/recovery/split_edge.h>
 
 #include "recovery/facet_plane.h"
 
@@ -102,27 +103,43 @@ namespace intact
       return tiling;
     }
 
-    /// Where a mesh edge around x->y crosses the triangle on its inner
-    /// side, as barycentric coordinates kept a little inside the triangle.
-    std::array<double, 3>
-    crossing_point(TetMesh &mesh, const FacetPlane &plane, const std::vector<VertexId> &points, const VertexId x,
-                   const VertexId y, unsigned int &n_fallback, std::vector<TetId> &scratch)
+    /// A place for the next face Steiner point beside open edge x->y.
+    struct Candidate
     {
+      /// The mesh edge (p, q) that crosses the triangle there, if found.
+      VertexId p = invalid_vertex, q = invalid_vertex;
+      /// The crossing point on p-q.
+      Point3 crossing{0, 0, 0};
+      /// A point of the triangle strictly inside tet (x, y, p, q), or
+      /// beside x->y when no crossing was found; barycentric.
+      std::array<double, 3> inside{0, 0, 0};
+    };
+
+    std::array<double, 3>
+    kept_inside(std::array<double, 3> l)
+    {
+      constexpr double margin = 1e-9;
+      for (double &c : l)
+        c = std::max(c, margin);
+      const double s = l[0] + l[1] + l[2];
+      return {l[0] / s, l[1] / s, l[2] / s};
+    }
+
+    /// Where a mesh edge around x->y crosses the triangle on its inner side.
+    Candidate
+    next_steiner_point(TetMesh &mesh, const FacetPlane &plane, const std::vector<VertexId> &points, const VertexId x,
+                       const VertexId y, unsigned int &n_fallback, std::vector<TetId> &scratch)
+    {
+      Candidate c;
       const auto ring = edge_ring_vertices(mesh, x, y, scratch);
       auto distance = [&](const Point3 &p) {
-        const auto &a = plane.corners[0], &b = plane.corners[1], &c = plane.corners[2];
-        const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
+        const auto &a = plane.corners[0], &b = plane.corners[1], &d = plane.corners[2];
+        const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]},
                      w[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
         return w[0] * (u[1] * v[2] - u[2] * v[1]) + w[1] * (u[2] * v[0] - u[0] * v[2]) +
                w[2] * (u[0] * v[1] - u[1] * v[0]);
       };
-      auto inside = [](std::array<double, 3> l) {
-        constexpr double margin = 1e-9;
-        for (double &c : l)
-          c = std::max(c, margin);
-        const double s = l[0] + l[1] + l[2];
-        return std::array<double, 3>{l[0] / s, l[1] / s, l[2] / s};
-      };
+      const auto lx = plane.barycentric(mesh.point(x)), ly = plane.barycentric(mesh.point(y));
       for (std::size_t i = 0; i < ring.size(); ++i)
         {
           const VertexId p = ring[i], q = ring[(i + 1) % ring.size()];
@@ -138,30 +155,23 @@ namespace intact
           const double da = distance(a), db = distance(b), t = da / (da - db);
           const Point3 X{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
           const auto l = plane.barycentric(X);
-          if (plane.side2d(mesh.point(x), mesh.point(y), X) <= 0)
+          if (plane.side2d(mesh.point(x), mesh.point(y), X) <= 0 || !(l[0] > 0 && l[1] > 0 && l[2] > 0))
             continue;
-          if (l[0] > 0 && l[1] > 0 && l[2] > 0)
-            {
-              // Not X itself, which lies on the edge p-q up to rounding (the
-              // edge could survive the insertion beside the new point), but
-              // the centroid of the section (x, y, X) of tet (x, y, p, q):
-              // strictly inside that tet, so that face (x, y, s) appears.
-              const auto lx = plane.barycentric(mesh.point(x)), ly = plane.barycentric(mesh.point(y));
-              std::array<double, 3> c;
-              for (unsigned int k = 0; k < 3; ++k)
-                c[k] = (lx[k] + ly[k] + l[k]) / 3;
-              return inside(c);
-            }
+          c.p = p, c.q = q, c.crossing = X;
+          // The centroid of the section (x, y, X) of tet (x, y, p, q).
+          for (unsigned int k = 0; k < 3; ++k)
+            c.inside[k] = (lx[k] + ly[k] + l[k]) / 3;
+          c.inside = kept_inside(c.inside);
+          return c;
         }
       // No crossing found: the facet's points are coplanar only up to
       // rounding, and near them the signs above are noise.  A point beside
       // x->y towards the centroid, closer each time this edge stays stuck.
-      const auto lx = plane.barycentric(mesh.point(x)), ly = plane.barycentric(mesh.point(y));
       const double f = 0.3 / (1.0 + n_fallback++);
-      std::array<double, 3> l;
       for (unsigned int k = 0; k < 3; ++k)
-        l[k] = (1 - f) * 0.5 * (lx[k] + ly[k]) + f / 3;
-      return inside(l);
+        c.inside[k] = (1 - f) * 0.5 * (lx[k] + ly[k]) + f / 3;
+      c.inside = kept_inside(c.inside);
+      return c;
     }
   } // namespace
 
@@ -209,9 +219,19 @@ namespace intact
             break;
           }
         const auto [x, y] = tiling.stuck;
-        std::array<double, 3> l = crossing_point(mesh, plane, points, x, y, n_fallback, scratch);
-        const VertexId s = mesh.add_vertex(plane.at(l));
+        const Candidate next = next_steiner_point(mesh, plane, points, x, y, n_fallback, scratch);
+        // First the crossing point itself, splitting the crossing edge; else
+        // a Delaunay insertion inside the crossed tet.
+        VertexId s = invalid_vertex;
         bool inserted = false;
+        if (next.p != invalid_vertex)
+          {
+            s = mesh.add_vertex(next.crossing);
+            inserted = split_edge(mesh, next.p, next.q, s);
+          }
+        std::array<double, 3> l = next.inside;
+        if (s == invalid_vertex)
+          s = mesh.add_vertex(plane.at(l));
         for (unsigned int attempt = 0; attempt < 8 && !inserted; ++attempt)
           {
             if (attempt > 0) // towards the centroid: off a plane of the mesh that blocked it

@@ -112,7 +112,13 @@ namespace intact
       for (const HalfSpace &c : h)
         {
           const double slack = c.normal[0] * x0[0] + c.normal[1] * x0[1] + c.normal[2] * x0[2] - c.offset;
-          dual.emplace_back(-c.normal[0] / slack, -c.normal[1] / slack, -c.normal[2] / slack);
+          const double q[3] = {-c.normal[0] / slack, -c.normal[1] / slack, -c.normal[2] / slack};
+          // A centre that is not strictly inside in floating point (a region
+          // thinner than rounding) has no usable polar: no vertices, and the
+          // caller keeps the Chebyshev centre.
+          if (!(slack > 0) || !std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2]))
+            return {};
+          dual.emplace_back(q[0], q[1], q[2]);
         }
       CGAL::Surface_mesh<K::Point_3> hull;
       CGAL::convex_hull_3(dual.begin(), dual.end(), hull);

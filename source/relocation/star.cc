@@ -5,11 +5,17 @@
 #include <algorithm>
 #include <limits>
 
+#include <cmath>
+
 namespace intact
 {
   bool
   is_valid_position(const StarBoundary &star, const Point3 &p)
   {
+    // A position computed from a degenerate star may be NaN: never valid,
+    // and never handed to the exact predicates (which cannot convert it).
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      return false;
     if (star.box)
       for (int k = 0; k < 3; ++k)
         if (p[k] < (*star.box)[0][k] || p[k] > (*star.box)[1][k])

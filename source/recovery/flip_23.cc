@@ -1,5 +1,6 @@
 #include <intact/geometry/predicates.h>
 #include <intact/mesh/constraints.h>
+#include <intact/mesh/find_simplex.h>
 #include <intact/recovery/flip_23.h>
 #include <intact/recovery/relink_cavity.h>
 
@@ -24,11 +25,19 @@ namespace intact
     for (const auto &v : fresh)
       if (orient3d(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])) <= 0)
         return {FlipStatus::not_convex};
+    // In an embedded mesh edge d-e cannot exist already; next to the flat
+    // tets of a suppressed Steiner point (§4) it can, and the flip would
+    // make a non-manifold edge.
+    std::vector<TetId> scratch;
+    if (find_edge_tet(mesh, d, e, scratch) != invalid_tet)
+      return {FlipStatus::wrong_configuration};
 
     std::vector<FaceRef> outside;
     std::vector<std::array<VertexId, 3>> faces;
     std::vector<std::array<VertexId, 2>> edges;
     record_cavity(mesh, {t0, t1}, outside, faces, edges);
+    if (!cavity_pairs_up(mesh, {fresh.begin(), fresh.end()}, outside))
+      return {FlipStatus::wrong_configuration};
     Flip23Result result{FlipStatus::done};
     result.tets = {t0, t1, invalid_tet};
     for (unsigned int i = 0; i < 2; ++i)

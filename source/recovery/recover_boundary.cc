@@ -379,11 +379,14 @@ namespace intact
       {
         o << (i ? ",\n    \"" : "\n    \"");
         for (const char c : failures[i])
-          {
-            if (c == '"' || c == '\\')
-              o << '\\';
+          if (c == '"' || c == '\\')
+            o << '\\' << c;
+          else if (c == '\n')
+            o << "\\n";
+          else if (static_cast<unsigned char>(c) < 0x20)
+            o << ' ';
+          else
             o << c;
-          }
         o << '"';
       }
     o << (failures.empty() ? "]" : "\n  ]") << "\n}\n";

@@ -19,6 +19,62 @@ namespace intact
     }
   } // namespace
 
+  namespace
+  {
+    /// A face as one tet lists it: sorted vertices and the parity of the sort.
+    std::pair<std::array<VertexId, 3>, bool>
+    oriented_key(std::array<VertexId, 3> k)
+    {
+      bool odd = false;
+      for (int pass = 0; pass < 2; ++pass)
+        for (int i = 0; i + 1 < 3; ++i)
+          if (k[i] > k[i + 1])
+            {
+              std::swap(k[i], k[i + 1]);
+              odd = !odd;
+            }
+      return {k, odd};
+    }
+  } // namespace
+
+  bool
+  cavity_pairs_up(const TetMesh &mesh, const std::vector<std::array<VertexId, 4>> &fresh,
+                  const std::vector<FaceRef> &outside)
+  {
+    struct Side
+    {
+      std::array<VertexId, 3> key;
+      bool odd, is_outside;
+      bool
+      operator<(const Side &o) const
+      {
+        return key < o.key;
+      }
+    };
+    std::vector<Side> sides;
+    for (const auto &t : fresh)
+      for (const auto &fv : tet_numbering::face_vertex)
+        {
+          const auto [k, odd] = oriented_key({t[fv[0]], t[fv[1]], t[fv[2]]});
+          sides.push_back({k, odd, false});
+        }
+    for (const FaceRef r : outside)
+      {
+        const auto &fv = tet_numbering::face_vertex[face_of(r)];
+        const TetId t = tet_of(r);
+        const auto [k, odd] = oriented_key({mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2])});
+        sides.push_back({k, odd, true});
+      }
+    std::sort(sides.begin(), sides.end());
+    // Each face twice, at most once outside, and seen from its two sides
+    // with opposite orientations (else a new tet is inside out).
+    for (std::size_t i = 0; i < sides.size(); i += 2)
+      if (i + 1 >= sides.size() || sides[i].key != sides[i + 1].key || (sides[i].is_outside && sides[i + 1].is_outside) ||
+          sides[i].odd == sides[i + 1].odd || (i + 2 < sides.size() && sides[i + 2].key == sides[i].key))
+        return false;
+    return true;
+  }
+
   void
   record_cavity(const TetMesh &mesh, const std::vector<TetId> &tets, std::vector<FaceRef> &outside,
                 std::vector<std::array<VertexId, 3>> &constrained_faces,

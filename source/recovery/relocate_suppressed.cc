@@ -1,4 +1,7 @@
+#include <intact/mesh/constraints.h>
 #include <intact/mesh/vertex_star.h>
+#include <intact/recovery/flip_23.h>
+#include <intact/recovery/remove_edge.h>
 #include <intact/recovery/relocate_suppressed.h>
 
 namespace intact
@@ -23,6 +26,43 @@ namespace intact
   is_locked(TetMesh &mesh, const VertexId v, FeasibleRegionSolver &solver, std::vector<TetId> &scratch)
   {
     return solver.solve(star_boundary(mesh, v, scratch), false).status != FeasibleRegion::Status::interior;
+  }
+
+  bool
+  unlock_by_flips(TetMesh &mesh, const VertexId v, FeasibleRegionSolver &solver, unsigned int &n_flips,
+                  const unsigned int max_flips)
+  {
+    std::vector<TetId> star, scratch;
+    for (unsigned int tried = 0; tried < max_flips;)
+      {
+        star.clear();
+        collect_vertex_star(mesh, v, star);
+        bool flipped = false;
+        for (const TetId t : star)
+          {
+            const unsigned int i = mesh.local_index(t, v);
+            // Edges (v, x): edge removal; faces through v: 2-3 flips.
+            for (unsigned int e = 0; e < 6 && !flipped; ++e)
+              {
+                const auto &ev = tet_numbering::edge_vertex[e];
+                if ((ev[0] != i && ev[1] != i) || is_edge_constrained(mesh, t, e))
+                  continue;
+                flipped = remove_edge(mesh, t, e).status == FlipStatus::done;
+              }
+            for (unsigned int f = 0; f < 4 && !flipped; ++f)
+              if (f != i && !mesh.is_ghost(t))
+                flipped = flip_23(mesh, make_face(t, f)).status == FlipStatus::done;
+            if (flipped)
+              break;
+          }
+        if (!flipped)
+          return false;
+        ++n_flips;
+        ++tried;
+        if (!is_locked(mesh, v, solver, scratch))
+          return true;
+      }
+    return false;
   }
 
   RelocationRounds
@@ -64,7 +104,15 @@ namespace intact
             (r.method == Relocation::Method::laplacian ? result.by_laplacian : result.by_linear_programming) += 1;
           }
         if (still.size() == pending.size())
-          break;
+          {
+            // No point moved: face swaps around the locked ones (§4).
+            bool unlocked = false;
+            for (const VertexId v : still)
+              unlocked = unlock_by_flips(mesh, v, solver, result.face_swaps) || unlocked;
+            if (!unlocked)
+              break;
+            continue;
+          }
         ++result.iterations;
         pending.swap(still);
       }

@@ -1,6 +1,7 @@
 #include <intact/geometry/predicates.h>
 #include <intact/geometry/quality.h>
 #include <intact/mesh/edge_ring.h>
+#include <intact/mesh/find_simplex.h>
 #include <intact/recovery/relink_cavity.h>
 #include <intact/recovery/remove_edge.h>
 
@@ -61,6 +62,15 @@ namespace intact
 
     // best[i][j]: the best worst-quality of triangulating ring[i..j]; choice[i][j]: its apex.
     std::vector<double> best(n * n, invalid);
+    // A diagonal of the ring that is already a mesh edge (possible only next
+    // to flat or inverted tets, §4) would be a non-manifold edge.
+    std::vector<TetId> scratch;
+    std::vector<signed char> exists(n * n, -1);
+    auto diagonal_exists = [&](unsigned int i, unsigned int j) {
+      if (exists[i * n + j] < 0)
+        exists[i * n + j] = find_edge_tet(mesh, r.ring[i], r.ring[j], scratch) != invalid_tet;
+      return exists[i * n + j] == 1;
+    };
     std::vector<unsigned int> choice(n * n, 0);
     for (unsigned int i = 0; i + 1 < n; ++i)
       best[i * n + i + 1] = std::numeric_limits<double>::infinity();
@@ -68,6 +78,8 @@ namespace intact
       for (unsigned int i = 0; i + length < n; ++i)
         {
           const unsigned int j = i + length;
+          if (!(i == 0 && j == n - 1) && diagonal_exists(i, j))
+            continue;
           for (unsigned int k = i + 1; k < j; ++k)
             {
               const double sub = std::min(best[i * n + k], best[k * n + j]);
@@ -108,6 +120,11 @@ namespace intact
     std::vector<std::array<VertexId, 3>> faces;
     std::vector<std::array<VertexId, 2>> edges;
     record_cavity(mesh, r.tets, outside, faces, edges);
+    if (!cavity_pairs_up(mesh, fresh, outside))
+      {
+        result.status = FlipStatus::wrong_configuration;
+        return result;
+      }
     for (std::size_t i = 0; i < fresh.size(); ++i)
       {
         if (i < r.tets.size())

@@ -34,6 +34,8 @@ namespace intact
     std::vector<std::array<VertexId, 3>> faces;
     std::vector<std::array<VertexId, 2>> edges;
     record_cavity(mesh, ring.tets, outside, faces, edges);
+    if (!cavity_pairs_up(mesh, halves, outside))
+      return false;
     for (const TetId u : ring.tets)
       mesh.delete_tet(u);
     std::vector<TetId> created;

@@ -289,18 +289,8 @@ namespace intact
     std::vector<FaceKey> constrained_faces;
     std::vector<std::array<VertexId, 2>> constrained_edges;
     record_cavity(mesh, star, outside, constrained_faces, constrained_edges);
-    {
-      std::vector<FaceKey> keys;
-      for (const auto &t : new_tets)
-        for (unsigned int f = 0; f < 4; ++f)
-          keys.push_back(key_of(t, f));
-      for (const FaceRef r : outside)
-        keys.push_back(key_of(mesh.tet(tet_of(r)), face_of(r)));
-      std::sort(keys.begin(), keys.end());
-      for (std::size_t i = 0; i < keys.size(); i += 2)
-        if (i + 1 >= keys.size() || keys[i] != keys[i + 1] || (i + 2 < keys.size() && keys[i + 2] == keys[i]))
-          return fail("the rebuilt star would not be a manifold");
-    }
+    if (!cavity_pairs_up(mesh, new_tets, outside))
+      return fail("the rebuilt star would not be a manifold");
 
     // Commit.
     std::vector<VertexId> copies;

@@ -34,6 +34,17 @@ namespace intact
    * as sorted pairs) and their outside faces, before the tets are
    * replaced.
    */
+  /**
+   * Would @p fresh (new tets, by vertices) fill the cavity whose outside
+   * faces are @p outside: does every face key occur exactly twice, at most
+   * once on the outside?  Always true in an embedded mesh; next to flat or
+   * inverted tets (Steiner point suppression, §4) a flip can fail it, and
+   * is then refused before anything changes.
+   */
+  bool
+  cavity_pairs_up(const TetMesh &mesh, const std::vector<std::array<VertexId, 4>> &fresh,
+                  const std::vector<FaceRef> &outside);
+
   void
   record_cavity(const TetMesh &mesh, const std::vector<TetId> &tets, std::vector<FaceRef> &outside,
                 std::vector<std::array<VertexId, 3>> &constrained_faces,

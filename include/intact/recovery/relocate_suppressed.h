@@ -23,6 +23,17 @@ namespace intact
   bool
   is_locked(TetMesh &mesh, VertexId v, FeasibleRegionSolver &solver, std::vector<TetId> &scratch);
 
+  /**
+   * Face swaps for a locked point (paper §4: flat tets are opened "by a
+   * combination of face-swap, reposition ..."): edge removals of the
+   * unconstrained edges at @p v and 2-3 flips of the faces through it,
+   * each valid under exact orientation, until @p v is no longer locked.
+   * Returns whether it was unlocked; counts the flips in @p n_flips.
+   */
+  bool
+  unlock_by_flips(TetMesh &mesh, VertexId v, FeasibleRegionSolver &solver, unsigned int &n_flips,
+                  unsigned int max_flips = 16);
+
   struct RelocationRounds
   {
     /// Rounds that moved at least one point (the paper's iterations).
@@ -31,6 +42,8 @@ namespace intact
     unsigned int locked = 0;
     unsigned int by_laplacian = 0;
     unsigned int by_linear_programming = 0;
+    /// Flips made to unlock points that no round could move.
+    unsigned int face_swaps = 0;
     /// Points that could not be moved at all.
     std::vector<VertexId> remaining;
   };

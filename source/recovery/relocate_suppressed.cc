@@ -1,5 +1,7 @@
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/vertex_star.h>
+
+#include <algorithm>
 #include <intact/recovery/flip_23.h>
 #include <intact/recovery/remove_edge.h>
 #include <intact/recovery/relocate_suppressed.h>
@@ -65,6 +67,41 @@ namespace intact
     return false;
   }
 
+  bool
+  unlock_by_moving_neighbours(TetMesh &mesh, const BoundaryConstraints &bc, const VertexId v,
+                              FeasibleRegionSolver &solver)
+  {
+    std::vector<TetId> star, scratch;
+    collect_vertex_star(mesh, v, star);
+    std::vector<VertexId> neighbours;
+    for (const TetId t : star)
+      for (const VertexId w : mesh.tet(t))
+        if (w != v && w != infinite_vertex)
+          {
+            const auto it = bc.steiner_of_vertex.find(w);
+            if (it != bc.steiner_of_vertex.end() && bc.steiner[it->second].state == SteinerState::interior)
+              neighbours.push_back(w);
+          }
+    std::sort(neighbours.begin(), neighbours.end());
+    neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+    bool moved = false;
+    for (const VertexId w : neighbours)
+      {
+        // The middle of its region, not its best-quality spot: room for v.
+        const StarBoundary sw = star_boundary(mesh, w, scratch);
+        const Relocation r = relocate_point(sw, mesh.point(w), solver, {false, RegionPoint::barycentre});
+        if (r.status == Relocation::Status::moved && is_valid_position(sw, r.position))
+          {
+            mesh.set_point(w, r.position);
+            moved = true;
+            if (!is_locked(mesh, v, solver, scratch))
+              return true;
+          }
+      }
+    (void)moved;
+    return false;
+  }
+
   RelocationRounds
   relocate_suppressed(TetMesh &mesh, BoundaryConstraints &bc, const std::vector<VertexId> &points,
                       FeasibleRegionSolver &solver, const RelocationOptions &options, const unsigned int max_rounds)
@@ -108,7 +145,8 @@ namespace intact
             // No point moved: face swaps around the locked ones (§4).
             bool unlocked = false;
             for (const VertexId v : still)
-              unlocked = unlock_by_flips(mesh, v, solver, result.face_swaps) || unlocked;
+              unlocked = unlock_by_moving_neighbours(mesh, bc, v, solver) ||
+                         unlock_by_flips(mesh, v, solver, result.face_swaps) || unlocked;
             if (!unlocked)
               break;
             continue;

@@ -34,6 +34,17 @@ namespace intact
   unlock_by_flips(TetMesh &mesh, VertexId v, FeasibleRegionSolver &solver, unsigned int &n_flips,
                   unsigned int max_flips = 16);
 
+  /**
+   * Moves the interior Steiner points next to locked point @p v to the
+   * barycentres of their own feasible regions (each move valid under exact
+   * orientation), stopping as soon as @p v is no longer locked.  A point
+   * relocated earlier to its best-quality spot may sit close to the
+   * boundary and pin its neighbour there (paper Fig. 4: S2 is freed only
+   * once S1 and S3 have moved).
+   */
+  bool
+  unlock_by_moving_neighbours(TetMesh &mesh, const BoundaryConstraints &bc, VertexId v, FeasibleRegionSolver &solver);
+
   struct RelocationRounds
   {
     /// Rounds that moved at least one point (the paper's iterations).

@@ -145,30 +145,62 @@ namespace intact::internal
     for (const TetId t : holding)
       if (!marked(mesh, t))
         return give_up(); // p is on a constrained face or edge: that constraint must be split first
-    for (bool changed = true; changed;)
+    // After recovery flips the mesh is no longer Delaunay, and a cavity of
+    // tets "in conflict" may then enclose a vertex: it would vanish from
+    // the mesh.  A tet at such a vertex leaves, and the shrinking resumes.
+    for (bool swallowed = true; swallowed;)
       {
-        changed = false;
-        for (const TetId t : ws.cavity)
-          if (marked(mesh, t) && must_leave(mesh, t, p, holds(t)))
-            {
-              if (holds(t))
-                return give_up();
-              unmark(mesh, t);
-              changed = true;
-            }
-        if (changed)
+        for (bool changed = true; changed;)
           {
+            changed = false;
+            for (const TetId t : ws.cavity)
+              if (marked(mesh, t) && must_leave(mesh, t, p, holds(t)))
+                {
+                  if (holds(t))
+                    return give_up();
+                  unmark(mesh, t);
+                  changed = true;
+                }
+            if (changed)
+              {
+                const std::vector<TetId> before = ws.cavity;
+                keep_seed_component(mesh, seed, ws);
+                for (const TetId t : before) // survivors the search did not reach
+                  mesh.set_flags(t, mesh.flags(t) & ~known_outside);
+              }
+          }
+        ws.boundary.clear();
+        std::vector<VertexId> on_boundary, inside;
+        for (const TetId t : ws.cavity)
+          for (unsigned int f = 0; f < 4; ++f)
+            if (!marked(mesh, tet_of(mesh.neighbor(t, f))))
+              {
+                add_boundary_face(mesh, ws, t, f, v);
+                for (const unsigned int i : tet_numbering::face_vertex[f])
+                  on_boundary.push_back(mesh.vertex(t, i));
+              }
+        std::sort(on_boundary.begin(), on_boundary.end());
+        swallowed = false;
+        for (const TetId t : ws.cavity)
+          if (marked(mesh, t) && !holds(t))
+            for (const VertexId w : mesh.tet(t))
+              if (!std::binary_search(on_boundary.begin(), on_boundary.end(), w))
+                {
+                  unmark(mesh, t);
+                  swallowed = true;
+                  break;
+                }
+        if (swallowed)
+          {
+            for (const TetId t : ws.cavity)
+              if (holds(t) && !marked(mesh, t))
+                return give_up();
             const std::vector<TetId> before = ws.cavity;
             keep_seed_component(mesh, seed, ws);
-            for (const TetId t : before) // survivors the search did not reach
+            for (const TetId t : before)
               mesh.set_flags(t, mesh.flags(t) & ~known_outside);
           }
       }
-    ws.boundary.clear();
-    for (const TetId t : ws.cavity)
-      for (unsigned int f = 0; f < 4; ++f)
-        if (!marked(mesh, tet_of(mesh.neighbor(t, f))))
-          add_boundary_face(mesh, ws, t, f, v);
     return true;
   }
 } // namespace intact::internal

@@ -157,7 +157,12 @@ namespace intact
       for (std::uint32_t k = 0; k < run.surface.triangles.size(); ++k)
         {
           const auto &t = run.surface.triangles[k];
-          const FaceRef r = find_face(run.mesh, t[0], t[1], t[2], run.scratch);
+          // A triangle with a split edge is not recovered even if flips
+          // have since made a face of its corners.
+          bool split = false;
+          for (const std::uint32_t e : bc.facet_edges[k])
+            split = split || bc.chains[e].size() > 2;
+          const FaceRef r = split ? invalid_face : find_face(run.mesh, t[0], t[1], t[2], run.scratch);
           if (r != invalid_face)
             {
               set_face_constrained(run.mesh, r);
@@ -194,6 +199,9 @@ namespace intact
           for (std::size_t i = 0; i < todo.size(); ++i)
             {
               run.progress("suppression", i, todo.size());
+              if (run.mesh.vertex_tet(todo[i]) == invalid_tet ||
+                  run.bc.steiner[run.bc.steiner_of_vertex.at(todo[i])].state != SteinerState::on_boundary)
+                continue;
               const Suppression s = suppress_steiner_point(run.mesh, run.bc, run.surface, todo[i], run.tet_region);
               if (s.done)
                 suppressed.insert(suppressed.end(), s.points.begin(), s.points.end());
@@ -322,6 +330,12 @@ namespace intact
         report.regions = regions.n_regions;
         if (!regions.problem.empty())
           report.failures.push_back(regions.problem);
+        // Every input vertex is on the boundary, so on a domain tet: if the
+        // exterior flood reached one, the recovered boundary leaks.
+        for (VertexId v = 0; v < surface.points.size() && report.failures.empty(); ++v)
+          if (run.mesh.vertex_tet(v) == invalid_tet)
+            report.failures.push_back("the recovered boundary is not closed: input vertex " + std::to_string(v) +
+                                      " at " + to_string(surface.points[v]) + " ended in the exterior");
         run.phase_done("exterior removal");
         if (report.failures.empty())
           {

@@ -1,3 +1,5 @@
+#include <cstdio>
+#include <cstdlib>
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/edge_ring.h>
 #include <intact/mesh/find_simplex.h>
@@ -70,7 +72,7 @@ namespace intact
           VertexId best = invalid_vertex;
           int best_closes = -1;
           for (const VertexId z : edge_ring_vertices(mesh, x, y, scratch))
-            if (z != infinite_vertex && on_facet(z) && (chain_mask(x) & chain_mask(y) & chain_mask(z)) == 0 &&
+            if (z != infinite_vertex && on_facet(z) &&
                 plane.side2d(mesh.point(x), mesh.point(y), mesh.point(z)) > 0)
               {
                 const int closes = int(is_open({y, z})) + int(is_open({z, x}));
@@ -209,6 +211,21 @@ namespace intact
                 set_face_constrained(mesh, find_face(mesh, f[0], f[1], f[2], scratch));
                 bc.subfaces[make_face_key(f[0], f[1], f[2])] = facet;
               }
+            // A Steiner point the subfaces do not use was put beside the
+            // triangle, not on it: it is no boundary point (an interior
+            // vertex, or an exterior one that leaves with the exterior).
+            auto used = [&](VertexId v) {
+              for (const auto &f : tiling.faces)
+                if (f[0] == v || f[1] == v || f[2] == v)
+                  return true;
+              return false;
+            };
+            for (const VertexId v : std::vector<VertexId>(bc.facet_steiner[facet]))
+              if (!used(v))
+                {
+                  std::erase(bc.facet_steiner[facet], v);
+                  bc.steiner[bc.steiner_of_vertex.at(v)].state = SteinerState::interior;
+                }
             result.recovered = true;
             result.n_subfaces = static_cast<unsigned int>(tiling.faces.size());
             break;
@@ -219,6 +236,16 @@ namespace intact
             break;
           }
         const auto [x, y] = tiling.stuck;
+        if (getenv("INTACT_DEBUG")) {
+          fprintf(stderr, "facet %u stuck %u->%u faces %zu pts", facet, x, y, tiling.faces.size());
+          for (auto p : points) fprintf(stderr, " %u", p);
+          fprintf(stderr, "\n ring:");
+          for (auto z : edge_ring_vertices(mesh, x, y, scratch)) {
+            if (z == infinite_vertex) { fprintf(stderr, " inf"); continue; }
+            fprintf(stderr, " %u(on=%d,s2=%d,s3=%d)", z, int(std::binary_search(points.begin(), points.end(), z)), plane.side2d(mesh.point(x), mesh.point(y), mesh.point(z)), plane.side3d(mesh.point(z)));
+          }
+          fprintf(stderr, "\n");
+        }
         const Candidate next = next_steiner_point(mesh, plane, points, x, y, n_fallback, scratch);
         // First the crossing point itself, splitting the crossing edge; else
         // a Delaunay insertion inside the crossed tet.

@@ -40,4 +40,15 @@ set_tests_properties(test_corpus_edge_recovery PROPERTIES LABELS "corpus")
 
 intact_test(test_steiner_suppression)
 intact_test(test_recover_boundary)
-target_compile_definitions(test_recover_boundary PRIVATE INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")
+target_compile_definitions(test_recover_boundary PRIVATE INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}" INTACT_MESHES_DIR="${PROJECT_SOURCE_DIR}/meshes")
+
+add_executable(test_corpus_recovery test_corpus_recovery.cc)
+target_link_libraries(test_corpus_recovery PRIVATE intact Boost::unit_test_framework)
+target_compile_definitions(test_corpus_recovery PRIVATE BOOST_TEST_DYN_LINK INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")
+add_test(NAME test_corpus_recovery COMMAND test_corpus_recovery --color_output=no --log_level=message)
+set_tests_properties(test_corpus_recovery PROPERTIES LABELS "corpus")
+
+# The command-line tool from the outside.
+add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:intact-mesh>
+                               ${PROJECT_SOURCE_DIR}/meshes ${CMAKE_CURRENT_BINARY_DIR}/cli)
+set_tests_properties(test_cli PROPERTIES LABELS "unit")

@@ -108,3 +108,21 @@ BOOST_AUTO_TEST_CASE(corpus_models)
       }
     }
 }
+
+// The bundled default input: twelve twisted storeys, none meshable without
+// Steiner points; the paper's edge order must leave none on the boundary.
+BOOST_AUTO_TEST_CASE(twisted_tower)
+{
+  const SurfaceMesh s = read_off(std::string(INTACT_MESHES_DIR) + "/twisted_tower.off");
+  for (const SteinerOrder order : {SteinerOrder::paper, SteinerOrder::random})
+    {
+      RecoveryOptions options;
+      options.steiner_order = order;
+      const BoundaryRecovery r = recover_boundary(s, options);
+      BOOST_TEST_MESSAGE(r.report.to_json());
+      BOOST_TEST_REQUIRE(r.report.success);
+      testing::check_recovered_mesh(s, r.mesh);
+      BOOST_TEST(r.report.steiner_points_on_edges > 0u);
+      BOOST_TEST(r.report.interior_points == r.report.steiner_points_on_edges + r.report.steiner_points_on_faces);
+    }
+}

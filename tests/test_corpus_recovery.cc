@@ -1,0 +1,84 @@
+// Algorithm 1 on every valid OFF model of the shared corpus
+// (../shared/corpus/MANIFEST.tsv, valid_solid == yes).  A success must
+// keep every property (tests/mesh_properties.h); a failure must be honest:
+// reasons given, no mesh returned.  The models that succeed today are a
+// floor: losing one is a regression.  Prints the paper's Table 2 per model.
+#define BOOST_TEST_MODULE corpus_recovery
+#include <intact/io/read_off.h>
+#include <intact/recovery/recover_boundary.h>
+
+#include "mesh_properties.h"
+
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+using namespace intact;
+
+namespace
+{
+  const std::string corpus = INTACT_CORPUS_DIR;
+
+  std::vector<std::string>
+  valid_off_models()
+  {
+    std::ifstream manifest(corpus + "/MANIFEST.tsv");
+    std::string line;
+    std::getline(manifest, line); // header
+    std::vector<std::string> models;
+    while (std::getline(manifest, line))
+      {
+        std::vector<std::string> column;
+        std::istringstream s(line);
+        for (std::string c; std::getline(s, c, '\t');)
+          column.push_back(c);
+        if (column.size() > 9 && column[9] == "yes" && column[0].size() > 4 &&
+            column[0].compare(column[0].size() - 4, 4, ".off") == 0)
+          models.push_back(column[0]);
+      }
+    return models;
+  }
+
+  const std::vector<std::string> must_succeed = {
+    "cgal/regular_tetrahedron.off", "cgal/cube.off", "cgal/star.off", "cgal/3torus.off", "cgal/P.off",
+    "cgal/hole.off", "cgal/u.off", "cgal/mpi_triang.off", "cgal/double-torus-example.off", "cgal/elephant.off",
+    "cgal/am.off", "cgal/blob-closed.off", "cgal/cactus.off", "cgal/eight.off", "cgal/helmet.off", "cgal/knot.off",
+    "cgal/knot1.off", "cgal/pinion_small.off", "cgal/sphere.off", "cgal/step.off"};
+} // namespace
+
+BOOST_AUTO_TEST_CASE(every_valid_off_model)
+{
+  const auto models = valid_off_models();
+  BOOST_TEST_REQUIRE(models.size() >= must_succeed.size());
+  unsigned int n_success = 0;
+  for (const std::string &name : models)
+    BOOST_TEST_CONTEXT(name)
+    {
+      const SurfaceMesh s = read_off(corpus + "/" + name);
+      const BoundaryRecovery r = recover_boundary(s);
+      const RecoveryReport &t = r.report;
+      BOOST_TEST_MESSAGE(name << ": " << (t.success ? "ok" : "FAILED") << " triangles " << t.input_triangles
+                              << " missing edges " << t.missing_edges_after_delaunay << "->"
+                              << t.missing_edges_after_flips << " faces " << t.missing_faces_after_delaunay << "->"
+                              << t.missing_faces_after_flips << " steiner " << t.steiner_points_on_edges << "+"
+                              << t.steiner_points_on_faces << " locked " << t.locked_points << " iterations "
+                              << t.suppression_iterations << " remaining " << t.boundary_steiner_points_remaining
+                              << " seconds " << t.seconds.at("total"));
+      if (t.success)
+        {
+          ++n_success;
+          BOOST_TEST(t.boundary_steiner_points_remaining == 0u);
+          testing::check_recovered_mesh(s, r.mesh);
+        }
+      else
+        {
+          BOOST_TEST(!t.failures.empty());
+          BOOST_TEST(r.mesh.tets.empty());
+          const bool expected = std::find(must_succeed.begin(), must_succeed.end(), name) != must_succeed.end();
+          BOOST_TEST(!expected, name << " recovered before: " << t.failures.front());
+        }
+    }
+  BOOST_TEST_MESSAGE(n_success << " of " << models.size() << " valid OFF models recovered");
+}

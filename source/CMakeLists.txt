@@ -26,9 +26,11 @@ add_library(intact SHARED
   recovery/find_missing_constraints.cc
   recovery/recover_edge_by_flips.cc
   recovery/recover_face_by_flips.cc
+  recovery/recover_edge_in_plane.cc
   recovery/recover_segment.cc
   recovery/boundary_constraints.cc
   recovery/split_edge.cc
+  recovery/collapse_point.cc
   recovery/recover_facet.cc
   recovery/remove_exterior.cc
   recovery/suppress_steiner_point.cc

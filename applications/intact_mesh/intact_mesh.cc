@@ -112,6 +112,7 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                  "  missing            edges %zu -> %zu after flips, faces %zu -> %zu after flips\n"
                  "  Steiner points     %zu on edges (max %zu per edge), %zu on faces (max %zu per face)\n"
                  "  suppression        %zu iterations, %zu locked, relocated %zu by Laplacian, %zu by LP\n"
+                 "  locked points      %zu face swaps, %zu collapsed onto a neighbour\n"
                  "  boundary Steiner   %zu remaining\n"
                  "  output             %zu tets, %zu points (%zu interior), %zu regions\n"
                  "  time               %.3f s\n",
@@ -119,7 +120,8 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                  r.missing_edges_after_delaunay, r.missing_edges_after_flips, r.missing_faces_after_delaunay,
                  r.missing_faces_after_flips, r.steiner_points_on_edges, r.max_steiner_per_edge,
                  r.steiner_points_on_faces, r.max_steiner_per_face, r.suppression_iterations, r.locked_points,
-                 r.relocations_laplacian, r.relocations_lp, r.boundary_steiner_points_remaining, r.tets, r.points,
+                 r.relocations_laplacian, r.relocations_lp, r.face_swaps, r.collapsed_points,
+                 r.boundary_steiner_points_remaining, r.tets, r.points,
                  r.interior_points, r.regions, r.seconds.count("total") ? r.seconds.at("total") : 0.0);
   }
 } // namespace

@@ -6,6 +6,7 @@
 #include <intact/recovery/find_missing_constraints.h>
 #include <intact/recovery/recover_boundary.h>
 #include <intact/recovery/recover_edge_by_flips.h>
+#include <intact/recovery/recover_edge_in_plane.h>
 #include <intact/recovery/recover_face_by_flips.h>
 #include <intact/recovery/recover_facet.h>
 #include <intact/recovery/recover_segment.h>
@@ -109,7 +110,8 @@ namespace intact
       run.report.missing_edges_after_delaunay = m0.missing_edges.size();
       run.report.missing_faces_after_delaunay = m0.missing_triangles.size();
       for (const auto &e : m0.missing_edges)
-        if (recover_edge_by_flips(run.mesh, e[0], e[1]).status == EdgeRecovery::Status::recovered)
+        if (recover_edge_by_flips(run.mesh, e[0], e[1]).status == EdgeRecovery::Status::recovered ||
+            recover_edge_in_plane(run.mesh, e[0], e[1]).status == EdgeRecovery::Status::recovered)
           mark_edge_constrained(run.mesh, e[0], e[1], run.scratch);
       for (const std::size_t k : m0.missing_triangles)
         {
@@ -213,6 +215,8 @@ namespace intact
           run.report.locked_points += r.locked;
           run.report.relocations_laplacian += r.by_laplacian;
           run.report.relocations_lp += r.by_linear_programming;
+          run.report.face_swaps += r.face_swaps;
+          run.report.collapsed_points += r.collapsed;
           if (failed.size() == todo.size() && r.iterations == 0)
             break;
           todo.swap(failed);
@@ -346,6 +350,7 @@ namespace intact
     report.seconds["total"] = std::chrono::duration<double>(Clock::now() - start).count();
     if (!report.success)
       return result;
+    number_regions(run.mesh, run.bc, surface, run.tet_region);
     result.mesh = extract(run);
     report.tets = result.mesh.tets.size();
     report.points = result.mesh.points.size();
@@ -374,6 +379,8 @@ namespace intact
       {"locked_points", locked_points},
       {"relocations_laplacian", relocations_laplacian},
       {"relocations_lp", relocations_lp},
+      {"face_swaps", face_swaps},
+      {"collapsed_points", collapsed_points},
       {"boundary_steiner_points_remaining", boundary_steiner_points_remaining},
       {"interior_points", interior_points},
       {"tets", tets},

@@ -1,5 +1,3 @@
-#include <cstdio>
-#include <cstdlib>
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/edge_ring.h>
 #include <intact/mesh/find_simplex.h>
@@ -43,14 +41,8 @@ namespace intact
      */
     Tiling
     find_tiling(TetMesh &mesh, const std::vector<VertexId> &points, const FacetPlane &plane,
-                const std::vector<DirectedEdge> &boundary, const std::map<VertexId, unsigned int> &on_edges,
-                std::vector<TetId> &scratch)
+                const std::vector<DirectedEdge> &boundary, std::vector<TetId> &scratch)
     {
-      // Three points of one edge chain are collinear up to rounding: never a subface.
-      auto chain_mask = [&](VertexId v) {
-        const auto it = on_edges.find(v);
-        return it == on_edges.end() ? 0u : it->second;
-      };
       Tiling tiling;
       std::map<DirectedEdge, bool> open;
       std::vector<DirectedEdge> stack(boundary.rbegin(), boundary.rend());
@@ -185,12 +177,9 @@ namespace intact
     const auto &tri = surface.triangles[facet];
     const FacetPlane plane(surface.points[tri[0]], surface.points[tri[1]], surface.points[tri[2]]);
     std::vector<DirectedEdge> boundary;
-    std::map<VertexId, unsigned int> on_edges;
     for (unsigned int k = 0; k < 3; ++k)
       {
         const auto &chain = bc.chains[bc.facet_edges[facet][k]];
-        for (const VertexId v : chain)
-          on_edges[v] |= 1u << k;
         const bool forward = chain.front() == tri[k];
         for (std::size_t i = 0; i + 1 < chain.size(); ++i)
           boundary.push_back(forward ? DirectedEdge{chain[i], chain[i + 1]}
@@ -203,7 +192,7 @@ namespace intact
     for (;;)
       {
         const std::vector<VertexId> points = bc.facet_points(surface, facet);
-        const Tiling tiling = find_tiling(mesh, points, plane, boundary, on_edges, scratch);
+        const Tiling tiling = find_tiling(mesh, points, plane, boundary, scratch);
         if (tiling.complete)
           {
             for (const auto &f : tiling.faces)
@@ -236,16 +225,6 @@ namespace intact
             break;
           }
         const auto [x, y] = tiling.stuck;
-        if (getenv("INTACT_DEBUG")) {
-          fprintf(stderr, "facet %u stuck %u->%u faces %zu pts", facet, x, y, tiling.faces.size());
-          for (auto p : points) fprintf(stderr, " %u", p);
-          fprintf(stderr, "\n ring:");
-          for (auto z : edge_ring_vertices(mesh, x, y, scratch)) {
-            if (z == infinite_vertex) { fprintf(stderr, " inf"); continue; }
-            fprintf(stderr, " %u(on=%d,s2=%d,s3=%d)", z, int(std::binary_search(points.begin(), points.end(), z)), plane.side2d(mesh.point(x), mesh.point(y), mesh.point(z)), plane.side3d(mesh.point(z)));
-          }
-          fprintf(stderr, "\n");
-        }
         const Candidate next = next_steiner_point(mesh, plane, points, x, y, n_fallback, scratch);
         // First the crossing point itself, splitting the crossing edge; else
         // a Delaunay insertion inside the crossed tet.

@@ -2,6 +2,7 @@
 #include <intact/mesh/vertex_star.h>
 
 #include <algorithm>
+#include <intact/recovery/collapse_point.h>
 #include <intact/recovery/flip_23.h>
 #include <intact/recovery/remove_edge.h>
 #include <intact/recovery/relocate_suppressed.h>
@@ -119,6 +120,10 @@ namespace intact
             result.locked += is_locked(mesh, v, solver, scratch);
           }
       }
+    // Unlocking costs LPs and flips for every pending point: a few passes
+    // settle what they can, more only repeat the same refusals.
+    constexpr unsigned int max_unlock_passes = 6;
+    unsigned int unlock_passes = 0;
     for (unsigned int round = 0; round < max_rounds && !pending.empty(); ++round)
       {
         // A round moves only the points unlocked when it starts (the
@@ -143,12 +148,28 @@ namespace intact
         if (still.size() == pending.size())
           {
             // No point moved: face swaps around the locked ones (§4).
+            // No point moved.  A locked point that can collapse onto a
+            // neighbour leaves the mesh; the others try to get room from
+            // their neighbours, then from face swaps (§4).
+            if (++unlock_passes > max_unlock_passes)
+              break;
             bool unlocked = false;
+            std::vector<VertexId> kept;
             for (const VertexId v : still)
+              if (collapse_point(mesh, v).done)
+                {
+                  bc.steiner[bc.steiner_of_vertex.at(v)].state = SteinerState::interior;
+                  ++result.collapsed;
+                  unlocked = true;
+                }
+              else
+                kept.push_back(v);
+            for (const VertexId v : kept)
               unlocked = unlock_by_moving_neighbours(mesh, bc, v, solver) ||
                          unlock_by_flips(mesh, v, solver, result.face_swaps) || unlocked;
             if (!unlocked)
               break;
+            pending.swap(kept);
             continue;
           }
         ++result.iterations;

@@ -55,14 +55,12 @@ namespace intact
     }
   } // namespace
 
-  RegionAssignment
-  remove_exterior(TetMesh &mesh, const BoundaryConstraints &bc, const SurfaceMesh &surface,
-                  std::vector<int> &tet_region)
+  unsigned int
+  number_regions(const TetMesh &mesh, const BoundaryConstraints &bc, const SurfaceMesh &surface,
+                 std::vector<int> &tet_region)
   {
-    RegionAssignment result;
     int n_cells = 0;
     const std::vector<int> cell = find_cells(mesh, n_cells);
-
     // Order the inner cells by (smallest input triangle on the boundary, side).
     constexpr std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
     std::vector<std::uint64_t> key(n_cells, none);
@@ -88,7 +86,21 @@ namespace intact
     std::vector<int> region_of_cell(n_cells, 0);
     for (std::size_t i = 0; i < order.size(); ++i)
       region_of_cell[order[i]] = static_cast<int>(i + 1);
-    result.n_regions = static_cast<unsigned int>(order.size());
+
+    tet_region.assign(mesh.n_tet_slots(), 0);
+    for (TetId t = 0; t < cell.size(); ++t)
+      if (!mesh.is_deleted(t) && cell[t] > 0)
+        tet_region[t] = region_of_cell[cell[t]];
+    return static_cast<unsigned int>(order.size());
+  }
+
+  RegionAssignment
+  remove_exterior(TetMesh &mesh, const BoundaryConstraints &bc, const SurfaceMesh &surface,
+                  std::vector<int> &tet_region)
+  {
+    RegionAssignment result;
+    int n_cells = 0;
+    const std::vector<int> cell = find_cells(mesh, n_cells);
 
     // New ghosts on the faces between the domain and the exterior.
     struct GhostEdge
@@ -109,10 +121,6 @@ namespace intact
           mesh.delete_tet(t);
           ++result.n_removed_tets;
         }
-    tet_region.assign(mesh.n_tet_slots(), 0);
-    for (TetId t = 0; t < cell.size(); ++t)
-      if (!mesh.is_deleted(t) && cell[t] > 0)
-        tet_region[t] = region_of_cell[cell[t]];
     for (const auto &[inner, g] : boundary)
       {
         const TetId ghost = mesh.create_tet(g[0], g[1], g[2], g[3]);
@@ -139,9 +147,6 @@ namespace intact
                 (a == invalid_vertex ? a : b) = g[fv[i]];
             ghost_edges.push_back({(std::uint64_t(std::min(a, b)) << 32) | std::max(a, b), make_face(ghost, f)});
           }
-        if (tet_region.size() < mesh.n_tet_slots())
-          tet_region.resize(mesh.n_tet_slots(), 0);
-        tet_region[ghost] = 0;
       }
     std::sort(ghost_edges.begin(), ghost_edges.end(),
               [](const GhostEdge &a, const GhostEdge &b) { return a.key != b.key ? a.key < b.key : a.face < b.face; });
@@ -165,6 +170,7 @@ namespace intact
         for (unsigned int i = 0; i < 4; ++i)
           if (mesh.vertex(t, i) != infinite_vertex)
             mesh.set_vertex_tet(mesh.vertex(t, i), t);
+    result.n_regions = number_regions(mesh, bc, surface, tet_region);
     return result;
   }
 } // namespace intact

@@ -132,12 +132,6 @@ namespace intact
       return 0;
     }
 
-    FaceKey
-    key_of(const std::array<VertexId, 4> &t, const unsigned int f)
-    {
-      const auto &fv = tet_numbering::face_vertex[f];
-      return make_face_key(t[fv[0]], t[fv[1]], t[fv[2]]);
-    }
   } // namespace
 
   Suppression
@@ -242,7 +236,7 @@ namespace intact
           {
             apex[k] = mesh.is_ghost(t) ? infinite_vertex : n_real == 0 ? s : copy_base - n_real;
             n_real += !mesh.is_ghost(t);
-            region[k] = tet_region[t];
+            region[k] = t < tet_region.size() ? tet_region[t] : 0;
           }
         if (mesh.is_ghost(t) != (apex[k] == infinite_vertex))
           return fail("a sector of its star mixes ghost and real tets");

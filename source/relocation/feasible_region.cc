@@ -30,6 +30,9 @@ namespace intact
     glp_init_smcp(&glpk->parameters);
     glpk->parameters.msg_lev = GLP_MSG_OFF;
     glpk->parameters.meth = GLP_DUALP;
+    // A star has tens of faces: a few hundred pivots are plenty, and a
+    // degenerate LP must not cycle for ever (it then counts as locked).
+    glpk->parameters.it_lim = 2000;
   }
 
   FeasibleRegionSolver::~FeasibleRegionSolver()

@@ -42,6 +42,9 @@ namespace intact
     std::size_t max_steiner_per_edge = 0, max_steiner_per_face = 0;
     std::size_t suppression_iterations = 0, locked_points = 0;
     std::size_t relocations_laplacian = 0, relocations_lp = 0;
+    /// Beyond the paper: flips made for locked points, and locked points
+    /// removed by collapsing them onto a neighbour.
+    std::size_t face_swaps = 0, collapsed_points = 0;
     std::size_t boundary_steiner_points_remaining = 0;
     std::size_t interior_points = 0, tets = 0, points = 0, regions = 0;
     /// Wall seconds per phase, and "total".

@@ -55,6 +55,8 @@ namespace intact
     unsigned int by_linear_programming = 0;
     /// Flips made to unlock points that no round could move.
     unsigned int face_swaps = 0;
+    /// Locked points removed from the mesh by collapse_point().
+    unsigned int collapsed = 0;
     /// Points that could not be moved at all.
     std::vector<VertexId> remaining;
   };

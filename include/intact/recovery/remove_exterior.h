@@ -31,6 +31,18 @@ namespace intact
    * numbered by the smallest input triangle on their boundary, the cell
    * behind it (on the side its normal points away from) first.
    */
+  /**
+   * Sets tet_region (resized to the slot count) from the cells of the mesh
+   * cut by its constrained faces: 0 for the cell of the ghosts, 1.. for the
+   * others, numbered by the smallest input triangle on their boundary, the
+   * cell on its negative side first.  Flips and relocations never cross a
+   * constrained face, so the numbering is the same before and after them.
+   * Returns the number of regions.
+   */
+  unsigned int
+  number_regions(const TetMesh &mesh, const BoundaryConstraints &bc, const SurfaceMesh &surface,
+                 std::vector<int> &tet_region);
+
   RegionAssignment
   remove_exterior(TetMesh &mesh, const BoundaryConstraints &bc, const SurfaceMesh &surface,
                   std::vector<int> &tet_region);

@@ -39,6 +39,7 @@ add_library(intact SHARED
   recovery/recover_boundary.cc
   io/triangulate_polygon.cc
   io/read_off.cc
+  io/read_obj.cc
   io/write_atomically.cc
   io/write_msh.cc
 )

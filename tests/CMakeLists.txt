@@ -27,6 +27,7 @@ intact_test(test_find_missing_constraints)
 intact_test(test_recover_edge)
 intact_test(test_constrained_insertion)
 intact_test(test_io_off)
+intact_test(test_io_obj)
 # Tests read the shared corpus in place (never copied into the repository).
 get_filename_component(INTACT_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" ABSOLUTE)
 target_compile_definitions(test_io_off PRIVATE INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")

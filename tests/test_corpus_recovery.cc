@@ -1,10 +1,10 @@
-// Algorithm 1 on every valid OFF model of the shared corpus
+// Algorithm 1 on every valid OFF and OBJ model of the shared corpus
 // (../shared/corpus/MANIFEST.tsv, valid_solid == yes).  A success must
 // keep every property (tests/mesh_properties.h); a failure must be honest:
 // reasons given, no mesh returned.  The models that succeed today are a
 // floor: losing one is a regression.  Prints the paper's Table 2 per model.
 #define BOOST_TEST_MODULE corpus_recovery
-#include <intact/io/read_off.h>
+#include <intact/io/read_obj.h>
 #include <intact/recovery/recover_boundary.h>
 
 #include "mesh_properties.h"
@@ -22,7 +22,7 @@ namespace
   const std::string corpus = INTACT_CORPUS_DIR;
 
   std::vector<std::string>
-  valid_off_models()
+  valid_models()
   {
     std::ifstream manifest(corpus + "/MANIFEST.tsv");
     std::string line;
@@ -34,9 +34,10 @@ namespace
         std::istringstream s(line);
         for (std::string c; std::getline(s, c, '\t');)
           column.push_back(c);
-        if (column.size() > 9 && column[9] == "yes" && column[0].size() > 4 &&
-            column[0].compare(column[0].size() - 4, 4, ".off") == 0)
-          models.push_back(column[0]);
+        const std::string &name = column.empty() ? line : column[0];
+        const std::string extension = name.size() > 4 ? name.substr(name.size() - 4) : "";
+        if (column.size() > 9 && column[9] == "yes" && (extension == ".off" || extension == ".obj"))
+          models.push_back(name);
       }
     return models;
   }
@@ -45,18 +46,20 @@ namespace
     "cgal/regular_tetrahedron.off", "cgal/cube.off", "cgal/star.off", "cgal/3torus.off", "cgal/P.off",
     "cgal/hole.off", "cgal/u.off", "cgal/mpi_triang.off", "cgal/double-torus-example.off", "cgal/elephant.off",
     "cgal/am.off", "cgal/blob-closed.off", "cgal/cactus.off", "cgal/eight.off", "cgal/helmet.off", "cgal/knot.off",
-    "cgal/knot1.off", "cgal/pinion_small.off", "cgal/sphere.off", "cgal/step.off"};
+    "cgal/knot1.off", "cgal/pinion_small.off", "cgal/sphere.off", "cgal/step.off", "polyfem/left_box.obj",
+    "polyfem/middle_box.obj", "polyfem/right_box.obj", "draco/multiple_tetrahedrons.obj", "odedstein/hammer.obj",
+    "odedstein/nefertiti-lowres.obj"};
 } // namespace
 
 BOOST_AUTO_TEST_CASE(every_valid_off_model)
 {
-  const auto models = valid_off_models();
+  const auto models = valid_models();
   BOOST_TEST_REQUIRE(models.size() >= must_succeed.size());
   unsigned int n_success = 0;
   for (const std::string &name : models)
     BOOST_TEST_CONTEXT(name)
     {
-      const SurfaceMesh s = read_off(corpus + "/" + name);
+      const SurfaceMesh s = read_surface(corpus + "/" + name);
       const BoundaryRecovery r = recover_boundary(s);
       const RecoveryReport &t = r.report;
       BOOST_TEST_MESSAGE(name << ": " << (t.success ? "ok" : "FAILED") << " triangles " << t.input_triangles
@@ -80,5 +83,5 @@ BOOST_AUTO_TEST_CASE(every_valid_off_model)
           BOOST_TEST(!expected, name << " recovered before: " << t.failures.front());
         }
     }
-  BOOST_TEST_MESSAGE(n_success << " of " << models.size() << " valid OFF models recovered");
+  BOOST_TEST_MESSAGE(n_success << " of " << models.size() << " valid OFF and OBJ models recovered");
 }

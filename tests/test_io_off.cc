@@ -8,6 +8,8 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -71,7 +73,8 @@ BOOST_AUTO_TEST_CASE(corpus_files_read_as_the_manifest_says)
   const SurfaceMesh torus = read_off(corpus + "/cgal/3torus.off");
   BOOST_TEST(torus.points.size() == 19u);
   BOOST_TEST(torus.triangles.size() == 46u);
-  BOOST_TEST(torus.tags.back() == 22);
+  BOOST_TEST(torus.polygon_of.back() == 22u);
+  BOOST_TEST(std::all_of(torus.tags.begin(), torus.tags.end(), [](int t) { return t == 0; }));
 }
 
 BOOST_AUTO_TEST_CASE(non_convex_planar_facet_is_triangulated_without_new_vertices)

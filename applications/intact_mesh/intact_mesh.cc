@@ -5,7 +5,7 @@
 // boundary recovery could not finish (nothing is written then).
 
 #include <intact/io/input_error.h>
-#include <intact/io/read_off.h>
+#include <intact/io/read_obj.h>
 #include <intact/io/write_atomically.h>
 #include <intact/io/write_msh.h>
 #include <intact/recovery/recover_boundary.h>
@@ -25,7 +25,7 @@ INPUT.  Every input triangle is a face of the result, every boundary face
 is an input triangle, and no vertex other than an input vertex lies on the
 boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
 
-  INPUT                 surface mesh: .off (OFF, COFF, NOFF)
+  INPUT                 surface mesh: .off (OFF, COFF, NOFF) or .obj
   -o, --output FILE     volume mesh: .msh (Gmsh 4.1) or .mesh (MEDIT);
                         written only on success, atomically
   --stats FILE          the run report (the paper's Table 2) as JSON;
@@ -147,7 +147,7 @@ main(int argc, char **argv)
   intact::SurfaceMesh surface;
   try
     {
-      surface = intact::read_off(args.input);
+      surface = intact::read_surface(args.input);
     }
   catch (const intact::InputError &e)
     {

@@ -1,6 +1,8 @@
 #include <intact/io/read_off.h>
 #include <intact/io/triangulate_polygon.h>
 
+#include "io/line_reader.h"
+
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -27,72 +29,10 @@ namespace intact
     , problem(problem_)
   {}
 
-  namespace
-  {
-    /// Lines of a text file without comments, with their 1-based numbers.
-    class LineReader
-    {
-    public:
-      explicit LineReader(const std::string &path)
-        : path(path)
-        , in(path)
-      {
-        if (!in)
-          throw InputError(path, 0, "cannot open the file");
-      }
-
-      /// The next line with content, or false at the end of the file.
-      bool
-      next(std::string &line)
-      {
-        while (std::getline(in, line))
-          {
-            ++number;
-            if (const auto hash = line.find('#'); hash != std::string::npos)
-              line.erase(hash);
-            if (line.find_first_not_of(" \t\r") != std::string::npos)
-              return true;
-          }
-        return false;
-      }
-
-      void
-      require(std::string &line, const std::string &what)
-      {
-        if (!next(line))
-          fail("the file ends before " + what);
-      }
-
-      [[noreturn]] void
-      fail(const std::string &problem) const
-      {
-        throw InputError(path, number, problem);
-      }
-
-      const std::string path;
-      std::size_t number = 0;
-
-    private:
-      std::ifstream in;
-    };
-
-    /// Reads whitespace-separated numbers of one line.
-    template <typename T>
-    bool
-    parse(std::istringstream &s, T &value)
-    {
-      std::string token;
-      if (!(s >> token))
-        return false;
-      const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
-      return error == std::errc() && end == token.data() + token.size();
-    }
-  } // namespace
-
   SurfaceMesh
   read_off(const std::string &path)
   {
-    LineReader reader(path);
+    internal::LineReader reader(path);
     std::string line;
     reader.require(line, "the OFF header");
     std::istringstream header(line);
@@ -109,7 +49,7 @@ namespace intact
       line = rest;
     std::istringstream counts(line);
     long long n_vertices = -1, n_faces = -1;
-    if (!parse(counts, n_vertices) || !parse(counts, n_faces))
+    if (!internal::parse(counts, n_vertices) || !internal::parse(counts, n_faces))
       reader.fail("expected the vertex and facet counts");
     if (n_vertices < 0 || n_faces < 0)
       reader.fail("negative count");
@@ -122,7 +62,7 @@ namespace intact
         std::istringstream s(line);
         Point3 p;
         for (double &x : p)
-          if (!parse(s, x))
+          if (!internal::parse(s, x))
             reader.fail("vertex " + std::to_string(i) + ": expected three numbers");
         if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
           reader.fail("vertex " + std::to_string(i) + " has a non-finite coordinate " + to_string(p));
@@ -133,13 +73,13 @@ namespace intact
         reader.require(line, "facet " + std::to_string(f) + " of " + std::to_string(n_faces));
         std::istringstream s(line);
         long long k = 0;
-        if (!parse(s, k) || k < 0)
+        if (!internal::parse(s, k) || k < 0)
           reader.fail("facet " + std::to_string(f) + ": expected its vertex count");
         std::vector<VertexId> polygon;
         for (long long j = 0; j < k; ++j)
           {
             long long index = -1;
-            if (!parse(s, index))
+            if (!internal::parse(s, index))
               reader.fail("facet " + std::to_string(f) + ": expected " + std::to_string(k) + " vertex indices");
             if (index < 0 || index >= n_vertices)
               reader.fail("facet " + std::to_string(f) + " names vertex " + std::to_string(index) + ", outside 0.." +
@@ -153,7 +93,8 @@ namespace intact
         for (const auto &t : *triangles)
           {
             surface.triangles.push_back(t);
-            surface.tags.push_back(static_cast<int>(f));
+            surface.tags.push_back(0); // OFF names no surfaces
+            surface.polygon_of.push_back(static_cast<std::uint32_t>(f));
           }
       }
     return surface;

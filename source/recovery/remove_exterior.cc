@@ -23,9 +23,11 @@ namespace intact
           {
             if (mesh.is_deleted(t) || cell[t] >= 0 || (pass == 0 && !mesh.is_ghost(t)))
               continue;
-            if (pass == 0 && n_cells > 0)
-              continue; // every ghost is already in cell 0
-            const int c = n_cells++;
+            // Every ghost is in cell 0, also when the ghosts close several
+            // separate shells and so are not connected to each other.
+            const int c = pass == 0 ? 0 : n_cells++;
+            if (pass == 0)
+              n_cells = 1;
             cell[t] = c;
             stack.assign(1, t);
             while (!stack.empty())

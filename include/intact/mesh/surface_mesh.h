@@ -7,6 +7,7 @@
 #include <intact/base/types.h>
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace intact
@@ -18,5 +19,8 @@ namespace intact
     std::vector<Point3> points;
     std::vector<std::array<VertexId, 3>> triangles;
     std::vector<int> tags;
+    /// For messages: the polygon of the input file each triangle comes from
+    /// (readers fill it; empty means triangle k is polygon k).
+    std::vector<std::uint32_t> polygon_of;
   };
 } // namespace intact

@@ -1,0 +1,76 @@
+/**
+ * @file
+ * Line-oriented reading of text mesh formats: comments stripped, 1-based
+ * line numbers for every error.  Private to the library.
+ */
+#pragma once
+
+#include <intact/io/input_error.h>
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace intact::internal
+{
+    /// Lines of a text file without comments, with their 1-based numbers.
+    class LineReader
+    {
+    public:
+      explicit LineReader(const std::string &path)
+        : path(path)
+        , in(path)
+      {
+        if (!in)
+          throw InputError(path, 0, "cannot open the file");
+      }
+
+      /// The next line with content, or false at the end of the file.
+      bool
+      next(std::string &line)
+      {
+        while (std::getline(in, line))
+          {
+            ++number;
+            if (const auto hash = line.find('#'); hash != std::string::npos)
+              line.erase(hash);
+            if (line.find_first_not_of(" \t\r") != std::string::npos)
+              return true;
+          }
+        return false;
+      }
+
+      void
+      require(std::string &line, const std::string &what)
+      {
+        if (!next(line))
+          fail("the file ends before " + what);
+      }
+
+      [[noreturn]] void
+      fail(const std::string &problem) const
+      {
+        throw InputError(path, number, problem);
+      }
+
+      const std::string path;
+      std::size_t number = 0;
+
+    private:
+      std::ifstream in;
+    };
+
+    /// Reads whitespace-separated numbers of one line.
+    template <typename T>
+    bool
+    parse(std::istringstream &s, T &value)
+    {
+      std::string token;
+      if (!(s >> token))
+        return false;
+      const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+      return error == std::errc() && end == token.data() + token.size();
+    }
+
+} // namespace intact::internal

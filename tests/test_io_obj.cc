@@ -1,0 +1,61 @@
+// The OBJ reader: the record forms real files use, and errors that name
+// the line and the element.
+#define BOOST_TEST_MODULE io_obj
+#include <intact/io/read_obj.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace intact;
+
+namespace
+{
+  std::string
+  write_temp(const std::string &name, const std::string &text)
+  {
+    const auto path = std::filesystem::temp_directory_path() / ("intact_test_io_obj_" + name);
+    std::ofstream(path) << text;
+    return path.string();
+  }
+
+  const std::string tetrahedron = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
+} // namespace
+
+BOOST_AUTO_TEST_CASE(slashes_negative_indices_quads_and_groups)
+{
+  const std::string text = "# a comment\nmtllib x.mtl\no first\n" + tetrahedron +
+                           "vt 0 0\nvn 0 0 1\ns off\nf 1/1/1 3/1/1 2/1/1\nf 1//1 2//1 4//1\n"
+                           "g second\nf -4 -1 -2\nf 2 3 4\nv 2 0 0\nv 2 1 0\nf 2 5 6 3\n";
+  const SurfaceMesh s = read_obj(write_temp("forms.obj", text));
+  BOOST_TEST(s.points.size() == 6u);
+  BOOST_TEST(s.triangles.size() == 6u); // four triangles and a quad
+  BOOST_TEST((s.triangles[2] == std::array<VertexId, 3>{0, 3, 2}));
+  BOOST_TEST(s.tags[0] == 0);
+  BOOST_TEST(s.tags[2] == 1);
+  BOOST_TEST(s.polygon_of.back() == 4u);
+}
+
+BOOST_AUTO_TEST_CASE(errors_name_the_line)
+{
+  auto message = [](const std::string &name, const std::string &text) {
+    try
+      {
+        read_obj(write_temp(name, text));
+      }
+    catch (const InputError &e)
+      {
+        return std::string(e.what());
+      }
+    return std::string("no error");
+  };
+  BOOST_TEST(message("range.obj", tetrahedron + "f 1 2 9\n").find(":5: face 1 names vertex 9") != std::string::npos);
+  BOOST_TEST(message("zero.obj", tetrahedron + "f 0 1 2\n").find("'0' is not a vertex index") != std::string::npos);
+  BOOST_TEST(message("nan.obj", "v 0 nan 0\n").find(":1: vertex 1 has a non-finite") != std::string::npos);
+  BOOST_TEST(message("short.obj", "v 0 0\n").find("expected three numbers") != std::string::npos);
+  BOOST_TEST(message("empty.obj", tetrahedron).find("no faces") != std::string::npos);
+  BOOST_TEST(message("bent.obj", tetrahedron + "f 1 2 3 4\n").find("face 1") != std::string::npos);
+  BOOST_CHECK_THROW(read_surface(write_temp("x.stp", "x")), InputError);
+  BOOST_CHECK_THROW(read_obj("/nonexistent/x.obj"), InputError);
+}

@@ -36,6 +36,8 @@ namespace intact
       InsertWorkspace workspace;
       std::vector<int> tet_region;
       std::vector<TetId> scratch;
+      /// What flips left missing (Step 3), for Step 4.
+      MissingConstraints after_flips;
       Clock::time_point phase_start = Clock::now();
 
       void
@@ -118,9 +120,9 @@ namespace intact
           const auto &t = run.surface.triangles[k];
           recover_face_by_flips(run.mesh, t[0], t[1], t[2]);
         }
-      const MissingConstraints m1 = find_missing_constraints(run.mesh, run.surface, true);
-      run.report.missing_edges_after_flips = m1.missing_edges.size();
-      run.report.missing_faces_after_flips = m1.missing_triangles.size();
+      run.after_flips = find_missing_constraints(run.mesh, run.surface, true);
+      run.report.missing_edges_after_flips = run.after_flips.missing_edges.size();
+      run.report.missing_faces_after_flips = run.after_flips.missing_triangles.size();
       run.phase_done("flips");
     }
 
@@ -131,9 +133,8 @@ namespace intact
       auto &bc = run.bc;
       bc = BoundaryConstraints::from_surface(run.surface);
       std::vector<std::uint32_t> missing;
-      for (std::uint32_t e = 0; e < bc.edges.size(); ++e)
-        if (find_edge_tet(run.mesh, bc.edges[e][0], bc.edges[e][1], run.scratch) == invalid_tet)
-          missing.push_back(e);
+      for (const auto &e : run.after_flips.missing_edges)
+        missing.push_back(bc.edge_index(e[0], e[1]));
       for (std::size_t i = 0; i < missing.size(); ++i)
         {
           run.progress("edge recovery", i, missing.size());
@@ -156,21 +157,18 @@ namespace intact
       run.report.steiner_points_on_edges = bc.steiner.size();
       if (!run.report.failures.empty())
         return false;
-      for (std::uint32_t k = 0; k < run.surface.triangles.size(); ++k)
-        {
-          const auto &t = run.surface.triangles[k];
-          // A triangle with a split edge is not recovered even if flips
-          // have since made a face of its corners.
-          bool split = false;
-          for (const std::uint32_t e : bc.facet_edges[k])
-            split = split || bc.chains[e].size() > 2;
-          const FaceRef r = split ? invalid_face : find_face(run.mesh, t[0], t[1], t[2], run.scratch);
-          if (r != invalid_face)
+      // The triangles flips recovered are faces, constrained since Step 3.
+      {
+        std::vector<char> missing_triangle(run.surface.triangles.size(), 0);
+        for (const std::size_t k : run.after_flips.missing_triangles)
+          missing_triangle[k] = 1;
+        for (std::uint32_t k = 0; k < run.surface.triangles.size(); ++k)
+          if (!missing_triangle[k])
             {
-              set_face_constrained(run.mesh, r);
+              const auto &t = run.surface.triangles[k];
               bc.subfaces[make_face_key(t[0], t[1], t[2])] = k;
             }
-        }
+      }
       for (std::uint32_t k = 0; k < run.surface.triangles.size(); ++k)
         {
           const auto &t = run.surface.triangles[k];
@@ -326,7 +324,7 @@ namespace intact
     report.input_vertices = surface.points.size();
     report.input_triangles = surface.triangles.size();
     const auto start = Clock::now();
-    Run run{surface, options, report, {}, {}, {}, {}, {}};
+    Run run{surface, options, report, {}, {}, {}, {}, {}, {}};
     delaunay_and_flips(run);
     if (insert_steiner_points(run))
       {

@@ -51,5 +51,6 @@ set_tests_properties(test_corpus_recovery PROPERTIES LABELS "corpus")
 
 # The command-line tool from the outside.
 add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:intact-mesh>
-                               ${PROJECT_SOURCE_DIR}/meshes ${CMAKE_CURRENT_BINARY_DIR}/cli)
-set_tests_properties(test_cli PROPERTIES LABELS "unit")
+                               $<TARGET_FILE:intact-check> ${PROJECT_SOURCE_DIR}/meshes ${INTACT_CORPUS_DIR}
+                               ${CMAKE_CURRENT_BINARY_DIR}/cli)
+set_tests_properties(test_cli PROPERTIES LABELS "corpus")

@@ -1,9 +1,9 @@
 #!/bin/bash
 # intact-mesh from the outside: exit codes, messages, no output on error,
 # an output that Gmsh reads back with the same number of tetrahedra.
-# usage: test_cli.sh INTACT_MESH MESHES_DIR WORK_DIR
+# usage: test_cli.sh INTACT_MESH INTACT_CHECK MESHES_DIR CORPUS_DIR WORK_DIR
 set -u
-mesh=$1 meshes=$2 work=$3
+mesh=$1 check=$2 meshes=$3 corpus=$4 work=$5
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail=0
 expect() { # expect CODE PATTERN -- command...
@@ -38,5 +38,27 @@ if command -v gmsh > /dev/null; then
   back=$(awk '/^\$Elements/{getline; getline; while ($0 != "$EndElements") { k = $4; if ($1 == 3 && $3 == 4) n += k; for (i = 0; i < k; ++i) getline; getline } } END {print n}' back.msh)
   [ "$tets" = "$back" ] || { echo "FAIL: gmsh read $back tets, intact wrote $tets"; fail=1; }
 fi
+# intact-check passes intact's output, in both formats, and corpus models.
+expect 0 '"valid": true' -- "$check" "$meshes/twisted_tower.off" tower.msh --json check.json
+grep -q '"valid": true' check.json || { echo "FAIL: check.json"; fail=1; }
+"$mesh" "$meshes/twisted_tower.off" -o tower.mesh -q
+expect 0 '"valid": true' -- "$check" "$meshes/twisted_tower.off" tower.mesh
+for model in cgal/3torus.off cgal/P.off cgal/elephant.off odedstein/nefertiti-lowres.obj; do
+  "$mesh" "$corpus/$model" -o corpus.msh -q || { echo "FAIL: intact-mesh $model"; fail=1; }
+  expect 0 '"valid": true' -- "$check" "$corpus/$model" corpus.msh
+done
+# ... and fails what breaks a promise: a tet turned inside out, a tet
+# missing, a point on the boundary.
+printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' > tet.off
+printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\nTetrahedra\n1\n1 2 3 4 1\nEnd\n' > tet.mesh
+expect 0 '"valid": true' -- "$check" tet.off tet.mesh
+sed 's/^1 2 3 4 1$/2 1 3 4 1/' tet.mesh > inverted.mesh
+expect 1 'not strictly positive' -- "$check" tet.off inverted.mesh
+printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n5\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0.25 0.25 0 0\nTetrahedra\n3\n5 2 3 4 1\n1 5 3 4 1\n1 2 5 4 1\nEnd\n' > split.mesh
+expect 1 'lies on input triangle' -- "$check" tet.off split.mesh
+printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n5\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0.25 0.25 0 0\nTetrahedra\n2\n5 2 3 4 1\n1 5 3 4 1\nEnd\n' > missing.mesh
+expect 1 'is not a face' -- "$check" tet.off missing.mesh
+expect 2 'cannot open' -- "$check" tet.off nothing.mesh
+
 [ $fail -eq 0 ] && echo "all CLI checks passed"
 exit $fail

@@ -1,0 +1,386 @@
+// intact-check SURFACE VOLUME [--json FILE]: an independent check of a
+// tetrahedral mesh against the surface it was made from.  It uses nothing
+// of intact's mesher, only the file readers and the exact predicates:
+//
+//   1. every tet is strictly positive (exact orient3d);
+//   2. no face is shared by more than two tets;
+//   3. every input triangle is a face, found by its exact coordinates;
+//   4. every face of a single tet (a boundary face) is an input triangle;
+//   5. no vertex other than an input vertex lies on the surface (exact:
+//      coplanar with a triangle and inside it);
+//   6. the tets fill the enclosed volume (floating-point sums, relative
+//      difference below 1e-9).
+//
+// Exit codes: 0 all hold, 1 some do not, 2 a file cannot be read.
+
+#include <intact/geometry/predicates.h>
+#include <intact/io/read_obj.h>
+#include <intact/io/write_atomically.h>
+#include <intact/recovery/boundary_constraints.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+
+namespace
+{
+  using namespace intact;
+
+  struct Volume
+  {
+    std::vector<Point3> points;
+    std::vector<std::array<VertexId, 4>> tets;
+  };
+
+  bool
+  ends_with(const std::string &s, const std::string &e)
+  {
+    return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+  }
+
+  /// Gmsh MSH 4.1 ASCII: nodes of every block, elements of type 4.
+  Volume
+  read_msh(std::istream &in)
+  {
+    Volume v;
+    std::map<std::size_t, VertexId> id;
+    std::string line;
+    while (std::getline(in, line))
+      if (line == "$Nodes")
+        {
+          std::size_t blocks, n, lo, hi;
+          in >> blocks >> n >> lo >> hi;
+          for (std::size_t b = 0; b < blocks; ++b)
+            {
+              int dim, tag, parametric;
+              std::size_t count;
+              in >> dim >> tag >> parametric >> count;
+              std::vector<std::size_t> tags(count);
+              for (auto &t : tags)
+                in >> t;
+              for (const std::size_t t : tags)
+                {
+                  Point3 p;
+                  in >> p[0] >> p[1] >> p[2];
+                  id[t] = static_cast<VertexId>(v.points.size());
+                  v.points.push_back(p);
+                }
+            }
+        }
+      else if (line == "$Elements")
+        {
+          std::size_t blocks, n, lo, hi;
+          in >> blocks >> n >> lo >> hi;
+          for (std::size_t b = 0; b < blocks; ++b)
+            {
+              int dim, tag, type;
+              std::size_t count;
+              in >> dim >> tag >> type >> count;
+              const int nodes = type == 4 ? 4 : type == 2 ? 3 : type == 1 ? 2 : type == 15 ? 1 : -1;
+              if (nodes < 0)
+                throw std::runtime_error("element type " + std::to_string(type) + " is not read");
+              for (std::size_t e = 0; e < count; ++e)
+                {
+                  std::size_t element, node[4];
+                  in >> element;
+                  for (int k = 0; k < nodes; ++k)
+                    in >> node[k];
+                  if (type == 4)
+                    v.tets.push_back({id.at(node[0]), id.at(node[1]), id.at(node[2]), id.at(node[3])});
+                }
+            }
+        }
+    if (!in.eof() && in.fail())
+      throw std::runtime_error("malformed MSH file");
+    return v;
+  }
+
+  /// MEDIT .mesh: Vertices and Tetrahedra sections.
+  Volume
+  read_medit(std::istream &in)
+  {
+    Volume v;
+    for (std::string word; in >> word;)
+      if (word == "Vertices")
+        {
+          std::size_t n;
+          in >> n;
+          v.points.resize(n);
+          for (auto &p : v.points)
+            {
+              int ref;
+              in >> p[0] >> p[1] >> p[2] >> ref;
+            }
+        }
+      else if (word == "Tetrahedra")
+        {
+          std::size_t n;
+          in >> n;
+          for (std::size_t i = 0; i < n; ++i)
+            {
+              std::size_t a, b, c, d;
+              int ref;
+              in >> a >> b >> c >> d >> ref;
+              v.tets.push_back({VertexId(a - 1), VertexId(b - 1), VertexId(c - 1), VertexId(d - 1)});
+            }
+        }
+    if (in.fail() && !in.eof())
+      throw std::runtime_error("malformed MEDIT file");
+    for (const auto &t : v.tets)
+      for (const VertexId x : t)
+        if (x >= v.points.size())
+          throw std::runtime_error("a tetrahedron names vertex " + std::to_string(x + 1) + " of " +
+                                   std::to_string(v.points.size()));
+    return v;
+  }
+
+  double
+  signed_volume6(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
+  {
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
+                 w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+    return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+  }
+
+  /// Exact: does p lie on the closed triangle abc?
+  bool
+  on_triangle(const Point3 &p, const Point3 &a, const Point3 &b, const Point3 &c)
+  {
+    if (orient3d(a, b, c, p) != 0)
+      return false;
+    // Project along an axis the triangle is not parallel to (exact copies).
+    for (int drop = 0; drop < 3; ++drop)
+      {
+        auto q = [&](const Point3 &x) {
+          return drop == 0 ? Point3{x[1], x[2], 0} : drop == 1 ? Point3{x[2], x[0], 0} : Point3{x[0], x[1], 0};
+        };
+        const int s = orient2d(q(a), q(b), q(c));
+        if (s == 0)
+          continue;
+        return s * orient2d(q(a), q(b), q(p)) >= 0 && s * orient2d(q(b), q(c), q(p)) >= 0 &&
+               s * orient2d(q(c), q(a), q(p)) >= 0;
+      }
+    return false;
+  }
+
+  struct Report
+  {
+    std::size_t non_positive = 0, overused_faces = 0, missing_triangles = 0, extra_boundary_faces = 0,
+                boundary_steiner_points = 0;
+    double volume = 0, enclosed = 0;
+    std::vector<std::string> problems;
+    void
+    problem(const std::string &p)
+    {
+      if (problems.size() < 20)
+        problems.push_back(p);
+    }
+  };
+} // namespace
+
+namespace
+{
+  /// Triangles by the cells of a uniform grid their bounding boxes touch.
+  class TriangleGrid
+  {
+  public:
+    TriangleGrid(const SurfaceMesh &s)
+      : s(s)
+    {
+      lo = hi = s.points.front();
+      for (const Point3 &p : s.points)
+        for (int d = 0; d < 3; ++d)
+          lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
+      const double n = std::cbrt(double(s.triangles.size()));
+      for (int d = 0; d < 3; ++d)
+        size[d] = std::max(1, std::min(256, int(n))), h[d] = (hi[d] - lo[d]) / size[d] + 1e-300;
+      cells.resize(std::size_t(size[0]) * size[1] * size[2]);
+      for (std::uint32_t k = 0; k < s.triangles.size(); ++k)
+        {
+          std::array<int, 3> a{}, b{};
+          for (int d = 0; d < 3; ++d)
+            {
+              double l = hi[d], u = lo[d];
+              for (const VertexId v : s.triangles[k])
+                l = std::min(l, s.points[v][d]), u = std::max(u, s.points[v][d]);
+              a[d] = cell(l, d), b[d] = cell(u, d);
+            }
+          for (int i = a[0]; i <= b[0]; ++i)
+            for (int j = a[1]; j <= b[1]; ++j)
+              for (int m = a[2]; m <= b[2]; ++m)
+                cells[(std::size_t(i) * size[1] + j) * size[2] + m].push_back(k);
+        }
+    }
+
+    /// The triangle p lies on (exact), or -1.
+    long
+    triangle_under(const Point3 &p) const
+    {
+      for (int d = 0; d < 3; ++d)
+        if (p[d] < lo[d] || p[d] > hi[d])
+          return -1;
+      // Cell borders are floating point: look in the neighbouring cells too.
+      const int i0 = cell(p[0], 0), j0 = cell(p[1], 1), m0 = cell(p[2], 2);
+      for (int i = std::max(0, i0 - 1); i <= std::min(size[0] - 1, i0 + 1); ++i)
+        for (int j = std::max(0, j0 - 1); j <= std::min(size[1] - 1, j0 + 1); ++j)
+          for (int m = std::max(0, m0 - 1); m <= std::min(size[2] - 1, m0 + 1); ++m)
+            for (const std::uint32_t k : cells[(std::size_t(i) * size[1] + j) * size[2] + m])
+              {
+                const auto &t = s.triangles[k];
+                if (on_triangle(p, s.points[t[0]], s.points[t[1]], s.points[t[2]]))
+                  return long(k);
+              }
+      return -1;
+    }
+
+  private:
+    int
+    cell(const double x, const int d) const
+    {
+      return std::max(0, std::min(size[d] - 1, int((x - lo[d]) / h[d])));
+    }
+    const SurfaceMesh &s;
+    Point3 lo, hi;
+    std::array<int, 3> size;
+    std::array<double, 3> h;
+    std::vector<std::vector<std::uint32_t>> cells;
+  };
+
+  Report
+  check(const SurfaceMesh &surface, const Volume &volume)
+  {
+    Report r;
+    const auto &p = volume.points;
+    std::map<Point3, VertexId> by_point;
+    for (VertexId v = 0; v < p.size(); ++v)
+      by_point.emplace(p[v], v);
+    std::vector<VertexId> of_input(surface.points.size(), invalid_vertex);
+    std::vector<char> is_input(p.size(), 0);
+    for (std::size_t k = 0; k < surface.points.size(); ++k)
+      if (const auto it = by_point.find(surface.points[k]); it != by_point.end())
+        of_input[k] = it->second, is_input[it->second] = 1;
+    std::map<FaceKey, int> faces;
+    for (std::size_t i = 0; i < volume.tets.size(); ++i)
+      {
+        const auto &t = volume.tets[i];
+        r.volume += signed_volume6(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) / 6;
+        if (orient3d(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) <= 0 && ++r.non_positive)
+          r.problem("tet " + std::to_string(i) + " is not strictly positive");
+        for (unsigned int f = 0; f < 4; ++f)
+          ++faces[make_face_key(t[(f + 1) % 4], t[(f + 2) % 4], t[(f + 3) % 4])];
+      }
+    std::map<FaceKey, bool> input;
+    for (std::size_t k = 0; k < surface.triangles.size(); ++k)
+      {
+        const auto &t = surface.triangles[k];
+        const Point3 &a = surface.points[t[0]], &b = surface.points[t[1]], &c = surface.points[t[2]];
+        r.enclosed += signed_volume6({0, 0, 0}, a, b, c) / 6;
+        const VertexId x = of_input[t[0]], y = of_input[t[1]], z = of_input[t[2]];
+        const FaceKey key = make_face_key(x, y, z);
+        input[key] = true;
+        if (x == invalid_vertex || y == invalid_vertex || z == invalid_vertex || !faces.count(key))
+          {
+            ++r.missing_triangles;
+            r.problem("input triangle " + std::to_string(k) + " (" + to_string(a) + ", " + to_string(b) + ", " +
+                      to_string(c) + ") is not a face");
+          }
+      }
+    for (const auto &[key, count] : faces)
+      {
+        if (count > 2 && ++r.overused_faces)
+          r.problem("a face is shared by " + std::to_string(count) + " tets");
+        if (count == 1 && !input.count(key) && ++r.extra_boundary_faces)
+          r.problem("boundary face at " + to_string(p[key[0]]) + " is not an input triangle");
+      }
+    const TriangleGrid grid(surface);
+    for (VertexId v = 0; v < p.size(); ++v)
+      if (!is_input[v])
+        if (const long k = grid.triangle_under(p[v]); k >= 0 && ++r.boundary_steiner_points)
+          r.problem("point " + std::to_string(v) + " at " + to_string(p[v]) + " lies on input triangle " +
+                    std::to_string(k));
+    return r;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  std::string surface_path, volume_path, json;
+  for (int i = 1; i < argc; ++i)
+    {
+      const std::string a = argv[i];
+      if (a == "-h" || a == "--help")
+        {
+          std::cout << "usage: intact-check SURFACE(.off|.obj) VOLUME(.msh|.mesh) [--json FILE]\n"
+                       "Checks, with exact predicates, that every tet is positive, every input triangle a face,\n"
+                       "every boundary face an input triangle, no other point on the surface, and the volume.\n"
+                       "Exit codes: 0 valid, 1 not valid, 2 a file cannot be read.\n";
+          return 0;
+        }
+      if (a == "--json" && i + 1 < argc)
+        json = argv[++i];
+      else if (surface_path.empty())
+        surface_path = a;
+      else if (volume_path.empty())
+        volume_path = a;
+      else
+        {
+          std::cerr << "intact-check: unexpected argument " << a << "\n";
+          return 2;
+        }
+    }
+  if (volume_path.empty())
+    {
+      std::cerr << "intact-check: usage: intact-check SURFACE VOLUME [--json FILE]\n";
+      return 2;
+    }
+  SurfaceMesh surface;
+  Volume volume;
+  try
+    {
+      surface = read_surface(surface_path);
+      std::ifstream in(volume_path);
+      if (!in)
+        throw std::runtime_error("cannot open '" + volume_path + "'");
+      volume = ends_with(volume_path, ".msh") ? read_msh(in) : read_medit(in);
+      if (volume.tets.empty())
+        throw std::runtime_error("'" + volume_path + "' has no tetrahedra");
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "intact-check: " << e.what() << "\n";
+      return 2;
+    }
+  const Report r = check(surface, volume);
+  const double difference = std::abs(r.volume - std::abs(r.enclosed)) / std::max(1e-300, std::abs(r.enclosed));
+  const bool valid = r.non_positive == 0 && r.overused_faces == 0 && r.missing_triangles == 0 &&
+                     r.extra_boundary_faces == 0 && r.boundary_steiner_points == 0 && difference < 1e-9;
+  std::ostringstream o;
+  o.precision(17);
+  o << "{\"valid\": " << (valid ? "true" : "false") << ", \"tets\": " << volume.tets.size()
+    << ", \"points\": " << volume.points.size() << ", \"non_positive_tets\": " << r.non_positive
+    << ", \"overused_faces\": " << r.overused_faces << ", \"missing_triangles\": " << r.missing_triangles
+    << ", \"extra_boundary_faces\": " << r.extra_boundary_faces
+    << ", \"boundary_steiner_points\": " << r.boundary_steiner_points << ", \"volume\": " << r.volume
+    << ", \"enclosed_volume\": " << std::abs(r.enclosed) << ", \"relative_volume_difference\": " << difference << "}\n";
+  if (!json.empty())
+    try
+      {
+        write_atomically(json, [&](std::ostream &out) { out << o.str(); });
+      }
+    catch (const std::exception &e)
+      {
+        std::cerr << "intact-check: " << e.what() << "\n";
+        return 2;
+      }
+  for (const auto &p : r.problems)
+    std::cerr << "  " << p << "\n";
+  if (difference >= 1e-9)
+    std::cerr << "  the tets' volume " << r.volume << " differs from the enclosed volume " << std::abs(r.enclosed)
+              << "\n";
+  std::cout << (valid ? "valid: " : "NOT VALID: ") << o.str();
+  return valid ? 0 : 1;
+}

@@ -48,7 +48,7 @@ namespace
     "cgal/am.off", "cgal/blob-closed.off", "cgal/cactus.off", "cgal/eight.off", "cgal/helmet.off", "cgal/knot.off",
     "cgal/knot1.off", "cgal/pinion_small.off", "cgal/sphere.off", "cgal/step.off", "polyfem/left_box.obj",
     "polyfem/middle_box.obj", "polyfem/right_box.obj", "draco/multiple_tetrahedrons.obj", "odedstein/hammer.obj",
-    "odedstein/nefertiti-lowres.obj"};
+    "odedstein/nefertiti-lowres.obj", "cgal/rotor.off", "cgal/anchor_dense.off"};
 } // namespace
 
 BOOST_AUTO_TEST_CASE(every_valid_off_model)

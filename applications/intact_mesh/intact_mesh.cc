@@ -33,6 +33,8 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
   --steiner-order ORDER paper (default) or random: the order in which
                         Steiner points leave the boundary
   --seed N              seed of the random order (default 1)
+  --retries N           if Steiner points are left, suppress again with N
+                        seeded random orders (default 3; 0 = never)
   -q, --quiet           no progress and no summary
   -h, --help            this text
 
@@ -76,6 +78,8 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                   throw std::invalid_argument("--steiner-order takes paper or random, not '" + v + "'");
                 a.options.steiner_order = v == "paper" ? intact::SteinerOrder::paper : intact::SteinerOrder::random;
               }
+            else if (arg == "--retries")
+              a.options.suppression_retries = static_cast<unsigned int>(std::stoul(value()));
             else if (arg == "--seed")
               a.options.random_seed = static_cast<std::uint32_t>(std::stoul(value()));
             else if (arg == "-q" || arg == "--quiet")
@@ -112,7 +116,7 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                  "  missing            edges %zu -> %zu after flips, faces %zu -> %zu after flips\n"
                  "  Steiner points     %zu on edges (max %zu per edge), %zu on faces (max %zu per face)\n"
                  "  suppression        %zu iterations, %zu locked, relocated %zu by Laplacian, %zu by LP\n"
-                 "  locked points      %zu face swaps, %zu collapsed onto a neighbour\n"
+                 "  locked points      %zu face swaps, %zu collapsed onto a neighbour, %zu attempt(s)\n"
                  "  boundary Steiner   %zu remaining\n"
                  "  output             %zu tets, %zu points (%zu interior), %zu regions\n"
                  "  time               %.3f s\n",
@@ -120,7 +124,7 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                  r.missing_edges_after_delaunay, r.missing_edges_after_flips, r.missing_faces_after_delaunay,
                  r.missing_faces_after_flips, r.steiner_points_on_edges, r.max_steiner_per_edge,
                  r.steiner_points_on_faces, r.max_steiner_per_face, r.suppression_iterations, r.locked_points,
-                 r.relocations_laplacian, r.relocations_lp, r.face_swaps, r.collapsed_points,
+                 r.relocations_laplacian, r.relocations_lp, r.face_swaps, r.collapsed_points, r.suppression_attempts,
                  r.boundary_steiner_points_remaining, r.tets, r.points,
                  r.interior_points, r.regions, r.seconds.count("total") ? r.seconds.at("total") : 0.0);
   }

@@ -38,6 +38,9 @@ namespace intact
       std::vector<TetId> scratch;
       /// What flips left missing (Step 3), for Step 4.
       MissingConstraints after_flips;
+      /// The suppression order of this attempt.
+      SteinerOrder order = SteinerOrder::paper;
+      std::uint32_t seed = 1;
       Clock::time_point phase_start = Clock::now();
 
       void
@@ -226,10 +229,10 @@ namespace intact
     suppress_steiner_points(Run &run)
     {
       FeasibleRegionSolver solver;
-      std::mt19937 random(run.options.random_seed);
+      std::mt19937 random(run.seed);
       std::vector<VertexId> order;
       for (const auto &chain : run.bc.chains)
-        for (const VertexId v : edge_suppression_order(chain, run.options.steiner_order, random))
+        for (const VertexId v : edge_suppression_order(chain, run.order, random))
           order.push_back(v);
       suppress_and_relocate(run, order, solver);
       run.phase_done("edge suppression");
@@ -239,7 +242,7 @@ namespace intact
             continue;
           // Ascending weight, recomputed as the points leave; ties by id.
           std::vector<VertexId> facet_order;
-          if (run.options.steiner_order == SteinerOrder::random)
+          if (run.order == SteinerOrder::random)
             {
               facet_order = run.bc.facet_steiner[k];
               std::shuffle(facet_order.begin(), facet_order.end(), random);
@@ -285,6 +288,40 @@ namespace intact
       if (!v.valid())
         report.failures.push_back("the mesh is invalid: " + v.summary());
       report.success = report.failures.empty();
+    }
+
+    /**
+     * Steps 5-8, and again from the same semi-constrained mesh with seeded
+     * random orders if they leave Steiner points: on the corpus the paper's
+     * order locks fewer points on average, yet on a few models a random
+     * order is the one that finishes (doc/recovery.md).  The report keeps
+     * the figures of the last attempt and counts the attempts.
+     */
+    void
+    suppress_with_retries(Run &run)
+    {
+      run.order = run.options.steiner_order;
+      run.seed = run.options.random_seed;
+      const TetMesh mesh = run.mesh;
+      const BoundaryConstraints bc = run.bc;
+      const std::vector<int> regions = run.tet_region;
+      for (unsigned int attempt = 0;; ++attempt)
+        {
+          auto &r = run.report;
+          r.suppression_attempts = attempt + 1;
+          r.suppression_iterations = r.locked_points = r.relocations_laplacian = r.relocations_lp = 0;
+          r.face_swaps = r.collapsed_points = r.boundary_steiner_points_remaining = 0;
+          r.failures.clear();
+          suppress_steiner_points(run);
+          verify(run);
+          if (r.success || attempt == run.options.suppression_retries)
+            return;
+          run.mesh = mesh;
+          run.bc = bc;
+          run.tet_region = regions;
+          run.order = SteinerOrder::random;
+          run.seed = run.options.random_seed + attempt + 1;
+        }
     }
 
     /// The domain tets, input points first with their own indices.
@@ -340,10 +377,7 @@ namespace intact
                                       " at " + to_string(surface.points[v]) + " ended in the exterior");
         run.phase_done("exterior removal");
         if (report.failures.empty())
-          {
-            suppress_steiner_points(run);
-            verify(run);
-          }
+          suppress_with_retries(run);
       }
     report.seconds["total"] = std::chrono::duration<double>(Clock::now() - start).count();
     if (!report.success)
@@ -379,6 +413,7 @@ namespace intact
       {"relocations_lp", relocations_lp},
       {"face_swaps", face_swaps},
       {"collapsed_points", collapsed_points},
+      {"suppression_attempts", suppression_attempts},
       {"boundary_steiner_points_remaining", boundary_steiner_points_remaining},
       {"interior_points", interior_points},
       {"tets", tets},

@@ -24,6 +24,9 @@ namespace intact
     RelocationOptions relocation;
     unsigned int max_steiner_per_edge = 64;
     unsigned int max_steiner_per_facet = 64;
+    /// If Steiner points are left, suppress again from the same mesh with
+    /// this many seeded random orders (random_seed + 1, + 2, ...).
+    unsigned int suppression_retries = 3;
     /// Called at each phase with (phase, done, total); never required.
     std::function<void(const std::string &, std::size_t, std::size_t)> progress;
   };
@@ -45,6 +48,8 @@ namespace intact
     /// Beyond the paper: flips made for locked points, and locked points
     /// removed by collapsing them onto a neighbour.
     std::size_t face_swaps = 0, collapsed_points = 0;
+    /// 1 if the first order finished; more if retries were needed.
+    std::size_t suppression_attempts = 0;
     std::size_t boundary_steiner_points_remaining = 0;
     std::size_t interior_points = 0, tets = 0, points = 0, regions = 0;
     /// Wall seconds per phase, and "total".

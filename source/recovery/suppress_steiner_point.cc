@@ -2,6 +2,7 @@
 #include <intact/mesh/find_simplex.h>
 #include <intact/mesh/vertex_star.h>
 #include <intact/recovery/relink_cavity.h>
+#include <intact/recovery/remove_edge.h>
 #include <intact/recovery/suppress_steiner_point.h>
 
 #include "recovery/facet_plane.h"
@@ -66,7 +67,8 @@ namespace intact
     /// Ear clipping with exact 2D signs; ears whose diagonal is a mesh
     /// edge are not taken; among the others the roundest first.
     bool
-    triangulate_fan(TetMesh &mesh, const FacetPlane &plane, Fan &fan, std::vector<TetId> &scratch)
+    triangulate_fan(TetMesh &mesh, const FacetPlane &plane, Fan &fan, std::vector<TetId> &scratch,
+                    std::vector<std::array<VertexId, 2>> &blocking)
     {
       std::vector<VertexId> poly = fan.polygon;
       if (poly.size() < 3)
@@ -95,8 +97,13 @@ namespace intact
               for (const VertexId p : poly)
                 if (p != a && p != b && p != c && left(a, b, p) >= 0 && left(b, c, p) >= 0 && left(c, a, p) >= 0)
                   empty = false;
-              if (!empty || find_edge_tet(mesh, a, c, scratch) != invalid_tet)
+              if (!empty)
                 continue;
+              if (find_edge_tet(mesh, a, c, scratch) != invalid_tet)
+                {
+                  blocking.push_back({a, c});
+                  continue;
+                }
               const Point3 pa = plane.project(at(a)), pb = plane.project(at(b)), pc = plane.project(at(c));
               auto sq = [](const Point3 &u, const Point3 &v) {
                 return (u[0] - v[0]) * (u[0] - v[0]) + (u[1] - v[1]) * (u[1] - v[1]);
@@ -136,9 +143,14 @@ namespace intact
 
   Suppression
   suppress_steiner_point(TetMesh &mesh, BoundaryConstraints &bc, const SurfaceMesh &surface, const VertexId s,
-                         std::vector<int> &tet_region)
+                         std::vector<int> &tet_region, const unsigned int depth)
   {
     Suppression result;
+    if (depth > 8)
+      {
+        result.reason = "Steiner point " + std::to_string(s) + ": edges keep blocking the polygon around it";
+        return result;
+      }
     auto fail = [&](std::string why) {
       result.reason = "Steiner point " + std::to_string(s) + ": " + why;
       return result;
@@ -206,9 +218,20 @@ namespace intact
           return fail("its subfaces on triangle " + std::to_string(facet) + " do not form a disc");
         if (fan.open != (info.kind == SteinerKind::edge))
           return fail("its subfaces on triangle " + std::to_string(facet) + " do not match its kind");
-        if (!triangulate_fan(mesh, plane, fan, scratch))
-          return fail("the polygon around it on triangle " + std::to_string(facet) +
-                      " has no triangulation without an existing edge");
+        std::vector<std::array<VertexId, 2>> blocking;
+        if (!triangulate_fan(mesh, plane, fan, scratch, blocking))
+          {
+            // The diagonals it needs are edges through the domain: remove
+            // one by a flip (never a constrained one) and start again.
+            for (const auto &e : blocking)
+              if (const TetId t = find_edge_tet(mesh, e[0], e[1], scratch);
+                  t != invalid_tet &&
+                  remove_edge(mesh, t, local_edge(mesh.local_index(t, e[0]), mesh.local_index(t, e[1])), -1.0, 32)
+                      .status == FlipStatus::done)
+                return suppress_steiner_point(mesh, bc, surface, s, tet_region, depth + 1);
+            return fail("the polygon around it on triangle " + std::to_string(facet) +
+                        " has no triangulation without an existing edge");
+          }
       }
     VertexId u = invalid_vertex, w = invalid_vertex;
     if (info.kind == SteinerKind::edge)

@@ -36,11 +36,13 @@ namespace intact
    * triangulated by ear clipping with exact 2D orientations in its facet,
    * never with a diagonal that is already a mesh edge.
    *
-   * Nothing is changed when the point cannot be suppressed (a value, not an
-   * exception): the polygon has no admissible triangulation, or an edge the
-   * triangulation needs already exists elsewhere in the mesh.
+   * A diagonal the polygon needs may already be an edge through the domain;
+   * it is then removed by edge removal first (a valid flip of unconstrained
+   * tets), up to @p depth attempts.  Otherwise the mesh is not changed when
+   * the point cannot be suppressed (a value, not an exception): the polygon
+   * has no admissible triangulation, or an edge it needs cannot be freed.
    */
   Suppression
   suppress_steiner_point(TetMesh &mesh, BoundaryConstraints &bc, const SurfaceMesh &surface, VertexId s,
-                         std::vector<int> &tet_region);
+                         std::vector<int> &tet_region, unsigned int depth = 0);
 } // namespace intact

@@ -126,12 +126,13 @@ def orders(intact, models, work, seeds):
     print("%-34s | %6s %6s %6s | %10s %10s %6s" % (
         "model", "paper:", "iter", "locked", "random:", "iter(mean)", "locked(mean)"))
     for model in models:
-        _, code, paper = intact_run(intact, model, work)
+        # No retries: each figure is one order's own result.
+        _, code, paper = intact_run(intact, model, work, ["--retries", "0"])
         if not paper or paper.get("steiner_points_on_edges", 0) + paper.get("steiner_points_on_faces", 0) == 0:
             continue
         it, lk, ok = [], [], 0
         for seed in range(1, seeds + 1):
-            _, rc, r = intact_run(intact, model, work, ["--steiner-order", "random", "--seed", str(seed)])
+            _, rc, r = intact_run(intact, model, work, ["--steiner-order", "random", "--seed", str(seed), "--retries", "0"])
             it.append(r.get("suppression_iterations", 0))
             lk.append(r.get("locked_points", 0))
             ok += rc == 0

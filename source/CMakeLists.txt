@@ -40,6 +40,7 @@ add_library(intact SHARED
   io/triangulate_polygon.cc
   io/read_off.cc
   io/read_obj.cc
+  io/read_stl.cc
   io/write_atomically.cc
   io/write_msh.cc
 )

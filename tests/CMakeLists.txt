@@ -28,9 +28,11 @@ intact_test(test_recover_edge)
 intact_test(test_constrained_insertion)
 intact_test(test_io_off)
 intact_test(test_io_obj)
+intact_test(test_io_stl)
 # Tests read the shared corpus in place (never copied into the repository).
 get_filename_component(INTACT_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" ABSOLUTE)
 target_compile_definitions(test_io_off PRIVATE INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")
+target_compile_definitions(test_io_stl PRIVATE INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")
 
 # Corpus runs: label "corpus" (ctest -L corpus); CI runs every label.
 add_executable(test_corpus_edge_recovery test_corpus_edge_recovery.cc)

@@ -1,4 +1,4 @@
-// Algorithm 1 on every valid OFF and OBJ model of the shared corpus
+// Algorithm 1 on every valid OFF, OBJ and STL model of the shared corpus
 // (../shared/corpus/MANIFEST.tsv, valid_solid == yes).  A success must
 // keep every property (tests/mesh_properties.h); a failure must be honest:
 // reasons given, no mesh returned.  The models that succeed today are a
@@ -36,7 +36,7 @@ namespace
           column.push_back(c);
         const std::string &name = column.empty() ? line : column[0];
         const std::string extension = name.size() > 4 ? name.substr(name.size() - 4) : "";
-        if (column.size() > 9 && column[9] == "yes" && (extension == ".off" || extension == ".obj"))
+        if (column.size() > 9 && column[9] == "yes" && (extension == ".off" || extension == ".obj" || extension == ".stl"))
           models.push_back(name);
       }
     return models;
@@ -48,7 +48,7 @@ namespace
     "cgal/am.off", "cgal/blob-closed.off", "cgal/cactus.off", "cgal/eight.off", "cgal/helmet.off", "cgal/knot.off",
     "cgal/knot1.off", "cgal/pinion_small.off", "cgal/sphere.off", "cgal/step.off", "polyfem/left_box.obj",
     "polyfem/middle_box.obj", "polyfem/right_box.obj", "draco/multiple_tetrahedrons.obj", "odedstein/hammer.obj",
-    "odedstein/nefertiti-lowres.obj", "cgal/rotor.off", "cgal/anchor_dense.off"};
+    "odedstein/nefertiti-lowres.obj", "cgal/rotor.off", "cgal/anchor_dense.off", "cgal/sphere.stl"};
 } // namespace
 
 BOOST_AUTO_TEST_CASE(every_valid_off_model)
@@ -83,5 +83,5 @@ BOOST_AUTO_TEST_CASE(every_valid_off_model)
           BOOST_TEST(!expected, name << " recovered before: " << t.failures.front());
         }
     }
-  BOOST_TEST_MESSAGE(n_success << " of " << models.size() << " valid OFF and OBJ models recovered");
+  BOOST_TEST_MESSAGE(n_success << " of " << models.size() << " valid OFF, OBJ and STL models recovered");
 }

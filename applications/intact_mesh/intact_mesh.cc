@@ -25,7 +25,7 @@ INPUT.  Every input triangle is a face of the result, every boundary face
 is an input triangle, and no vertex other than an input vertex lies on the
 boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
 
-  INPUT                 surface mesh: .off (OFF, COFF, NOFF) or .obj
+  INPUT                 surface mesh: .off (OFF, COFF, NOFF), .obj, .stl
   -o, --output FILE     volume mesh: .msh (Gmsh 4.1) or .mesh (MEDIT);
                         written only on success, atomically
   --stats FILE          the run report (the paper's Table 2) as JSON;

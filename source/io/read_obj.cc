@@ -1,5 +1,6 @@
 #include <intact/io/read_obj.h>
 #include <intact/io/read_off.h>
+#include <intact/io/read_stl.h>
 #include <intact/io/triangulate_polygon.h>
 
 #include "io/line_reader.h"
@@ -100,6 +101,8 @@ namespace intact
       return read_off(path);
     if (extension == ".obj")
       return read_obj(path);
-    throw InputError(path, 0, "unknown surface format '" + extension + "': intact reads .off and .obj");
+    if (extension == ".stl")
+      return read_stl(path);
+    throw InputError(path, 0, "unknown surface format '" + extension + "': intact reads .off, .obj and .stl");
   }
 } // namespace intact

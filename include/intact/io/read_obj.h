@@ -17,7 +17,7 @@ namespace intact
   SurfaceMesh
   read_obj(const std::string &path);
 
-  /// Reads a surface by the extension of @p path (.off or .obj).
+  /// Reads a surface by the extension of @p path (.off, .obj or .stl).
   SurfaceMesh
   read_surface(const std::string &path);
 } // namespace intact

@@ -59,3 +59,12 @@ target_link_libraries(intact PRIVATE CGAL::CGAL ${GLPK_LIBRARY} $<BUILD_INTERFAC
 # so the loader need not map deal.II, Trilinos and PETSc at start-up.
 target_link_options(intact PRIVATE -Wl,--as-needed)
 set_target_properties(intact PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+
+# The hand-off to deal.II is a library of its own: its headers include
+# deal.II, which the core's never do.  Built in the tree (not installed yet).
+add_library(intact_dealii SHARED
+  dealii/triangulation_from_mesh.cc
+  dealii/mesh_from_triangulation.cc
+)
+target_link_libraries(intact_dealii PUBLIC intact intact_dealii_private)
+target_compile_options(intact_dealii PRIVATE -Wall -Wextra)

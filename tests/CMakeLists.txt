@@ -56,3 +56,10 @@ add_test(NAME test_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TA
                                $<TARGET_FILE:intact-check> ${PROJECT_SOURCE_DIR}/meshes ${INTACT_CORPUS_DIR}
                                ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(test_cli PROPERTIES LABELS "corpus")
+
+# The deal.II hand-off (library intact_dealii); a deal.II TU compiles slowly.
+add_executable(test_dealii_handoff test_dealii_handoff.cc)
+target_link_libraries(test_dealii_handoff PRIVATE intact_dealii Boost::unit_test_framework)
+target_compile_definitions(test_dealii_handoff PRIVATE BOOST_TEST_DYN_LINK INTACT_MESHES_DIR="${PROJECT_SOURCE_DIR}/meshes")
+add_test(NAME test_dealii_handoff COMMAND test_dealii_handoff --color_output=no --log_level=test_suite)
+set_tests_properties(test_dealii_handoff PROPERTIES LABELS "unit")

@@ -63,3 +63,10 @@ target_link_libraries(test_dealii_handoff PRIVATE intact_dealii Boost::unit_test
 target_compile_definitions(test_dealii_handoff PRIVATE BOOST_TEST_DYN_LINK INTACT_MESHES_DIR="${PROJECT_SOURCE_DIR}/meshes")
 add_test(NAME test_dealii_handoff COMMAND test_dealii_handoff --color_output=no --log_level=test_suite)
 set_tests_properties(test_dealii_handoff PROPERTIES LABELS "unit")
+
+# A deal.II solver on an intact mesh (FE_SimplexP, MappingFE, Trilinos AMG).
+add_executable(test_dealii_poisson test_dealii_poisson.cc)
+target_link_libraries(test_dealii_poisson PRIVATE intact_dealii Boost::unit_test_framework)
+target_compile_definitions(test_dealii_poisson PRIVATE BOOST_TEST_DYN_LINK INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")
+add_test(NAME test_dealii_poisson COMMAND test_dealii_poisson --color_output=no --log_level=message)
+set_tests_properties(test_dealii_poisson PROPERTIES LABELS "corpus")

@@ -47,7 +47,9 @@ namespace
     "cgal/hole.off", "cgal/u.off", "cgal/mpi_triang.off", "cgal/double-torus-example.off", "cgal/elephant.off",
     "cgal/am.off", "cgal/blob-closed.off", "cgal/cactus.off", "cgal/eight.off", "cgal/helmet.off", "cgal/knot.off",
     "cgal/knot1.off", "cgal/pinion_small.off", "cgal/sphere.off", "cgal/step.off", "polyfem/left_box.obj",
-    "polyfem/middle_box.obj", "polyfem/right_box.obj", "draco/multiple_tetrahedrons.obj", "odedstein/hammer.obj",
+    "polyfem/middle_box.obj", "polyfem/right_box.obj", "draco/multiple_tetrahedrons.obj",
+    // hammer.obj left the list when relocations had to keep gamma >= 1e-10:
+    // its "success" had a Steiner point 1e-16 off the boundary.
     "odedstein/nefertiti-lowres.obj", "cgal/rotor.off", "cgal/anchor_dense.off", "cgal/sphere.stl"};
 } // namespace
 

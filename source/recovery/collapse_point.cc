@@ -5,6 +5,7 @@
 #include <intact/mesh/vertex_star.h>
 #include <intact/recovery/collapse_point.h>
 #include <intact/recovery/relink_cavity.h>
+#include <intact/recovery/relocate_suppressed.h>
 
 #include <algorithm>
 #include <set>
@@ -128,7 +129,9 @@ namespace intact
         for (const VertexId w : candidates)
           {
             double worst = 0;
-            if (cone_from(mesh, cavity, outside, w, fresh, worst) && worst > result.min_quality)
+            // Not tets that are flat in floating point (see relocate_suppressed.h).
+            if (cone_from(mesh, cavity, outside, w, fresh, worst) && worst > result.min_quality &&
+                worst >= min_relocated_quality)
               {
                 result.done = true;
                 result.onto = w;

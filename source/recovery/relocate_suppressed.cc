@@ -91,7 +91,8 @@ namespace intact
         // The middle of its region, not its best-quality spot: room for v.
         const StarBoundary sw = star_boundary(mesh, w, scratch);
         const Relocation r = relocate_point(sw, mesh.point(w), solver, {false, RegionPoint::barycentre});
-        if (r.status == Relocation::Status::moved && is_valid_position(sw, r.position))
+        if (r.status == Relocation::Status::moved && is_valid_position(sw, r.position) &&
+            min_quality(sw, r.position) >= min_relocated_quality)
           {
             mesh.set_point(w, r.position);
             moved = true;
@@ -112,7 +113,8 @@ namespace intact
     std::vector<VertexId> pending;
     for (const VertexId v : points)
       {
-        if (is_valid_position(star_boundary(mesh, v, scratch), mesh.point(v)))
+        if (const StarBoundary star = star_boundary(mesh, v, scratch);
+            is_valid_position(star, mesh.point(v)) && min_quality(star, mesh.point(v)) >= min_relocated_quality)
           bc.steiner[bc.steiner_of_vertex.at(v)].state = SteinerState::interior;
         else
           {
@@ -136,7 +138,11 @@ namespace intact
           {
             const StarBoundary star = star_boundary(mesh, v, scratch);
             const Relocation r = relocate_point(star, mesh.point(v), solver, options);
-            if (r.status != Relocation::Status::moved || !is_valid_position(star, r.position))
+            // Positive under exact predicates is not enough: a point moved by
+            // 1e-16 is still on the boundary for every solver (its tets'
+            // volumes round to zero or below).  It waits, as a locked one.
+            if (r.status != Relocation::Status::moved || !is_valid_position(star, r.position) ||
+                min_quality(star, r.position) < min_relocated_quality)
               {
                 still.push_back(v);
                 continue;

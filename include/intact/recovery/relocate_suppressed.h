@@ -45,6 +45,11 @@ namespace intact
   bool
   unlock_by_moving_neighbours(TetMesh &mesh, const BoundaryConstraints &bc, VertexId v, FeasibleRegionSolver &solver);
 
+  /// The worst gamma-quality a relocated point's tets may have.  Below it,
+  /// the point is as good as on the boundary (volumes that round to zero
+  /// or below in floating point), and counts as not moved.
+  inline constexpr double min_relocated_quality = 1e-10;
+
   struct RelocationRounds
   {
     /// Rounds that moved at least one point (the paper's iterations).

@@ -14,41 +14,22 @@
 #include <intact/recovery/recover_face_by_flips.h>
 #include <intact/recovery/recover_segment.h>
 
+#include "corpus_manifest.h"
+
 #include <boost/test/unit_test.hpp>
 
-#include <fstream>
-#include <sstream>
 
 using namespace intact;
 
 namespace
 {
-  const std::string corpus = INTACT_CORPUS_DIR;
+  using testing::corpus;
 
-  std::vector<std::string>
-  valid_off_models()
-  {
-    std::ifstream manifest(corpus + "/MANIFEST.tsv");
-    std::string line;
-    std::getline(manifest, line); // header
-    std::vector<std::string> models;
-    while (std::getline(manifest, line))
-      {
-        std::vector<std::string> column;
-        std::istringstream s(line);
-        for (std::string c; std::getline(s, c, '\t');)
-          column.push_back(c);
-        if (column.size() > 9 && column[9] == "yes" && column[0].size() > 4 &&
-            column[0].compare(column[0].size() - 4, 4, ".off") == 0)
-          models.push_back(column[0]);
-      }
-    return models;
-  }
 } // namespace
 
 BOOST_AUTO_TEST_CASE(every_valid_off_model)
 {
-  const auto models = valid_off_models();
+  const auto models = testing::valid_corpus_models({".off"});
   BOOST_TEST_REQUIRE(models.size() >= 20u);
   std::size_t total_failed = 0, total_missing = 0;
   for (const std::string &model : models)

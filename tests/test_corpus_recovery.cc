@@ -9,38 +9,18 @@
 
 #include "mesh_properties.h"
 
+#include "corpus_manifest.h"
+
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 using namespace intact;
 
 namespace
 {
-  const std::string corpus = INTACT_CORPUS_DIR;
+  using testing::corpus;
 
-  std::vector<std::string>
-  valid_models()
-  {
-    std::ifstream manifest(corpus + "/MANIFEST.tsv");
-    std::string line;
-    std::getline(manifest, line); // header
-    std::vector<std::string> models;
-    while (std::getline(manifest, line))
-      {
-        std::vector<std::string> column;
-        std::istringstream s(line);
-        for (std::string c; std::getline(s, c, '\t');)
-          column.push_back(c);
-        const std::string &name = column.empty() ? line : column[0];
-        const std::string extension = name.size() > 4 ? name.substr(name.size() - 4) : "";
-        if (column.size() > 9 && column[9] == "yes" && (extension == ".off" || extension == ".obj" || extension == ".stl"))
-          models.push_back(name);
-      }
-    return models;
-  }
 
   const std::vector<std::string> must_succeed = {
     "cgal/regular_tetrahedron.off", "cgal/cube.off", "cgal/star.off", "cgal/3torus.off", "cgal/P.off",
@@ -55,7 +35,7 @@ namespace
 
 BOOST_AUTO_TEST_CASE(every_valid_off_model)
 {
-  const auto models = valid_models();
+  const auto models = testing::valid_corpus_models({".off", ".obj", ".stl"});
   BOOST_TEST_REQUIRE(models.size() >= must_succeed.size());
   unsigned int n_success = 0;
   for (const std::string &name : models)

@@ -1,0 +1,36 @@
+// The shared corpus as the tests see it: the models MANIFEST.tsv marks
+// valid_solid == yes, by file ending.  Read in place, never copied.
+#pragma once
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace intact::testing
+{
+  inline const std::string corpus = INTACT_CORPUS_DIR;
+
+  /// Paths relative to the corpus of the valid models with one of @p endings.
+  inline std::vector<std::string>
+  valid_corpus_models(const std::vector<std::string> &endings)
+  {
+    std::ifstream manifest(corpus + "/MANIFEST.tsv");
+    std::string line;
+    std::getline(manifest, line); // header
+    std::vector<std::string> models;
+    while (std::getline(manifest, line))
+      {
+        std::vector<std::string> column;
+        std::istringstream s(line);
+        for (std::string c; std::getline(s, c, '\t');)
+          column.push_back(c);
+        if (column.size() <= 9 || column[9] != "yes")
+          continue;
+        for (const std::string &e : endings)
+          if (column[0].size() > e.size() && column[0].compare(column[0].size() - e.size(), e.size(), e) == 0)
+            models.push_back(column[0]);
+      }
+    return models;
+  }
+} // namespace intact::testing

@@ -29,8 +29,16 @@ printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2
 expect 2 "7" -- "$mesh" bad_index.off -o bad_index.msh
 no_file bad_index.msh
 printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n2 0 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' > flat.off
-expect 2 "degenerate" -- "$mesh" flat.off -o flat.msh
+expect 2 "collinear corners" -- "$mesh" flat.off -o flat.msh
 no_file flat.msh
+printf 'OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n' > open.off
+expect 2 "open boundary: edge 1-2" -- "$mesh" open.off -o open.msh
+no_file open.msh
+printf 'OFF\n4 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 3 2 1\n' > twice.off
+expect 2 "repeats triangle 3" -- "$mesh" twice.off -o twice.msh
+no_file twice.msh
+printf 'OFF\n5 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 4\n' > repeated_vertex.off
+expect 0 "repeats vertex 3: merged" -- "$mesh" repeated_vertex.off -o repeated_vertex.msh
 
 if command -v gmsh > /dev/null; then
   gmsh tower.msh -0 -o back.msh > gmsh.txt 2>&1 || { echo "FAIL: gmsh cannot read tower.msh"; cat gmsh.txt; fail=1; }

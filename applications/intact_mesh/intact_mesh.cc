@@ -6,6 +6,7 @@
 
 #include <intact/io/input_error.h>
 #include <intact/io/read_obj.h>
+#include <intact/io/validate_surface.h>
 #include <intact/io/write_atomically.h>
 #include <intact/io/write_msh.h>
 #include <intact/recovery/recover_boundary.h>
@@ -162,6 +163,19 @@ main(int argc, char **argv)
     {
       std::cerr << "intact-mesh: " << e.what() << "\n";
       return 1;
+    }
+  const intact::SurfaceValidation validation = intact::validate_surface(surface);
+  if (!args.quiet)
+    for (const auto &w : validation.warnings)
+      std::cerr << "intact-mesh: warning: " << w.message << "\n";
+  if (!validation.valid())
+    {
+      std::cerr << "intact-mesh: invalid input '" << args.input << "': " << validation.n_errors << " problem(s)\n";
+      for (const auto &e : validation.errors)
+        std::cerr << "  " << e.message << "\n";
+      if (validation.n_errors > validation.errors.size())
+        std::cerr << "  ... and " << validation.n_errors - validation.errors.size() << " more\n";
+      return 2;
     }
   intact::BoundaryRecovery result;
   try

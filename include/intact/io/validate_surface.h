@@ -1,0 +1,61 @@
+/**
+ * @file
+ * What is wrong with an input surface, found before any meshing (issue 5):
+ * each problem with its kind, the ids and the coordinates involved.
+ * Exactly duplicate vertices are merged (a warning); the mesher itself
+ * never sees them.
+ */
+#pragma once
+
+#include <intact/mesh/surface_mesh.h>
+
+#include <string>
+#include <vector>
+
+namespace intact
+{
+  struct SurfaceProblem
+  {
+    enum class Kind
+    {
+      index_out_of_range,
+      non_finite_vertex,
+      degenerate_triangle,
+      duplicate_triangle,
+      open_edge,
+      duplicate_vertex,
+      unused_vertex,
+    };
+    Kind kind;
+    std::string message;
+  };
+
+  struct SurfaceValidation
+  {
+    /// Problems that make the surface unusable (exit code 2 in the tools).
+    std::vector<SurfaceProblem> errors;
+    /// Problems repaired or harmless: merged duplicates, unused vertices.
+    std::vector<SurfaceProblem> warnings;
+    /// Counts before the lists were capped.
+    std::size_t n_errors = 0, n_warnings = 0;
+    bool
+    valid() const
+    {
+      return n_errors == 0;
+    }
+  };
+
+  /**
+   * Checks @p surface, merging exactly duplicate vertices into the one of
+   * lowest index: the others leave the point list, later vertices move
+   * down and the triangles are renumbered.
+   * Errors: indices out of range, non-finite coordinates, degenerate
+   * triangles (a repeated corner, or collinear corners under exact
+   * predicates), triangles given twice, and open edges (an edge of one
+   * triangle only: the boundary is not closed).  Edges of three or more
+   * triangles are accepted: they are where interfaces between regions
+   * meet.  At most @p max_reported problems of each list are kept.
+   */
+  SurfaceValidation
+  validate_surface(SurfaceMesh &surface, std::size_t max_reported = 20);
+} // namespace intact

@@ -1,0 +1,113 @@
+#include <intact/base/exceptions.h>
+#include <intact/geometry/predicates.h>
+#include <intact/io/validate_surface.h>
+#include <intact/recovery/boundary_constraints.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace intact
+{
+  namespace
+  {
+    std::string
+    triangle_text(const SurfaceMesh &s, const std::size_t k)
+    {
+      const auto &t = s.triangles[k];
+      std::string text = "triangle " + std::to_string(k) + " (" + std::to_string(t[0]) + " " +
+                         std::to_string(t[1]) + " " + std::to_string(t[2]) + ")";
+      if (!s.polygon_of.empty())
+        text += " from facet " + std::to_string(s.polygon_of[k]);
+      return text;
+    }
+  } // namespace
+
+  SurfaceValidation
+  validate_surface(SurfaceMesh &s, const std::size_t max_reported)
+  {
+    SurfaceValidation v;
+    auto error = [&](SurfaceProblem::Kind kind, const std::string &m) {
+      if (v.n_errors++ < max_reported)
+        v.errors.push_back({kind, m});
+    };
+    auto warning = [&](SurfaceProblem::Kind kind, const std::string &m) {
+      if (v.n_warnings++ < max_reported)
+        v.warnings.push_back({kind, m});
+    };
+    using K = SurfaceProblem::Kind;
+    for (std::size_t i = 0; i < s.points.size(); ++i)
+      if (!std::isfinite(s.points[i][0]) || !std::isfinite(s.points[i][1]) || !std::isfinite(s.points[i][2]))
+        error(K::non_finite_vertex, "vertex " + std::to_string(i) + " has a non-finite coordinate " +
+                                      to_string(s.points[i]));
+    for (std::size_t k = 0; k < s.triangles.size(); ++k)
+      for (const VertexId x : s.triangles[k])
+        if (x >= s.points.size())
+          error(K::index_out_of_range, triangle_text(s, k) + " names vertex " + std::to_string(x) + " of " +
+                                         std::to_string(s.points.size()));
+    if (!v.valid())
+      return v; // nothing below can be evaluated
+
+    // Exact duplicates: merged into the lowest index.
+    std::map<Point3, VertexId> first;
+    std::vector<VertexId> to(s.points.size());
+    for (VertexId i = 0; i < s.points.size(); ++i)
+      {
+        const auto [it, fresh] = first.emplace(s.points[i], i);
+        to[i] = it->second;
+        if (!fresh)
+          warning(K::duplicate_vertex, "vertex " + std::to_string(i) + " at " + to_string(s.points[i]) +
+                                         " repeats vertex " + std::to_string(it->second) + ": merged");
+      }
+    // The merged vertices leave the list (later ones move down), so that
+    // the mesher never sees two equal points.
+    std::vector<VertexId> compact(s.points.size(), invalid_vertex);
+    std::vector<Point3> kept;
+    for (VertexId i = 0; i < s.points.size(); ++i)
+      if (to[i] == i)
+        {
+          compact[i] = static_cast<VertexId>(kept.size());
+          kept.push_back(s.points[i]);
+        }
+    for (auto &t : s.triangles)
+      for (VertexId &x : t)
+        x = compact[to[x]];
+    s.points.swap(kept);
+
+    std::map<FaceKey, std::size_t> seen;
+    std::map<std::pair<VertexId, VertexId>, std::pair<std::size_t, std::size_t>> edges; // count, a triangle
+    std::vector<char> used(s.points.size(), 0);
+    for (std::size_t k = 0; k < s.triangles.size(); ++k)
+      {
+        const auto &t = s.triangles[k];
+        for (const VertexId x : t)
+          used[x] = 1;
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+          {
+            error(K::degenerate_triangle, triangle_text(s, k) + " repeats a corner");
+            continue;
+          }
+        if (collinear(s.points[t[0]], s.points[t[1]], s.points[t[2]]))
+          error(K::degenerate_triangle, triangle_text(s, k) + " has collinear corners " + to_string(s.points[t[0]]) +
+                                          ", " + to_string(s.points[t[1]]) + ", " + to_string(s.points[t[2]]));
+        const auto [it, fresh] = seen.emplace(make_face_key(t[0], t[1], t[2]), k);
+        if (!fresh)
+          error(K::duplicate_triangle, triangle_text(s, k) + " repeats " + triangle_text(s, it->second));
+        for (unsigned int i = 0; i < 3; ++i)
+          {
+            auto &e = edges[std::minmax(t[i], t[(i + 1) % 3])];
+            e.second = e.first++ == 0 ? k : e.second;
+          }
+      }
+    for (const auto &[e, c] : edges)
+      if (c.first == 1)
+        error(K::open_edge, "open boundary: edge " + std::to_string(e.first) + "-" + std::to_string(e.second) +
+                              " from " + to_string(s.points[e.first]) + " to " + to_string(s.points[e.second]) +
+                              " belongs to " + triangle_text(s, c.second) + " only");
+    for (VertexId i = 0; i < s.points.size(); ++i)
+      if (!used[i])
+        warning(K::unused_vertex, "vertex " + std::to_string(i) + " at " + to_string(s.points[i]) +
+                                    " is on no triangle: it will be meshed as an interior point if inside");
+    return v;
+  }
+} // namespace intact

@@ -1,0 +1,91 @@
+// Input validation: every kind of problem is found, named with its ids,
+// and several are listed at once.
+#define BOOST_TEST_MODULE validate_surface
+#include <intact/io/validate_surface.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+
+using namespace intact;
+
+namespace
+{
+  SurfaceMesh
+  tetrahedron()
+  {
+    SurfaceMesh s;
+    s.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    s.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+    s.tags.assign(4, 0);
+    return s;
+  }
+
+  bool
+  has(const std::vector<SurfaceProblem> &list, SurfaceProblem::Kind kind, const std::string &text)
+  {
+    for (const auto &p : list)
+      if (p.kind == kind && p.message.find(text) != std::string::npos)
+        return true;
+    return false;
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(a_closed_tetrahedron_is_valid)
+{
+  SurfaceMesh s = tetrahedron();
+  const SurfaceValidation v = validate_surface(s);
+  BOOST_TEST(v.valid());
+  BOOST_TEST(v.warnings.empty());
+}
+
+BOOST_AUTO_TEST_CASE(problems_are_named)
+{
+  using K = SurfaceProblem::Kind;
+  SurfaceMesh s = tetrahedron();
+  s.triangles.pop_back(); // opens edges 1-2, 2-3, 1-3
+  auto v = validate_surface(s);
+  BOOST_TEST(v.n_errors == 3u);
+  BOOST_TEST(has(v.errors, K::open_edge, "edge 1-2"));
+
+  s = tetrahedron();
+  s.triangles.push_back({3, 2, 1}); // the last triangle again, reversed
+  v = validate_surface(s);
+  BOOST_TEST(has(v.errors, K::duplicate_triangle, "triangle 4 (3 2 1) repeats triangle 3"));
+
+  s = tetrahedron();
+  s.points.push_back({0.5, 0, 0});
+  s.triangles.push_back({0, 1, 4}); // collinear corners
+  v = validate_surface(s);
+  BOOST_TEST(has(v.errors, K::degenerate_triangle, "triangle 4 (0 1 4) has collinear corners"));
+
+  s = tetrahedron();
+  s.triangles[2] = {0, 3, 3};
+  v = validate_surface(s);
+  BOOST_TEST(has(v.errors, K::degenerate_triangle, "repeats a corner"));
+
+  s = tetrahedron();
+  s.triangles[1] = {0, 1, 9};
+  v = validate_surface(s);
+  BOOST_TEST(has(v.errors, K::index_out_of_range, "names vertex 9 of 4"));
+
+  s = tetrahedron();
+  s.points[2][1] = std::nan("");
+  v = validate_surface(s);
+  BOOST_TEST(has(v.errors, K::non_finite_vertex, "vertex 2"));
+}
+
+BOOST_AUTO_TEST_CASE(exact_duplicates_are_merged_with_a_warning)
+{
+  using K = SurfaceProblem::Kind;
+  SurfaceMesh s = tetrahedron();
+  s.points.push_back({0, 0, 1}); // vertex 4 repeats vertex 3
+  s.triangles[3] = {1, 2, 4};
+  s.points.push_back({5, 5, 5}); // vertex 5: on no triangle
+  const auto v = validate_surface(s);
+  BOOST_TEST(v.valid());
+  BOOST_TEST(has(v.warnings, K::duplicate_vertex, "vertex 4 at"));
+  BOOST_TEST(has(v.warnings, K::unused_vertex, "vertex 4 at (5"));
+  BOOST_TEST(s.points.size() == 5u);
+  BOOST_TEST((s.triangles[3] == std::array<VertexId, 3>{1, 2, 3}));
+}

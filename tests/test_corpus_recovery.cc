@@ -5,6 +5,7 @@
 // floor: losing one is a regression.  Prints the paper's Table 2 per model.
 #define BOOST_TEST_MODULE corpus_recovery
 #include <intact/io/read_obj.h>
+#include <intact/io/validate_surface.h>
 #include <intact/recovery/recover_boundary.h>
 
 #include "mesh_properties.h"
@@ -41,7 +42,11 @@ BOOST_AUTO_TEST_CASE(every_valid_off_model)
   for (const std::string &name : models)
     BOOST_TEST_CONTEXT(name)
     {
-      const SurfaceMesh s = read_surface(corpus + "/" + name);
+      SurfaceMesh s = read_surface(corpus + "/" + name);
+      // The manifest calls these valid solids: the validation must agree
+      // (no open edge, no self-intersection), which also tests it.
+      const SurfaceValidation validation = validate_surface(s);
+      BOOST_TEST(validation.valid(), (validation.errors.empty() ? "" : validation.errors.front().message));
       const BoundaryRecovery r = recover_boundary(s);
       const RecoveryReport &t = r.report;
       BOOST_TEST_MESSAGE(name << ": " << (t.success ? "ok" : "FAILED") << " triangles " << t.input_triangles

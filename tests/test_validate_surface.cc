@@ -89,3 +89,36 @@ BOOST_AUTO_TEST_CASE(exact_duplicates_are_merged_with_a_warning)
   BOOST_TEST(s.points.size() == 5u);
   BOOST_TEST((s.triangles[3] == std::array<VertexId, 3>{1, 2, 3}));
 }
+
+BOOST_AUTO_TEST_CASE(self_intersections_are_found_and_touching_is_not)
+{
+  using K = SurfaceProblem::Kind;
+  // Two tetrahedra, the second shifted into the first.
+  SurfaceMesh s = tetrahedron();
+  const SurfaceMesh t = tetrahedron();
+  for (const Point3 &p : t.points)
+    s.points.push_back({p[0] + 0.25, p[1] + 0.25, p[2] + 0.25});
+  for (const auto &f : t.triangles)
+    s.triangles.push_back({f[0] + 4, f[1] + 4, f[2] + 4});
+  auto v = validate_surface(s);
+  BOOST_TEST(!v.valid());
+  BOOST_TEST(has(v.errors, K::self_intersection, "self-intersection: triangle"));
+
+  // Shifted by exactly its size along x, they only touch in a vertex: valid
+  // (two shells meeting at a point).
+  s = tetrahedron();
+  for (const Point3 &p : t.points)
+    s.points.push_back({p[0] + 2, p[1], p[2]});
+  for (const auto &f : t.triangles)
+    s.triangles.push_back({f[0] + 4, f[1] + 4, f[2] + 4});
+  v = validate_surface(s);
+  BOOST_TEST(v.valid());
+
+  // A fold: a fifth vertex so that two triangles over edge 0-1 overlap in
+  // their plane.
+  s = tetrahedron();
+  s.points.push_back({0.5, 0.2, 0});
+  s.triangles.push_back({0, 1, 4});
+  v = validate_surface(s);
+  BOOST_TEST(has(v.errors, K::self_intersection, "triangle 0 (0 2 1)"));
+}

@@ -1,5 +1,6 @@
 #include <intact/base/exceptions.h>
 #include <intact/geometry/predicates.h>
+#include <intact/io/find_self_intersections.h>
 #include <intact/io/validate_surface.h>
 #include <intact/recovery/boundary_constraints.h>
 
@@ -104,6 +105,14 @@ namespace intact
         error(K::open_edge, "open boundary: edge " + std::to_string(e.first) + "-" + std::to_string(e.second) +
                               " from " + to_string(s.points[e.first]) + " to " + to_string(s.points[e.second]) +
                               " belongs to " + triangle_text(s, c.second) + " only");
+    {
+        std::size_t n_pairs = 0;
+        for (const TrianglePair &p : find_self_intersections(s, max_reported, n_pairs))
+          error(K::self_intersection,
+                "self-intersection: " + triangle_text(s, p.first) + " and " + triangle_text(s, p.second) + " at " +
+                  to_string(s.points[s.triangles[p.first][0]]) + " cross each other");
+        v.n_errors += n_pairs - std::min(n_pairs, max_reported);
+      }
     for (VertexId i = 0; i < s.points.size(); ++i)
       if (!used[i])
         warning(K::unused_vertex, "vertex " + std::to_string(i) + " at " + to_string(s.points[i]) +

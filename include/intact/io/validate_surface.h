@@ -25,6 +25,7 @@ namespace intact
       open_edge,
       duplicate_vertex,
       unused_vertex,
+      self_intersection,
     };
     Kind kind;
     std::string message;
@@ -51,8 +52,9 @@ namespace intact
    * down and the triangles are renumbered.
    * Errors: indices out of range, non-finite coordinates, degenerate
    * triangles (a repeated corner, or collinear corners under exact
-   * predicates), triangles given twice, and open edges (an edge of one
-   * triangle only: the boundary is not closed).  Edges of three or more
+   * predicates), triangles given twice, open edges (an edge of one
+   * triangle only: the boundary is not closed), and triangles that cross
+   * each other (find_self_intersections()).  Edges of three or more
    * triangles are accepted: they are where interfaces between regions
    * meet.  At most @p max_reported problems of each list are kept.
    */

@@ -314,7 +314,11 @@ namespace intact
           r.failures.clear();
           suppress_steiner_points(run);
           verify(run);
-          if (r.success || attempt == run.options.suppression_retries)
+          // Another order rescues a few stuck points (rotor.off: 2), never
+          // hundreds (joint.off, oblong.off): fail fast then.
+          constexpr std::size_t max_left_for_retry = 16;
+          if (r.success || attempt == run.options.suppression_retries ||
+              r.boundary_steiner_points_remaining > max_left_for_retry)
             return;
           run.mesh = mesh;
           run.bc = bc;

@@ -41,6 +41,7 @@ printf 'OFF\n5 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2
 printf 'OFF\n8 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n.25 .25 .25\n1.25 .25 .25\n.25 1.25 .25\n.25 .25 1.25\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 4 6 5\n3 4 5 7\n3 4 7 6\n3 5 6 7\n' > crossing.off
 expect 2 "self-intersection: triangle" -- "$mesh" crossing.off -o crossing.msh
 no_file crossing.msh
+expect 1 "--hole takes X,Y,Z" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --hole 1,2
 expect 0 "repeats vertex 3: merged" -- "$mesh" repeated_vertex.off -o repeated_vertex.msh
 
 if command -v gmsh > /dev/null; then

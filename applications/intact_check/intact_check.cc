@@ -8,8 +8,11 @@
 //   4. every face of a single tet (a boundary face) is an input triangle;
 //   5. no vertex other than an input vertex lies on the surface (exact:
 //      coplanar with a triangle and inside it);
-//   6. the tets fill the enclosed volume (floating-point sums, relative
-//      difference below 1e-9).
+//   6. the tets' volume equals the volume bounded by the input triangles
+//      that bound the mesh, each taken with the orientation of the tet it
+//      bounds: so interfaces between regions and the walls of holes count
+//      as they should whatever the input orientation (floating-point sums,
+//      relative difference below 1e-9).
 //
 // Exit codes: 0 all hold, 1 some do not, 2 a file cannot be read.
 
@@ -263,6 +266,7 @@ namespace
       if (const auto it = by_point.find(surface.points[k]); it != by_point.end())
         of_input[k] = it->second, is_input[it->second] = 1;
     std::map<FaceKey, int> faces;
+    std::map<FaceKey, std::array<VertexId, 3>> outward; // as the tet sees it, normal out
     for (std::size_t i = 0; i < volume.tets.size(); ++i)
       {
         const auto &t = volume.tets[i];
@@ -270,16 +274,25 @@ namespace
         if (orient3d(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) <= 0 && ++r.non_positive)
           r.problem("tet " + std::to_string(i) + " is not strictly positive");
         for (unsigned int f = 0; f < 4; ++f)
-          ++faces[make_face_key(t[(f + 1) % 4], t[(f + 2) % 4], t[(f + 3) % 4])];
+          {
+            const auto &fv = tet_numbering::face_vertex[f];
+            const FaceKey key = make_face_key(t[fv[0]], t[fv[1]], t[fv[2]]);
+            ++faces[key];
+            outward[key] = {t[fv[0]], t[fv[2]], t[fv[1]]}; // the tet lies on the positive side: reversed
+          }
       }
     std::map<FaceKey, bool> input;
     for (std::size_t k = 0; k < surface.triangles.size(); ++k)
       {
         const auto &t = surface.triangles[k];
         const Point3 &a = surface.points[t[0]], &b = surface.points[t[1]], &c = surface.points[t[2]];
-        r.enclosed += signed_volume6({0, 0, 0}, a, b, c) / 6;
         const VertexId x = of_input[t[0]], y = of_input[t[1]], z = of_input[t[2]];
         const FaceKey key = make_face_key(x, y, z);
+        if (const auto it = faces.find(key); it != faces.end() && it->second == 1)
+          {
+            const auto &o = outward.at(key);
+            r.enclosed += signed_volume6({0, 0, 0}, p[o[0]], p[o[1]], p[o[2]]) / 6;
+          }
         input[key] = true;
         if (x == invalid_vertex || y == invalid_vertex || z == invalid_vertex || !faces.count(key))
           {

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 
@@ -34,6 +35,7 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
   --steiner-order ORDER paper (default) or random: the order in which
                         Steiner points leave the boundary
   --seed N              seed of the random order (default 1)
+  --hole X,Y,Z          a point inside a cell to leave empty (repeatable)
   --retries N           if Steiner points are left, suppress again with N
                         seeded random orders (default 3; 0 = never)
   -q, --quiet           no progress and no summary
@@ -78,6 +80,16 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                 if (v != "paper" && v != "random")
                   throw std::invalid_argument("--steiner-order takes paper or random, not '" + v + "'");
                 a.options.steiner_order = v == "paper" ? intact::SteinerOrder::paper : intact::SteinerOrder::random;
+              }
+            else if (arg == "--hole")
+              {
+                const std::string v = value();
+                intact::Point3 p;
+                char c1 = 0, c2 = 0;
+                std::istringstream in(v);
+                if (!(in >> p[0] >> c1 >> p[1] >> c2 >> p[2]) || c1 != ',' || c2 != ',' || !in.eof())
+                  throw std::invalid_argument("--hole takes X,Y,Z, not '" + v + "'");
+                a.options.holes.push_back(p);
               }
             else if (arg == "--retries")
               a.options.suppression_retries = static_cast<unsigned int>(std::stoul(value()));

@@ -369,7 +369,7 @@ namespace intact
     delaunay_and_flips(run);
     if (insert_steiner_points(run))
       {
-        const RegionAssignment regions = remove_exterior(run.mesh, run.bc, surface, run.tet_region);
+        const RegionAssignment regions = remove_exterior(run.mesh, run.bc, surface, run.tet_region, options.holes);
         report.regions = regions.n_regions;
         if (!regions.problem.empty())
           report.failures.push_back(regions.problem);

@@ -1,5 +1,9 @@
 #include <intact/mesh/constraints.h>
+#include <intact/base/exceptions.h>
+#include <intact/delaunay/locate_point.h>
 #include <intact/recovery/remove_exterior.h>
+
+#include "mesh/orient_replacing.h"
 
 #include "recovery/facet_plane.h"
 
@@ -98,11 +102,38 @@ namespace intact
 
   RegionAssignment
   remove_exterior(TetMesh &mesh, const BoundaryConstraints &bc, const SurfaceMesh &surface,
-                  std::vector<int> &tet_region)
+                  std::vector<int> &tet_region, const std::vector<Point3> &holes)
   {
     RegionAssignment result;
     int n_cells = 0;
-    const std::vector<int> cell = find_cells(mesh, n_cells);
+    std::vector<int> cell = find_cells(mesh, n_cells);
+    // A cell holding a hole point joins the exterior (TetGen's hole points).
+    std::uint32_t random_state = 2463534242u;
+    for (std::size_t h = 0; h < holes.size(); ++h)
+      {
+        TetId start = 0;
+        while (start < mesh.n_tet_slots() && (mesh.is_deleted(start) || mesh.is_ghost(start)))
+          ++start;
+        const LocateResult where = locate_point(mesh, holes[h], start, random_state);
+        bool on_constraint = where.kind == LocateResult::Kind::on_vertex;
+        if (where.kind == LocateResult::Kind::inside)
+          for (unsigned int f = 0; f < 4; ++f)
+            on_constraint = on_constraint || (is_face_constrained(mesh, make_face(where.tet, f)) &&
+                                              internal::orient_replacing(mesh, where.tet, f, holes[h]) == 0);
+        if (on_constraint)
+          {
+            result.problem = "hole point " + std::to_string(h) + " at " + to_string(holes[h]) +
+                             " lies on the surface: it names no cell";
+            return result;
+          }
+        const int c = where.kind == LocateResult::Kind::inside ? cell[where.tet] : 0;
+        if (c > 0)
+          {
+            ++result.n_holes;
+            for (int &x : cell)
+              x = x == c ? 0 : x;
+          }
+      }
 
     // New ghosts on the faces between the domain and the exterior.
     struct GhostEdge

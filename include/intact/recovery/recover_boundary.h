@@ -27,6 +27,9 @@ namespace intact
     /// If Steiner points are left, suppress again from the same mesh with
     /// this many seeded random orders (random_seed + 1, + 2, ...).
     unsigned int suppression_retries = 3;
+    /// Points inside cells that are holes, not regions (as TetGen's hole
+    /// points): a hollow sphere, a solid left out of a fluid mesh.
+    std::vector<Point3> holes;
     /// Called at each phase with (phase, done, total); never required.
     std::function<void(const std::string &, std::size_t, std::size_t)> progress;
   };

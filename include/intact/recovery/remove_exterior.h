@@ -21,12 +21,15 @@ namespace intact
     /// Cells inside the boundary; region ids run from 1 to n_regions.
     unsigned int n_regions = 0;
     std::size_t n_removed_tets = 0;
+    /// Cells removed because a hole point lies in them.
+    unsigned int n_holes = 0;
     /// Non-empty if the exterior boundary is not a closed manifold surface.
     std::string problem;
   };
 
   /**
-   * Deletes the exterior cell and sets tet_region[t] (resized to the slot
+   * Deletes the exterior cell, and every cell holding one of @p holes (a
+   * hole point on the surface is a problem), and sets tet_region[t] (resized to the slot
    * count) to the region of every real tet, 0 for ghosts.  Regions are
    * numbered by the smallest input triangle on their boundary, the cell
    * behind it (on the side its normal points away from) first.
@@ -45,5 +48,5 @@ namespace intact
 
   RegionAssignment
   remove_exterior(TetMesh &mesh, const BoundaryConstraints &bc, const SurfaceMesh &surface,
-                  std::vector<int> &tet_region);
+                  std::vector<int> &tet_region, const std::vector<Point3> &holes = {});
 } // namespace intact

@@ -59,6 +59,37 @@ namespace intact
       const auto &fv = tet_numbering::face_vertex[f];
       return {mesh.vertex(t, fv[0]), mesh.vertex(t, fv[2]), mesh.vertex(t, fv[1]), infinite_vertex};
     }
+    /// Cells holding a hole point become exterior (cell 0).  Returns the
+    /// problem if a hole point lies on the surface, else "".
+    std::string
+    merge_hole_cells(const TetMesh &mesh, const std::vector<Point3> &holes, std::vector<int> &cell,
+                     unsigned int &n_holes)
+    {
+      std::uint32_t random_state = 2463534242u;
+      for (std::size_t h = 0; h < holes.size(); ++h)
+        {
+          TetId start = 0;
+          while (start < mesh.n_tet_slots() && (mesh.is_deleted(start) || mesh.is_ghost(start)))
+            ++start;
+          const LocateResult where = locate_point(mesh, holes[h], start, random_state);
+          bool on_constraint = where.kind == LocateResult::Kind::on_vertex;
+          if (where.kind == LocateResult::Kind::inside)
+            for (unsigned int f = 0; f < 4; ++f)
+              on_constraint = on_constraint || (is_face_constrained(mesh, make_face(where.tet, f)) &&
+                                                internal::orient_replacing(mesh, where.tet, f, holes[h]) == 0);
+          if (on_constraint)
+            return "hole point " + std::to_string(h) + " at " + to_string(holes[h]) +
+                   " lies on the surface: it names no cell";
+          const int c = where.kind == LocateResult::Kind::inside ? cell[where.tet] : 0;
+          if (c > 0)
+            {
+              ++n_holes;
+              for (int &x : cell)
+                x = x == c ? 0 : x;
+            }
+        }
+      return "";
+    }
   } // namespace
 
   unsigned int
@@ -108,32 +139,9 @@ namespace intact
     int n_cells = 0;
     std::vector<int> cell = find_cells(mesh, n_cells);
     // A cell holding a hole point joins the exterior (TetGen's hole points).
-    std::uint32_t random_state = 2463534242u;
-    for (std::size_t h = 0; h < holes.size(); ++h)
-      {
-        TetId start = 0;
-        while (start < mesh.n_tet_slots() && (mesh.is_deleted(start) || mesh.is_ghost(start)))
-          ++start;
-        const LocateResult where = locate_point(mesh, holes[h], start, random_state);
-        bool on_constraint = where.kind == LocateResult::Kind::on_vertex;
-        if (where.kind == LocateResult::Kind::inside)
-          for (unsigned int f = 0; f < 4; ++f)
-            on_constraint = on_constraint || (is_face_constrained(mesh, make_face(where.tet, f)) &&
-                                              internal::orient_replacing(mesh, where.tet, f, holes[h]) == 0);
-        if (on_constraint)
-          {
-            result.problem = "hole point " + std::to_string(h) + " at " + to_string(holes[h]) +
-                             " lies on the surface: it names no cell";
-            return result;
-          }
-        const int c = where.kind == LocateResult::Kind::inside ? cell[where.tet] : 0;
-        if (c > 0)
-          {
-            ++result.n_holes;
-            for (int &x : cell)
-              x = x == c ? 0 : x;
-          }
-      }
+    result.problem = merge_hole_cells(mesh, holes, cell, result.n_holes);
+    if (!result.problem.empty())
+      return result;
 
     // New ghosts on the faces between the domain and the exterior.
     struct GhostEdge

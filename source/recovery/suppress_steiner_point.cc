@@ -139,6 +139,204 @@ namespace intact
       return 0;
     }
 
+
+    /// The star of a Steiner point taken apart: sectors, fans, and per
+    /// sector its apex, region and the orientation of the fans it touches.
+    struct StarParts
+    {
+      VertexId s;
+      SteinerPoint info;
+      std::vector<TetId> star;
+      std::vector<int> sector;
+      int n_sectors = 0;
+      std::map<std::uint32_t, Fan> fans;
+      std::vector<FaceKey> old_subfaces;
+      VertexId u = invalid_vertex, w = invalid_vertex; // chain neighbours (edge points)
+      std::vector<VertexId> apex;
+      std::vector<int> region;
+      std::vector<std::map<std::uint32_t, int>> sector_fans;
+      unsigned int n_real = 0;
+    };
+
+    constexpr VertexId copy_base = invalid_vertex - 1;
+
+    /// Sectors: the star cut by its constrained faces.
+    void
+    find_sectors(TetMesh &mesh, StarParts &p)
+    {
+      std::map<TetId, std::size_t> position;
+      for (std::size_t i = 0; i < p.star.size(); ++i)
+        position[p.star[i]] = i;
+      p.sector.assign(p.star.size(), -1);
+      for (std::size_t i = 0; i < p.star.size(); ++i)
+        if (p.sector[i] < 0)
+          {
+            std::vector<std::size_t> stack{i};
+            p.sector[i] = p.n_sectors;
+            while (!stack.empty())
+              {
+                const TetId t = p.star[stack.back()];
+                stack.pop_back();
+                for (unsigned int f = 0; f < 4; ++f)
+                  if (mesh.vertex(t, f) != p.s && !is_face_constrained(mesh, make_face(t, f)))
+                    {
+                      const std::size_t j = position.at(tet_of(mesh.neighbor(t, f)));
+                      if (p.sector[j] < 0)
+                        p.sector[j] = p.n_sectors, stack.push_back(j);
+                    }
+              }
+            ++p.n_sectors;
+          }
+    }
+
+    /// Fans: the subfaces at s, by input triangle, as polygons.  Returns why not, or "".
+    std::string
+    collect_fans(TetMesh &mesh, const BoundaryConstraints &bc, StarParts &p)
+    {
+      std::set<FaceKey> seen;
+      for (const TetId t : p.star)
+        for (unsigned int f = 0; f < 4; ++f)
+          if (mesh.vertex(t, f) != p.s && is_face_constrained(mesh, make_face(t, f)))
+            {
+              const auto &fv = tet_numbering::face_vertex[f];
+              const FaceKey key = make_face_key(mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2]));
+              if (!seen.insert(key).second)
+                continue;
+              const auto it = bc.subfaces.find(key);
+              if (it == bc.subfaces.end())
+                return "a constrained face at it belongs to no input triangle";
+              p.old_subfaces.push_back(key);
+              std::array<VertexId, 2> e;
+              unsigned int n = 0;
+              for (const VertexId v : key)
+                if (v != p.s)
+                  e[n++] = v;
+              p.fans[it->second].link_edges.push_back(e);
+            }
+      if (p.fans.empty())
+        return "it is on no subface";
+      for (auto &[facet, fan] : p.fans)
+        {
+          if (!order_polygon(fan))
+            return "its subfaces on triangle " + std::to_string(facet) + " do not form a disc";
+          if (fan.open != (p.info.kind == SteinerKind::edge))
+            return "its subfaces on triangle " + std::to_string(facet) + " do not match its kind";
+        }
+      return "";
+    }
+
+    /// Per sector: its apex (s, a copy of s, or the infinite vertex), its
+    /// region, and how each fan it touches is oriented towards it.
+    std::string
+    orient_sectors(TetMesh &mesh, const BoundaryConstraints &bc, const std::vector<int> &tet_region, StarParts &p)
+    {
+      p.apex.assign(p.n_sectors, invalid_vertex);
+      p.region.assign(p.n_sectors, 0);
+      p.sector_fans.assign(p.n_sectors, {});
+      for (std::size_t i = 0; i < p.star.size(); ++i)
+        {
+          const TetId t = p.star[i];
+          const int k = p.sector[i];
+          if (p.apex[k] == invalid_vertex)
+            {
+              p.apex[k] = mesh.is_ghost(t) ? infinite_vertex : p.n_real == 0 ? p.s : copy_base - p.n_real;
+              p.n_real += !mesh.is_ghost(t);
+              p.region[k] = t < tet_region.size() ? tet_region[t] : 0;
+            }
+          if (mesh.is_ghost(t) != (p.apex[k] == infinite_vertex))
+            return "a sector of its star mixes ghost and real tets";
+          for (unsigned int f = 0; f < 4; ++f)
+            if (mesh.vertex(t, f) != p.s && is_face_constrained(mesh, make_face(t, f)))
+              {
+                const auto &fv = tet_numbering::face_vertex[f];
+                Triangle face{mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2])};
+                while (face[0] != p.s)
+                  std::rotate(face.begin(), face.begin() + 1, face.end());
+                const std::uint32_t facet = bc.subfaces.at(make_face_key(face[0], face[1], face[2]));
+                const int d = direction(p.fans[facet].polygon, face[1], face[2]);
+                if (d == 0 || (p.sector_fans[k].count(facet) && p.sector_fans[k][facet] != d))
+                  return "its subfaces on triangle " + std::to_string(facet) + " are not consistently oriented";
+                p.sector_fans[k][facet] = d;
+              }
+        }
+      return "";
+    }
+
+    /// The new tets: real sectors keep theirs (apex for s), every sector
+    /// gets one tet per new subface it faces.
+    void
+    build_tets(TetMesh &mesh, const StarParts &p, std::vector<std::array<VertexId, 4>> &tets, std::vector<int> &regions)
+    {
+      for (std::size_t i = 0; i < p.star.size(); ++i)
+        if (!mesh.is_ghost(p.star[i]))
+          {
+            auto v = mesh.tet(p.star[i]);
+            for (auto &x : v)
+              if (x == p.s)
+                x = p.apex[p.sector[i]];
+            tets.push_back(v);
+            regions.push_back(p.region[p.sector[i]]);
+          }
+      for (int k = 0; k < p.n_sectors; ++k)
+        for (const auto &[facet, d] : p.sector_fans[k])
+          for (const auto &t : p.fans.at(facet).triangles)
+            {
+              tets.push_back(d > 0 ? std::array<VertexId, 4>{t[0], t[1], t[2], p.apex[k]}
+                                   : std::array<VertexId, 4>{t[0], t[2], t[1], p.apex[k]});
+              regions.push_back(p.region[k]);
+            }
+    }
+
+    /// Replaces the star by @p tets (copies of s made now), moves the
+    /// constraints over and updates the ledger.
+    std::vector<VertexId>
+    commit(TetMesh &mesh, BoundaryConstraints &bc, std::vector<int> &tet_region, const StarParts &p,
+           std::vector<std::array<VertexId, 4>> &tets, const std::vector<int> &regions)
+    {
+      std::vector<FaceRef> outside;
+      std::vector<FaceKey> constrained_faces;
+      std::vector<std::array<VertexId, 2>> constrained_edges;
+      record_cavity(mesh, p.star, outside, constrained_faces, constrained_edges);
+      std::vector<VertexId> copies;
+      for (unsigned int c = 1; c < p.n_real; ++c)
+        copies.push_back(mesh.add_vertex(mesh.point(p.s)));
+      for (auto &t : tets)
+        for (auto &x : t)
+          if (x != infinite_vertex && x >= copy_base - p.n_real && x < copy_base)
+            x = copies[copy_base - x - 1];
+      auto has_s = [&](const auto &k) { return std::find(k.begin(), k.end(), p.s) != k.end(); };
+      std::erase_if(constrained_faces, has_s);
+      std::erase_if(constrained_edges, has_s);
+      for (const auto &[facet, fan] : p.fans)
+        for (const auto &t : fan.triangles)
+          constrained_faces.push_back(make_face_key(t[0], t[1], t[2]));
+      if (p.info.kind == SteinerKind::edge)
+        constrained_edges.push_back({std::min(p.u, p.w), std::max(p.u, p.w)});
+      for (const TetId t : p.star)
+        mesh.delete_tet(t);
+      std::vector<TetId> created;
+      for (std::size_t i = 0; i < tets.size(); ++i)
+        {
+          created.push_back(mesh.create_tet(tets[i][0], tets[i][1], tets[i][2], tets[i][3]));
+          if (tet_region.size() < mesh.n_tet_slots())
+            tet_region.resize(mesh.n_tet_slots(), 0);
+          tet_region[created.back()] = regions[i];
+        }
+      relink_cavity(mesh, created, outside, constrained_faces, constrained_edges);
+      for (const FaceKey &k : p.old_subfaces)
+        bc.subfaces.erase(k);
+      for (const auto &[facet, fan] : p.fans)
+        for (const auto &t : fan.triangles)
+          bc.subfaces[make_face_key(t[0], t[1], t[2])] = facet;
+      if (p.info.kind == SteinerKind::edge)
+        std::erase(bc.chains[p.info.host], p.s);
+      else
+        std::erase(bc.facet_steiner[p.info.host], p.s);
+      bc.steiner[bc.steiner_of_vertex.at(p.s)].state = SteinerState::suppressed;
+      for (const VertexId c : copies)
+        bc.steiner[bc.add_steiner(c, p.info.kind, p.info.host)].state = SteinerState::suppressed;
+      return copies;
+    }
   } // namespace
 
   Suppression
@@ -146,215 +344,65 @@ namespace intact
                          std::vector<int> &tet_region, const unsigned int depth)
   {
     Suppression result;
-    if (depth > 8)
-      {
-        result.reason = "Steiner point " + std::to_string(s) + ": edges keep blocking the polygon around it";
-        return result;
-      }
-    auto fail = [&](std::string why) {
+    auto fail = [&](const std::string &why) {
       result.reason = "Steiner point " + std::to_string(s) + ": " + why;
       return result;
     };
-    const SteinerPoint info = bc.steiner[bc.steiner_of_vertex.at(s)];
-    std::vector<TetId> star, scratch;
-    collect_vertex_star(mesh, s, star);
-    std::map<TetId, std::size_t> position;
-    for (std::size_t i = 0; i < star.size(); ++i)
-      position[star[i]] = i;
-
-    // Sectors: the star cut by its constrained faces.
-    std::vector<int> sector(star.size(), -1);
-    int n_sectors = 0;
-    for (std::size_t i = 0; i < star.size(); ++i)
-      if (sector[i] < 0)
-        {
-          std::vector<std::size_t> stack{i};
-          sector[i] = n_sectors;
-          while (!stack.empty())
-            {
-              const TetId t = star[stack.back()];
-              stack.pop_back();
-              for (unsigned int f = 0; f < 4; ++f)
-                if (mesh.vertex(t, f) != s && !is_face_constrained(mesh, make_face(t, f)))
-                  {
-                    const std::size_t j = position.at(tet_of(mesh.neighbor(t, f)));
-                    if (sector[j] < 0)
-                      sector[j] = n_sectors, stack.push_back(j);
-                  }
-            }
-          ++n_sectors;
-        }
-
-    // Fans: the subfaces at s, by input triangle.
-    std::map<std::uint32_t, Fan> fans;
-    std::set<FaceKey> seen;
-    std::vector<FaceKey> old_subfaces;
-    for (const TetId t : star)
-      for (unsigned int f = 0; f < 4; ++f)
-        if (mesh.vertex(t, f) != s && is_face_constrained(mesh, make_face(t, f)))
-          {
-            const auto &fv = tet_numbering::face_vertex[f];
-            const FaceKey key = make_face_key(mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2]));
-            if (!seen.insert(key).second)
-              continue;
-            const auto it = bc.subfaces.find(key);
-            if (it == bc.subfaces.end())
-              return fail("a constrained face at it belongs to no input triangle");
-            old_subfaces.push_back(key);
-            std::array<VertexId, 2> e;
-            unsigned int n = 0;
-            for (const VertexId v : key)
-              if (v != s)
-                e[n++] = v;
-            fans[it->second].link_edges.push_back(e);
-          }
-    if (fans.empty())
-      return fail("it is on no subface");
-    for (auto &[facet, fan] : fans)
+    if (depth > 8)
+      return fail("edges keep blocking the polygon around it");
+    StarParts p;
+    p.s = s;
+    p.info = bc.steiner[bc.steiner_of_vertex.at(s)];
+    collect_vertex_star(mesh, s, p.star);
+    find_sectors(mesh, p);
+    if (const std::string why = collect_fans(mesh, bc, p); !why.empty())
+      return fail(why);
+    std::vector<TetId> scratch;
+    for (auto &[facet, fan] : p.fans)
       {
         const auto &tri = surface.triangles[facet];
         const FacetPlane plane(surface.points[tri[0]], surface.points[tri[1]], surface.points[tri[2]]);
-        if (!order_polygon(fan))
-          return fail("its subfaces on triangle " + std::to_string(facet) + " do not form a disc");
-        if (fan.open != (info.kind == SteinerKind::edge))
-          return fail("its subfaces on triangle " + std::to_string(facet) + " do not match its kind");
         std::vector<std::array<VertexId, 2>> blocking;
-        if (!triangulate_fan(mesh, plane, fan, scratch, blocking))
-          {
-            // The diagonals it needs are edges through the domain: remove
-            // one by a flip (never a constrained one) and start again.
-            for (const auto &e : blocking)
-              if (const TetId t = find_edge_tet(mesh, e[0], e[1], scratch);
-                  t != invalid_tet &&
-                  remove_edge(mesh, t, local_edge(mesh.local_index(t, e[0]), mesh.local_index(t, e[1])), -1.0, 32)
-                      .status == FlipStatus::done)
-                return suppress_steiner_point(mesh, bc, surface, s, tet_region, depth + 1);
-            return fail("the polygon around it on triangle " + std::to_string(facet) +
-                        " has no triangulation without an existing edge");
-          }
+        if (triangulate_fan(mesh, plane, fan, scratch, blocking))
+          continue;
+        // The diagonals it needs are edges through the domain: remove one
+        // by a flip (never a constrained one) and start again.
+        for (const auto &e : blocking)
+          if (const TetId t = find_edge_tet(mesh, e[0], e[1], scratch);
+              t != invalid_tet &&
+              remove_edge(mesh, t, local_edge(mesh.local_index(t, e[0]), mesh.local_index(t, e[1])), -1.0, 32).status ==
+                FlipStatus::done)
+            return suppress_steiner_point(mesh, bc, surface, s, tet_region, depth + 1);
+        return fail("the polygon around it on triangle " + std::to_string(facet) +
+                    " has no triangulation without an existing edge");
       }
-    VertexId u = invalid_vertex, w = invalid_vertex;
-    if (info.kind == SteinerKind::edge)
+    if (p.info.kind == SteinerKind::edge)
       {
-        u = fans.begin()->second.polygon.front();
-        w = fans.begin()->second.polygon.back();
-        for (const auto &[facet, fan] : fans)
-          if (std::minmax(fan.polygon.front(), fan.polygon.back()) != std::minmax(u, w))
+        p.u = p.fans.begin()->second.polygon.front();
+        p.w = p.fans.begin()->second.polygon.back();
+        for (const auto &[facet, fan] : p.fans)
+          if (std::minmax(fan.polygon.front(), fan.polygon.back()) != std::minmax(p.u, p.w))
             return fail("its subfaces do not share its two chain neighbours");
-        if (find_edge_tet(mesh, u, w, scratch) != invalid_tet)
+        if (find_edge_tet(mesh, p.u, p.w, scratch) != invalid_tet)
           return fail("the edge between its chain neighbours exists already");
       }
-
-    // Per sector: its apex, and the orientation of each fan it touches.
-    const VertexId copy_base = invalid_vertex - 1;
-    std::vector<VertexId> apex(n_sectors, invalid_vertex);
-    std::vector<int> region(n_sectors, 0);
-    std::vector<std::map<std::uint32_t, int>> sector_fans(n_sectors);
-    unsigned int n_real = 0;
-    for (std::size_t i = 0; i < star.size(); ++i)
-      {
-        const TetId t = star[i];
-        const int k = sector[i];
-        if (apex[k] == invalid_vertex)
-          {
-            apex[k] = mesh.is_ghost(t) ? infinite_vertex : n_real == 0 ? s : copy_base - n_real;
-            n_real += !mesh.is_ghost(t);
-            region[k] = t < tet_region.size() ? tet_region[t] : 0;
-          }
-        if (mesh.is_ghost(t) != (apex[k] == infinite_vertex))
-          return fail("a sector of its star mixes ghost and real tets");
-        for (unsigned int f = 0; f < 4; ++f)
-          if (mesh.vertex(t, f) != s && is_face_constrained(mesh, make_face(t, f)))
-            {
-              const auto &fv = tet_numbering::face_vertex[f];
-              Triangle face{mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2])};
-              while (face[0] != s)
-                std::rotate(face.begin(), face.begin() + 1, face.end());
-              const std::uint32_t facet = bc.subfaces.at(make_face_key(face[0], face[1], face[2]));
-              const int d = direction(fans[facet].polygon, face[1], face[2]);
-              if (d == 0 || (sector_fans[k].count(facet) && sector_fans[k][facet] != d))
-                return fail("its subfaces on triangle " + std::to_string(facet) + " are not consistently oriented");
-              sector_fans[k][facet] = d;
-            }
-      }
-
-    // The new tets: real sectors keep theirs (apex for s), every sector gets
-    // one tet per new subface it faces.
-    std::vector<std::array<VertexId, 4>> new_tets;
-    std::vector<int> new_region;
-    for (std::size_t i = 0; i < star.size(); ++i)
-      if (!mesh.is_ghost(star[i]))
-        {
-          auto v = mesh.tet(star[i]);
-          for (auto &x : v)
-            if (x == s)
-              x = apex[sector[i]];
-          new_tets.push_back(v);
-          new_region.push_back(region[sector[i]]);
-        }
-    for (int k = 0; k < n_sectors; ++k)
-      for (const auto &[facet, d] : sector_fans[k])
-        for (const auto &t : fans[facet].triangles)
-          {
-            new_tets.push_back(d > 0 ? std::array<VertexId, 4>{t[0], t[1], t[2], apex[k]}
-                                     : std::array<VertexId, 4>{t[0], t[2], t[1], apex[k]});
-            new_region.push_back(region[k]);
-          }
-
-    // Every face must pair up: with another new tet or with the outside.
-    std::vector<FaceRef> outside;
-    std::vector<FaceKey> constrained_faces;
-    std::vector<std::array<VertexId, 2>> constrained_edges;
-    record_cavity(mesh, star, outside, constrained_faces, constrained_edges);
-    if (!cavity_pairs_up(mesh, new_tets, outside))
-      return fail("the rebuilt star would not be a manifold");
-
-    // Commit.
-    std::vector<VertexId> copies;
-    for (unsigned int c = 1; c < n_real; ++c)
-      copies.push_back(mesh.add_vertex(mesh.point(s)));
-    for (auto &t : new_tets)
-      for (auto &x : t)
-        if (x != infinite_vertex && x >= copy_base - n_real && x < copy_base)
-          x = copies[copy_base - x - 1];
-    auto has_s = [&](const auto &k) { return std::find(k.begin(), k.end(), s) != k.end(); };
-    std::erase_if(constrained_faces, has_s);
-    std::erase_if(constrained_edges, has_s);
-    for (const auto &[facet, fan] : fans)
-      for (const auto &t : fan.triangles)
-        constrained_faces.push_back(make_face_key(t[0], t[1], t[2]));
-    if (info.kind == SteinerKind::edge)
-      constrained_edges.push_back({std::min(u, w), std::max(u, w)});
-    for (const TetId t : star)
-      mesh.delete_tet(t);
-    std::vector<TetId> created;
-    for (std::size_t i = 0; i < new_tets.size(); ++i)
-      {
-        const auto &v = new_tets[i];
-        created.push_back(mesh.create_tet(v[0], v[1], v[2], v[3]));
-        if (tet_region.size() < mesh.n_tet_slots())
-          tet_region.resize(mesh.n_tet_slots(), 0);
-        tet_region[created.back()] = new_region[i];
-      }
-    relink_cavity(mesh, created, outside, constrained_faces, constrained_edges);
-
-    // The ledger.
-    for (const FaceKey &k : old_subfaces)
-      bc.subfaces.erase(k);
-    for (const auto &[facet, fan] : fans)
-      for (const auto &t : fan.triangles)
-        bc.subfaces[make_face_key(t[0], t[1], t[2])] = facet;
-    if (info.kind == SteinerKind::edge)
-      std::erase(bc.chains[info.host], s);
-    else
-      std::erase(bc.facet_steiner[info.host], s);
-    bc.steiner[bc.steiner_of_vertex.at(s)].state = SteinerState::suppressed;
+    if (const std::string why = orient_sectors(mesh, bc, tet_region, p); !why.empty())
+      return fail(why);
+    std::vector<std::array<VertexId, 4>> tets;
+    std::vector<int> regions;
+    build_tets(mesh, p, tets, regions);
+    // Every face must pair up, with another new tet or with the outside.
+    {
+      std::vector<FaceRef> outside;
+      std::vector<FaceKey> faces;
+      std::vector<std::array<VertexId, 2>> edges;
+      record_cavity(mesh, p.star, outside, faces, edges);
+      if (!cavity_pairs_up(mesh, tets, outside))
+        return fail("the rebuilt star would not be a manifold");
+    }
+    const std::vector<VertexId> copies = commit(mesh, bc, tet_region, p, tets, regions);
     result.points.push_back(s);
-    for (const VertexId c : copies)
-      {
-        bc.steiner[bc.add_steiner(c, info.kind, info.host)].state = SteinerState::suppressed;
-        result.points.push_back(c);
-      }
+    result.points.insert(result.points.end(), copies.begin(), copies.end());
     result.done = true;
     return result;
   }

@@ -41,6 +41,7 @@ add_library(intact SHARED
   io/read_off.cc
   io/read_obj.cc
   io/read_stl.cc
+  io/read_smesh.cc
   io/find_self_intersections.cc
   io/validate_surface.cc
   io/write_atomically.cc

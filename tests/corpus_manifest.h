@@ -11,9 +11,10 @@ namespace intact::testing
 {
   inline const std::string corpus = INTACT_CORPUS_DIR;
 
-  /// Paths relative to the corpus of the valid models with one of @p endings.
+  /// Paths relative to the corpus of the models with one of @p endings,
+  /// the valid solids only if @p valid_only.
   inline std::vector<std::string>
-  valid_corpus_models(const std::vector<std::string> &endings)
+  corpus_models(const std::vector<std::string> &endings, const bool valid_only)
   {
     std::ifstream manifest(corpus + "/MANIFEST.tsv");
     std::string line;
@@ -25,12 +26,24 @@ namespace intact::testing
         std::istringstream s(line);
         for (std::string c; std::getline(s, c, '\t');)
           column.push_back(c);
-        if (column.size() <= 9 || column[9] != "yes")
+        if (column.size() <= 9 || (valid_only && column[9] != "yes"))
           continue;
         for (const std::string &e : endings)
           if (column[0].size() > e.size() && column[0].compare(column[0].size() - e.size(), e.size(), e) == 0)
             models.push_back(column[0]);
       }
     return models;
+  }
+
+  inline std::vector<std::string>
+  valid_corpus_models(const std::vector<std::string> &endings)
+  {
+    return corpus_models(endings, true);
+  }
+
+  inline std::vector<std::string>
+  corpus_models_with(const std::vector<std::string> &endings)
+  {
+    return corpus_models(endings, false);
   }
 } // namespace intact::testing

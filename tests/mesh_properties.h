@@ -18,7 +18,7 @@ namespace intact::testing
   /// beyond the input points lies on a boundary face; the volume is the
   /// enclosed volume.
   inline void
-  check_recovered_mesh(const SurfaceMesh &surface, const VolumeMesh &mesh)
+  check_recovered_mesh(const SurfaceMesh &surface, const VolumeMesh &mesh, const bool oriented_input = true)
   {
     const auto &p = mesh.points;
     BOOST_REQUIRE(p.size() >= surface.points.size());
@@ -58,7 +58,9 @@ namespace intact::testing
           for (const VertexId v : k)
             BOOST_REQUIRE(v < surface.points.size());
       }
-    // Single-shell inputs: the tets fill exactly the enclosed volume.
-    BOOST_CHECK_CLOSE(volume, std::abs(enclosed), 1e-6);
+    // Consistently oriented single shells (or disjoint ones): the tets fill
+    // exactly the enclosed volume.
+    if (oriented_input)
+      BOOST_CHECK_CLOSE(volume, std::abs(enclosed), 1e-6);
   }
 } // namespace intact::testing

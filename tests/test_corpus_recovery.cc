@@ -72,3 +72,24 @@ BOOST_AUTO_TEST_CASE(every_valid_off_model)
     }
   BOOST_TEST_MESSAGE(n_success << " of " << models.size() << " valid OFF, OBJ and STL models recovered");
 }
+
+// The TetGen test drafts (slits, spikes, wedges: thin and sharp features,
+// polygon facets; closed but not consistently oriented): all must be
+// recovered.
+BOOST_AUTO_TEST_CASE(tetgen_test_drafts)
+{
+  unsigned int n = 0;
+  for (const std::string &name : testing::corpus_models_with({".smesh"}))
+    BOOST_TEST_CONTEXT(name)
+    {
+      SurfaceMesh s = read_surface(corpus + "/" + name);
+      BOOST_TEST_REQUIRE(validate_surface(s).valid());
+      RecoveryOptions options;
+      options.holes = s.holes;
+      const BoundaryRecovery r = recover_boundary(s, options);
+      BOOST_TEST_REQUIRE(r.report.success, (r.report.failures.empty() ? "" : r.report.failures.front()));
+      testing::check_recovered_mesh(s, r.mesh, false);
+      ++n;
+    }
+  BOOST_TEST(n >= 20u);
+}

@@ -59,3 +59,27 @@ BOOST_AUTO_TEST_CASE(errors_name_the_line)
   BOOST_CHECK_THROW(read_surface(write_temp("x.stp", "x")), InputError);
   BOOST_CHECK_THROW(read_obj("/nonexistent/x.obj"), InputError);
 }
+
+// TetGen .smesh through read_surface: 1-based nodes, polygon facets with
+// markers as tags, a hole point, and errors that name the node.
+BOOST_AUTO_TEST_CASE(smesh_nodes_facets_markers_holes)
+{
+  const std::string text = "# part 1\n4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n"
+                           "# part 2\n4 1\n3 1 3 2 5\n3 1 2 4 6\n3 1 4 3 7\n3 2 3 4 8\n"
+                           "# part 3\n1\n1 0.1 0.1 0.1\n# part 4\n0\n";
+  const SurfaceMesh s = read_surface(write_temp("tet.smesh", text));
+  BOOST_TEST(s.points.size() == 4u);
+  BOOST_TEST(s.triangles.size() == 4u);
+  BOOST_TEST((s.triangles[0] == std::array<VertexId, 3>{0, 2, 1}));
+  BOOST_TEST(s.tags[3] == 8);
+  BOOST_TEST(s.holes.size() == 1u);
+  try
+    {
+      read_surface(write_temp("bad.smesh", "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n1 0\n3 1 2 9\n"));
+      BOOST_ERROR("no error");
+    }
+  catch (const InputError &e)
+    {
+      BOOST_TEST(std::string(e.what()).find(":7: facet 0 names node 9, outside 1..4") != std::string::npos);
+    }
+}

@@ -27,7 +27,8 @@ INPUT.  Every input triangle is a face of the result, every boundary face
 is an input triangle, and no vertex other than an input vertex lies on the
 boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
 
-  INPUT                 surface mesh: .off (OFF, COFF, NOFF), .obj, .stl
+  INPUT                 surface mesh: .off (OFF, COFF, NOFF), .obj, .stl,
+                        .smesh (TetGen; its hole points are used)
   -o, --output FILE     volume mesh: .msh (Gmsh 4.1) or .mesh (MEDIT);
                         written only on success, atomically
   --stats FILE          the run report (the paper's Table 2) as JSON;
@@ -176,6 +177,7 @@ main(int argc, char **argv)
       std::cerr << "intact-mesh: " << e.what() << "\n";
       return 1;
     }
+  args.options.holes.insert(args.options.holes.end(), surface.holes.begin(), surface.holes.end());
   const intact::SurfaceValidation validation = intact::validate_surface(surface);
   if (!args.quiet)
     for (const auto &w : validation.warnings)

@@ -1,5 +1,6 @@
 #include <intact/io/read_obj.h>
 #include <intact/io/read_off.h>
+#include <intact/io/read_smesh.h>
 #include <intact/io/read_stl.h>
 #include <intact/io/triangulate_polygon.h>
 
@@ -103,6 +104,8 @@ namespace intact
       return read_obj(path);
     if (extension == ".stl")
       return read_stl(path);
-    throw InputError(path, 0, "unknown surface format '" + extension + "': intact reads .off, .obj and .stl");
+    if (extension == ".smesh")
+      return read_smesh(path);
+    throw InputError(path, 0, "unknown surface format '" + extension + "': intact reads .off, .obj, .stl and .smesh");
   }
 } // namespace intact

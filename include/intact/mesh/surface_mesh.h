@@ -22,5 +22,8 @@ namespace intact
     /// For messages: the polygon of the input file each triangle comes from
     /// (readers fill it; empty means triangle k is polygon k).
     std::vector<std::uint32_t> polygon_of;
+    /// Points inside cells the input itself marks as holes (TetGen's hole
+    /// list); the tools add them to RecoveryOptions::holes.
+    std::vector<Point3> holes;
   };
 } // namespace intact

@@ -5,12 +5,14 @@
  */
 #pragma once
 
+#include <intact/base/types.h>
 #include <intact/io/input_error.h>
 
 #include <charconv>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace intact::internal
 {
@@ -73,4 +75,26 @@ namespace intact::internal
       return error == std::errc() && end == token.data() + token.size();
     }
 
+  /**
+   * The @p k corner indices of facet @p f, read from @p in: each shifted
+   * by -@p first (0- or 1-based files) and checked to name one of the
+   * @p n points, an error naming the facet and the index otherwise.
+   */
+  inline std::vector<VertexId>
+  read_polygon(const LineReader &reader, std::istringstream &in, const long long f, const long long k,
+               const long long first, const long long n, const std::string &noun)
+  {
+    std::vector<VertexId> polygon;
+    for (long long j = 0; j < k; ++j)
+      {
+        long long index = -1;
+        if (!parse(in, index))
+          reader.fail("facet " + std::to_string(f) + ": expected " + std::to_string(k) + " " + noun + " indices");
+        if (index - first < 0 || index - first >= n)
+          reader.fail("facet " + std::to_string(f) + " names " + noun + " " + std::to_string(index) + ", outside " +
+                      std::to_string(first) + ".." + std::to_string(first + n - 1));
+        polygon.push_back(static_cast<VertexId>(index - first));
+      }
+    return polygon;
+  }
 } // namespace intact::internal

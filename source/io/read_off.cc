@@ -75,17 +75,7 @@ namespace intact
         long long k = 0;
         if (!internal::parse(s, k) || k < 0)
           reader.fail("facet " + std::to_string(f) + ": expected its vertex count");
-        std::vector<VertexId> polygon;
-        for (long long j = 0; j < k; ++j)
-          {
-            long long index = -1;
-            if (!internal::parse(s, index))
-              reader.fail("facet " + std::to_string(f) + ": expected " + std::to_string(k) + " vertex indices");
-            if (index < 0 || index >= n_vertices)
-              reader.fail("facet " + std::to_string(f) + " names vertex " + std::to_string(index) + ", outside 0.." +
-                          std::to_string(n_vertices - 1));
-            polygon.push_back(static_cast<VertexId>(index));
-          }
+        const std::vector<VertexId> polygon = internal::read_polygon(reader, s, f, k, 0, n_vertices, "vertex");
         std::string why;
         const auto triangles = triangulate_polygon(surface.points, polygon, why);
         if (!triangles)

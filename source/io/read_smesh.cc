@@ -80,17 +80,7 @@ namespace intact
         long long k = 0;
         if (!internal::parse(in, k) || k < 3)
           reader.fail("facet " + std::to_string(f) + ": expected a corner count of 3 or more");
-        std::vector<VertexId> polygon;
-        for (long long j = 0; j < k; ++j)
-          {
-            long long index = -1;
-            if (!internal::parse(in, index))
-              reader.fail("facet " + std::to_string(f) + ": expected " + std::to_string(k) + " node indices");
-            if (index - first < 0 || index - first >= n)
-              reader.fail("facet " + std::to_string(f) + " names node " + std::to_string(index) + ", outside " +
-                          std::to_string(first) + ".." + std::to_string(first + n - 1));
-            polygon.push_back(static_cast<VertexId>(index - first));
-          }
+        const std::vector<VertexId> polygon = internal::read_polygon(reader, in, f, k, first, n, "node");
         long long tag = 0;
         if (markers != 0)
           internal::parse(in, tag);

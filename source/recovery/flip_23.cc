@@ -7,7 +7,7 @@
 namespace intact
 {
   Flip23Result
-  flip_23(TetMesh &mesh, const FaceRef face)
+  flip_23(TetMesh &mesh, const FaceRef face, const bool mesh_may_be_folded)
   {
     const TetId t0 = tet_of(face), t1 = tet_of(mesh.opposite(face));
     if (mesh.is_ghost(t0) || mesh.is_ghost(t1))
@@ -29,7 +29,7 @@ namespace intact
     // tets of a suppressed Steiner point (§4) it can, and the flip would
     // make a non-manifold edge.
     std::vector<TetId> scratch;
-    if (find_edge_tet(mesh, d, e, scratch) != invalid_tet)
+    if (mesh_may_be_folded && find_edge_tet(mesh, d, e, scratch) != invalid_tet)
       return {FlipStatus::wrong_configuration};
 
     std::vector<FaceRef> outside;

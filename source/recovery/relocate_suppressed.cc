@@ -50,11 +50,11 @@ namespace intact
                 const auto &ev = tet_numbering::edge_vertex[e];
                 if ((ev[0] != i && ev[1] != i) || is_edge_constrained(mesh, t, e))
                   continue;
-                flipped = remove_edge(mesh, t, e).status == FlipStatus::done;
+                flipped = remove_edge(mesh, t, e, -1.0, 16, true).status == FlipStatus::done;
               }
             for (unsigned int f = 0; f < 4 && !flipped; ++f)
               if (f != i && !mesh.is_ghost(t))
-                flipped = flip_23(mesh, make_face(t, f)).status == FlipStatus::done;
+                flipped = flip_23(mesh, make_face(t, f), true).status == FlipStatus::done;
             if (flipped)
               break;
           }

@@ -36,7 +36,7 @@ namespace intact
 
   EdgeRemovalResult
   remove_edge(TetMesh &mesh, const TetId t, const unsigned int edge, const double min_quality_to_beat,
-              const unsigned int max_ring)
+              const unsigned int max_ring, const bool mesh_may_be_folded)
   {
     EdgeRing r;
     EdgeRemovalResult result;
@@ -78,7 +78,7 @@ namespace intact
       for (unsigned int i = 0; i + length < n; ++i)
         {
           const unsigned int j = i + length;
-          if (!(i == 0 && j == n - 1) && diagonal_exists(i, j))
+          if (mesh_may_be_folded && !(i == 0 && j == n - 1) && diagonal_exists(i, j))
             continue;
           for (unsigned int k = i + 1; k < j; ++k)
             {

@@ -370,7 +370,8 @@ namespace intact
         for (const auto &e : blocking)
           if (const TetId t = find_edge_tet(mesh, e[0], e[1], scratch);
               t != invalid_tet &&
-              remove_edge(mesh, t, local_edge(mesh.local_index(t, e[0]), mesh.local_index(t, e[1])), -1.0, 32).status ==
+              remove_edge(mesh, t, local_edge(mesh.local_index(t, e[0]), mesh.local_index(t, e[1])), -1.0, 32, true)
+                  .status ==
                 FlipStatus::done)
             return suppress_steiner_point(mesh, bc, surface, s, tet_region, depth + 1);
         return fail("the polygon around it on triangle " + std::to_string(facet) +

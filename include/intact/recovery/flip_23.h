@@ -22,6 +22,10 @@
 
 namespace intact
 {
+  // mesh_may_be_folded: set it while the mesh holds flat or inverted tets
+  // (Steiner point suppression, paper §4).  The flip then also refuses to
+  // make an edge that exists elsewhere, which cannot happen in an embedded
+  // mesh and costs a star search, so the recovery flips of Step 3 skip it.
   struct Flip23Result
   {
     FlipStatus status;
@@ -40,5 +44,5 @@ namespace intact
    * other ids are unchanged.
    */
   Flip23Result
-  flip_23(TetMesh &mesh, FaceRef face);
+  flip_23(TetMesh &mesh, FaceRef face, bool mesh_may_be_folded = false);
 } // namespace intact

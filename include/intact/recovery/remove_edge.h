@@ -34,8 +34,12 @@ namespace intact
    *   larger than this (pass the current worst quality to flip only for
    *   improvement; the default accepts any valid result).
    * @param max_ring  Rings larger than this are refused (wrong_configuration).
+   * @param mesh_may_be_folded  Set while the mesh holds flat or inverted
+   *   tets (§4): ring diagonals that are already mesh edges are then
+   *   refused.  In an embedded mesh they cannot exist, and looking costs
+   *   a star search per diagonal.
    */
   EdgeRemovalResult
   remove_edge(TetMesh &mesh, TetId t, unsigned int edge, double min_quality_to_beat = -1.0,
-              unsigned int max_ring = 16);
+              unsigned int max_ring = 16, bool mesh_may_be_folded = false);
 } // namespace intact

@@ -147,6 +147,7 @@ namespace
 
 BOOST_AUTO_TEST_CASE(converges_at_the_element_order)
 {
+  // INTACT_POISSON_MODEL=file.off runs the same study on another surface.
   const char *model = std::getenv("INTACT_POISSON_MODEL");
   const intact::SurfaceMesh s =
     intact::read_off(model ? std::string(model) : std::string(INTACT_CORPUS_DIR) + "/cgal/elephant.off");

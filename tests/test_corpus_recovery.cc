@@ -31,7 +31,7 @@ namespace
     "polyfem/middle_box.obj", "polyfem/right_box.obj", "draco/multiple_tetrahedrons.obj",
     // hammer.obj left the list when relocations had to keep gamma >= 1e-10:
     // its "success" had a Steiner point 1e-16 off the boundary.
-    "odedstein/nefertiti-lowres.obj", "cgal/rotor.off", "cgal/anchor_dense.off", "cgal/sphere.stl"};
+    "odedstein/nefertiti-lowres.obj", "cgal/rotor.off", "cgal/anchor_dense.off", "cgal/sphere.stl", "cgal/pipe.off"};
 } // namespace
 
 BOOST_AUTO_TEST_CASE(every_valid_off_model)

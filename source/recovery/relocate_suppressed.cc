@@ -41,23 +41,26 @@ namespace intact
         star.clear();
         collect_vertex_star(mesh, v, star);
         bool flipped = false;
-        for (const TetId t : star)
-          {
-            const unsigned int i = mesh.local_index(t, v);
-            // Edges (v, x): edge removal; faces through v: 2-3 flips.
-            for (unsigned int e = 0; e < 6 && !flipped; ++e)
-              {
-                const auto &ev = tet_numbering::edge_vertex[e];
-                if ((ev[0] != i && ev[1] != i) || is_edge_constrained(mesh, t, e))
-                  continue;
-                flipped = remove_edge(mesh, t, e, -1.0, 16, true).status == FlipStatus::done;
-              }
-            for (unsigned int f = 0; f < 4 && !flipped; ++f)
-              if (f != i && !mesh.is_ghost(t))
-                flipped = flip_23(mesh, make_face(t, f), true).status == FlipStatus::done;
-            if (flipped)
-              break;
-          }
+        // First the edges at v (edge removal) and the faces through v (2-3
+        // flips); only if none goes, those of its link too: a needle link
+        // face makes its tet flat wherever v goes (pipe.off).
+        for (const bool link : {false, true})
+          for (const TetId t : star)
+            {
+              if (flipped)
+                break;
+              const unsigned int i = mesh.local_index(t, v);
+              for (unsigned int e = 0; e < 6 && !flipped; ++e)
+                {
+                  const auto &ev = tet_numbering::edge_vertex[e];
+                  if (((ev[0] == i || ev[1] == i) == link) || is_edge_constrained(mesh, t, e))
+                    continue;
+                  flipped = remove_edge(mesh, t, e, -1.0, 16, true).status == FlipStatus::done;
+                }
+              for (unsigned int f = 0; f < 4 && !flipped; ++f)
+                if ((f == i) == link && !mesh.is_ghost(t))
+                  flipped = flip_23(mesh, make_face(t, f), true).status == FlipStatus::done;
+            }
         if (!flipped)
           return false;
         ++n_flips;

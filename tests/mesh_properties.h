@@ -3,6 +3,7 @@
 #pragma once
 
 #include <intact/geometry/predicates.h>
+#include <intact/geometry/quality.h>
 #include <intact/recovery/boundary_constraints.h>
 #include <intact/recovery/recover_boundary.h>
 
@@ -31,11 +32,7 @@ namespace intact::testing
         BOOST_REQUIRE_EQUAL(orient3d(p[t[0]], p[t[1]], p[t[2]], p[t[3]]), 1);
         for (unsigned int f = 0; f < 4; ++f)
           ++faces[make_face_key(t[(f + 1) % 4], t[(f + 2) % 4], t[(f + 3) % 4])];
-        const Point3 &a = p[t[0]], &b = p[t[1]], &c = p[t[2]], &d = p[t[3]];
-        const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
-                     w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-        volume += (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-                   u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
+        volume += signed_volume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
       }
     std::map<FaceKey, int> input;
     double enclosed = 0;
@@ -44,9 +41,7 @@ namespace intact::testing
         const FaceKey k = make_face_key(t[0], t[1], t[2]);
         ++input[k];
         BOOST_REQUIRE_MESSAGE(faces.count(k), "input triangle " << t[0] << " " << t[1] << " " << t[2] << " is not a face");
-        const Point3 &a = p[t[0]], &b = p[t[1]], &c = p[t[2]];
-        enclosed += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-                     a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+        enclosed += signed_volume({0, 0, 0}, p[t[0]], p[t[1]], p[t[2]]);
       }
     for (const auto &[k, n] : faces)
       {
@@ -62,5 +57,14 @@ namespace intact::testing
     // exactly the enclosed volume.
     if (oriented_input)
       BOOST_CHECK_CLOSE(volume, std::abs(enclosed), 1e-6);
+  }
+  /// The volume of the tets (floating-point sum).
+  inline double
+  mesh_volume(const VolumeMesh &mesh)
+  {
+    double v = 0;
+    for (const auto &t : mesh.tets)
+      v += signed_volume(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]);
+    return v;
   }
 } // namespace intact::testing

@@ -140,29 +140,18 @@ BOOST_AUTO_TEST_CASE(nested_shells_regions_and_holes)
     s.points.push_back({0.3 + 0.4 * p[0], 0.3 + 0.4 * p[1], 0.3 + 0.4 * p[2]});
   for (const auto &t : inner.triangles)
     s.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
-  auto volume = [](const VolumeMesh &m) {
-    double v = 0;
-    for (const auto &t : m.tets)
-      {
-        const Point3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]], &d = m.points[t[3]];
-        const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
-                     x[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-        v += (u[0] * (w[1] * x[2] - w[2] * x[1]) - u[1] * (w[0] * x[2] - w[2] * x[0]) +
-              u[2] * (w[0] * x[1] - w[1] * x[0])) / 6;
-      }
-    return v;
-  };
+  using testing::mesh_volume;
   const BoundaryRecovery both = recover_boundary(s);
   BOOST_TEST_REQUIRE(both.report.success);
   BOOST_TEST(both.report.regions == 2u);
-  BOOST_TEST(volume(both.mesh) == 1.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(mesh_volume(both.mesh) == 1.0, boost::test_tools::tolerance(1e-12));
 
   RecoveryOptions hollow;
   hollow.holes = {{0.5, 0.5, 0.5}};
   const BoundaryRecovery h = recover_boundary(s, hollow);
   BOOST_TEST_REQUIRE(h.report.success);
   BOOST_TEST(h.report.regions == 1u);
-  BOOST_TEST(volume(h.mesh) == 1.0 - 0.064, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(mesh_volume(h.mesh) == 1.0 - 0.064, boost::test_tools::tolerance(1e-12));
 
   RecoveryOptions on_surface;
   on_surface.holes = {{0.3, 0.5, 0.5}};

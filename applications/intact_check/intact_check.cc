@@ -17,6 +17,8 @@
 // Exit codes: 0 all hold, 1 some do not, 2 a file cannot be read.
 
 #include <intact/geometry/predicates.h>
+#include <intact/geometry/projection.h>
+#include <intact/geometry/quality.h>
 #include <intact/io/read_obj.h>
 #include <intact/io/write_atomically.h>
 #include <intact/recovery/boundary_constraints.h>
@@ -140,14 +142,6 @@ namespace
     return v;
   }
 
-  double
-  signed_volume6(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
-  {
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
-                 w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-    return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
-  }
-
   /// Exact: does p lie on the closed triangle abc?
   bool
   on_triangle(const Point3 &p, const Point3 &a, const Point3 &b, const Point3 &c)
@@ -155,18 +149,13 @@ namespace
     if (orient3d(a, b, c, p) != 0)
       return false;
     // Project along an axis the triangle is not parallel to (exact copies).
-    for (int drop = 0; drop < 3; ++drop)
-      {
-        auto q = [&](const Point3 &x) {
-          return drop == 0 ? Point3{x[1], x[2], 0} : drop == 1 ? Point3{x[2], x[0], 0} : Point3{x[0], x[1], 0};
-        };
-        const int s = orient2d(q(a), q(b), q(c));
-        if (s == 0)
-          continue;
-        return s * orient2d(q(a), q(b), q(p)) >= 0 && s * orient2d(q(b), q(c), q(p)) >= 0 &&
-               s * orient2d(q(c), q(a), q(p)) >= 0;
-      }
-    return false;
+    const unsigned int drop = non_degenerate_drop(a, b, c);
+    if (drop == 3)
+      return false;
+    auto q = [&](const Point3 &x) { return drop_coordinate(x, drop); };
+    const int s = orient2d(q(a), q(b), q(c));
+    return s * orient2d(q(a), q(b), q(p)) >= 0 && s * orient2d(q(b), q(c), q(p)) >= 0 &&
+           s * orient2d(q(c), q(a), q(p)) >= 0;
   }
 
   struct Report
@@ -270,7 +259,7 @@ namespace
     for (std::size_t i = 0; i < volume.tets.size(); ++i)
       {
         const auto &t = volume.tets[i];
-        r.volume += signed_volume6(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) / 6;
+        r.volume += signed_volume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
         if (orient3d(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) <= 0 && ++r.non_positive)
           r.problem("tet " + std::to_string(i) + " is not strictly positive");
         for (unsigned int f = 0; f < 4; ++f)
@@ -291,7 +280,7 @@ namespace
         if (const auto it = faces.find(key); it != faces.end() && it->second == 1)
           {
             const auto &o = outward.at(key);
-            r.enclosed += signed_volume6({0, 0, 0}, p[o[0]], p[o[1]], p[o[2]]) / 6;
+            r.enclosed += signed_volume({0, 0, 0}, p[o[0]], p[o[1]], p[o[2]]);
           }
         input[key] = true;
         if (x == invalid_vertex || y == invalid_vertex || z == invalid_vertex || !faces.count(key))

@@ -1,4 +1,5 @@
 #include <intact/geometry/predicates.h>
+#include <intact/geometry/projection.h>
 #include <intact/io/find_self_intersections.h>
 
 #include "geometry/exact_predicates.h"
@@ -17,26 +18,18 @@ namespace intact
     using K = exact::Kernel;
     using exact::to_cgal;
 
-    /// Exact 2D sign in the coordinate plane the triangle (a, b, c) is not parallel to.
+    /// Exact 2D signs in a coordinate plane triangle (a, b, c) does not degenerate in.
     struct Projection
     {
       Projection(const Point3 &a, const Point3 &b, const Point3 &c)
-      {
-        for (drop = 0; drop < 3; ++drop)
-          if (orient2d(project(a), project(b), project(c)) != 0)
-            return;
-      }
-      Point3
-      project(const Point3 &p) const
-      {
-        return drop == 0 ? Point3{p[1], p[2], 0} : drop == 1 ? Point3{p[2], p[0], 0} : Point3{p[0], p[1], 0};
-      }
+        : drop(non_degenerate_drop(a, b, c) % 3)
+      {}
       int
       side(const Point3 &a, const Point3 &b, const Point3 &c) const
       {
-        return orient2d(project(a), project(b), project(c));
+        return orient2d(drop_coordinate(a, drop), drop_coordinate(b, drop), drop_coordinate(c, drop));
       }
-      int drop = 0;
+      unsigned int drop;
     };
 
     /// Is q strictly inside the angle at a of triangle (a, b, c), all coplanar?

@@ -9,6 +9,19 @@ namespace intact
 {
   namespace
   {
+    /// "index x y z ..." of node or hole @p what; extra fields are ignored.
+    Point3
+    indexed_point(const internal::LineReader &reader, const std::string &line, const std::string &what,
+                  long long &index)
+    {
+      std::istringstream in(line);
+      Point3 p;
+      if (!internal::parse(in, index) || !internal::parse(in, p[0]) || !internal::parse(in, p[1]) ||
+          !internal::parse(in, p[2]))
+        reader.fail(what + ": expected its index and three coordinates");
+      return p;
+    }
+
     /// "count dim attributes markers" and the node lines after it.
     void
     read_nodes(internal::LineReader &reader, const std::string &header, SurfaceMesh &s, long long &first_index)
@@ -24,12 +37,8 @@ namespace intact
       for (long long i = 0; i < n; ++i)
         {
           reader.require(line, "node " + std::to_string(i) + " of " + std::to_string(n));
-          std::istringstream in(line);
           long long index = 0;
-          Point3 p;
-          if (!internal::parse(in, index) || !internal::parse(in, p[0]) || !internal::parse(in, p[1]) ||
-              !internal::parse(in, p[2]))
-            reader.fail("node " + std::to_string(i) + ": expected its index and three coordinates");
+          const Point3 p = indexed_point(reader, line, "node " + std::to_string(i), index);
           if (i == 0)
             first_index = index;
           if (index != first_index + i)
@@ -105,13 +114,8 @@ namespace intact
         for (long long i = 0; i < n_holes; ++i)
           {
             reader.require(line, "hole " + std::to_string(i));
-            std::istringstream in(line);
             long long index = 0;
-            Point3 p;
-            if (!internal::parse(in, index) || !internal::parse(in, p[0]) || !internal::parse(in, p[1]) ||
-                !internal::parse(in, p[2]))
-              reader.fail("hole " + std::to_string(i) + ": expected its index and three coordinates");
-            s.holes.push_back(p);
+            s.holes.push_back(indexed_point(reader, line, "hole " + std::to_string(i), index));
           }
       }
     if (s.triangles.empty())

@@ -1,4 +1,5 @@
 #include <intact/geometry/predicates.h>
+#include <intact/geometry/projection.h>
 #include <intact/io/triangulate_polygon.h>
 
 #include <cmath>
@@ -57,7 +58,7 @@ namespace intact
     const int drop = std::abs(nx) >= std::abs(ny) && std::abs(nx) >= std::abs(nz) ? 0 : std::abs(ny) >= std::abs(nz) ? 1 : 2;
     auto flat = [&](std::size_t i) {
       const Point3 &q = p(i);
-      return Point3{q[(drop + 1) % 3], q[(drop + 2) % 3], 0.0};
+      return drop_coordinate(q, static_cast<unsigned int>(drop));
     };
     // Orientation of the polygon in the projection: the sign of its lowest corner.
     std::size_t low = 0;

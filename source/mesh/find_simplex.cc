@@ -1,4 +1,5 @@
 #include <intact/mesh/constraints.h>
+#include <intact/mesh/edge_ring.h>
 #include <intact/mesh/find_simplex.h>
 #include <intact/mesh/vertex_star.h>
 
@@ -27,6 +28,17 @@ namespace intact
           if (const VertexId w = mesh.vertex(t, f); w != a && w != b && w != c)
             return make_face(t, f);
     return invalid_face;
+  }
+
+  std::vector<VertexId>
+  vertices_around_edge(TetMesh &mesh, const VertexId u, const VertexId v, std::vector<TetId> &scratch)
+  {
+    const TetId t = find_edge_tet(mesh, u, v, scratch);
+    if (t == invalid_tet)
+      return {};
+    EdgeRing ring;
+    collect_edge_ring(mesh, t, local_edge(mesh.local_index(t, u), mesh.local_index(t, v)), ring, 4096, true, true);
+    return ring.ring;
   }
 
   bool

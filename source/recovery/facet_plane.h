@@ -10,7 +10,7 @@
  */
 #pragma once
 
-#include <intact/geometry/predicates.h>
+#include <intact/geometry/projection.h>
 
 #include <cmath>
 
@@ -36,7 +36,7 @@ namespace intact::internal
     Point3
     project(const Point3 &p) const
     {
-      return drop == 0 ? Point3{p[1], p[2], 0} : drop == 1 ? Point3{p[2], p[0], 0} : Point3{p[0], p[1], 0};
+      return drop_coordinate(p, drop);
     }
 
     /// +1 if r is left of p->q in the facet's own orientation (corner order), -1 right, 0 on the line.

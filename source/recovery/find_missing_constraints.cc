@@ -7,15 +7,6 @@
 
 namespace intact
 {
-  namespace
-  {
-    std::uint64_t
-    edge_key(const VertexId a, const VertexId b)
-    {
-      return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
-    }
-  } // namespace
-
   /*
    * One pass over the tets instead of a star search per input edge and
    * triangle: every tet looks its six edges and four faces up in hash
@@ -38,7 +29,7 @@ namespace intact
         const auto &t = surface.triangles[k];
         faces.emplace(make_face_key(t[0], t[1], t[2]), k);
         for (unsigned int i = 0; i < 3; ++i)
-          if (edges.emplace(edge_key(t[i], t[(i + 1) % 3]), static_cast<std::uint32_t>(edge_list.size())).second)
+          if (edges.emplace(make_edge_key(t[i], t[(i + 1) % 3]), static_cast<std::uint32_t>(edge_list.size())).second)
             edge_list.push_back({std::min(t[i], t[(i + 1) % 3]), std::max(t[i], t[(i + 1) % 3])});
       }
     result.n_edges = edge_list.size();
@@ -55,7 +46,7 @@ namespace intact
             const VertexId a = v[tet_numbering::edge_vertex[e][0]], b = v[tet_numbering::edge_vertex[e][1]];
             if (a == infinite_vertex || b == infinite_vertex)
               continue;
-            const auto it = edges.find(edge_key(a, b));
+            const auto it = edges.find(make_edge_key(a, b));
             if (it == edges.end())
               continue;
             edge_present[it->second] = 1;

@@ -25,9 +25,9 @@ namespace intact
     for (const auto &v : fresh)
       if (orient3d(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])) <= 0)
         return {FlipStatus::not_convex};
-    // In an embedded mesh edge d-e cannot exist already; next to the flat
-    // tets of a suppressed Steiner point (§4) it can, and the flip would
-    // make a non-manifold edge.
+    // In an embedded mesh edge d-e cannot exist already and the new tets
+    // fill the two old ones exactly; next to the flat tets of a suppressed
+    // Steiner point (§4) neither is certain, so both are checked there.
     std::vector<TetId> scratch;
     if (mesh_may_be_folded && find_edge_tet(mesh, d, e, scratch) != invalid_tet)
       return {FlipStatus::wrong_configuration};
@@ -36,7 +36,7 @@ namespace intact
     std::vector<std::array<VertexId, 3>> faces;
     std::vector<std::array<VertexId, 2>> edges;
     record_cavity(mesh, {t0, t1}, outside, faces, edges);
-    if (!cavity_pairs_up(mesh, {fresh.begin(), fresh.end()}, outside))
+    if (mesh_may_be_folded && !cavity_pairs_up(mesh, {fresh.begin(), fresh.end()}, outside))
       return {FlipStatus::wrong_configuration};
     Flip23Result result{FlipStatus::done};
     result.tets = {t0, t1, invalid_tet};

@@ -65,15 +65,12 @@ namespace intact
       for (unsigned int step = 0; step < 4096; ++step)
         {
           out.push_back(ab);
-          const TetId t = find_edge_tet(mesh, ab[0], ab[1], scratch);
-          if (t == invalid_tet)
+          const std::vector<VertexId> ring = vertices_around_edge(mesh, ab[0], ab[1], scratch);
+          if (ring.empty())
             return {};
-          EdgeRing ring;
-          collect_edge_ring(mesh, t, local_edge(mesh.local_index(t, ab[0]), mesh.local_index(t, ab[1])), ring, 4096,
-                            true, true);
           // The other in-plane face on edge a-b, and a point off the plane.
           VertexId c = invalid_vertex, off = invalid_vertex;
-          for (const VertexId r : ring.ring)
+          for (const VertexId r : ring)
             {
               if (r == infinite_vertex)
                 continue;

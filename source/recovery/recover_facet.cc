@@ -23,18 +23,6 @@ namespace intact
       DirectedEdge stuck{invalid_vertex, invalid_vertex};
     };
 
-    /// The vertices around mesh edge (x, y), in ring order; empty if the edge is absent.
-    std::vector<VertexId>
-    edge_ring_vertices(TetMesh &mesh, const VertexId x, const VertexId y, std::vector<TetId> &scratch)
-    {
-      const TetId t = find_edge_tet(mesh, x, y, scratch);
-      if (t == invalid_tet)
-        return {};
-      EdgeRing ring;
-      collect_edge_ring(mesh, t, local_edge(mesh.local_index(t, x), mesh.local_index(t, y)), ring, 4096, true, true);
-      return ring.ring;
-    }
-
     /**
      * Grows the triangle's subfaces from its boundary: an open directed
      * edge x->y has the unfilled part of the triangle on its left.
@@ -63,7 +51,7 @@ namespace intact
           const auto [x, y] = e;
           VertexId best = invalid_vertex;
           int best_closes = -1;
-          for (const VertexId z : edge_ring_vertices(mesh, x, y, scratch))
+          for (const VertexId z : vertices_around_edge(mesh, x, y, scratch))
             if (z != infinite_vertex && on_facet(z) &&
                 plane.side2d(mesh.point(x), mesh.point(y), mesh.point(z)) > 0)
               {
@@ -125,7 +113,7 @@ namespace intact
                        const VertexId y, unsigned int &n_fallback, std::vector<TetId> &scratch)
     {
       Candidate c;
-      const auto ring = edge_ring_vertices(mesh, x, y, scratch);
+      const auto ring = vertices_around_edge(mesh, x, y, scratch);
       auto distance = [&](const Point3 &p) {
         const auto &a = plane.corners[0], &b = plane.corners[1], &d = plane.corners[2];
         const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]},

@@ -88,7 +88,6 @@ namespace intact
           }
     std::sort(neighbours.begin(), neighbours.end());
     neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
-    bool moved = false;
     for (const VertexId w : neighbours)
       {
         // The middle of its region, not its best-quality spot: room for v.
@@ -98,12 +97,10 @@ namespace intact
             min_quality(sw, r.position) >= min_relocated_quality)
           {
             mesh.set_point(w, r.position);
-            moved = true;
             if (!is_locked(mesh, v, solver, scratch))
               return true;
           }
       }
-    (void)moved;
     return false;
   }
 
@@ -156,7 +153,6 @@ namespace intact
           }
         if (still.size() == pending.size())
           {
-            // No point moved: face swaps around the locked ones (§4).
             // No point moved.  A locked point that can collapse onto a
             // neighbour leaves the mesh; the others try to get room from
             // their neighbours, then from face swaps (§4).

@@ -120,7 +120,7 @@ namespace intact
     std::vector<std::array<VertexId, 3>> faces;
     std::vector<std::array<VertexId, 2>> edges;
     record_cavity(mesh, r.tets, outside, faces, edges);
-    if (!cavity_pairs_up(mesh, fresh, outside))
+    if (mesh_may_be_folded && !cavity_pairs_up(mesh, fresh, outside))
       {
         result.status = FlipStatus::wrong_configuration;
         return result;

@@ -186,7 +186,7 @@ namespace intact
             for (unsigned int i = 0; i < 3; ++i)
               if (g[fv[i]] != infinite_vertex)
                 (a == invalid_vertex ? a : b) = g[fv[i]];
-            ghost_edges.push_back({(std::uint64_t(std::min(a, b)) << 32) | std::max(a, b), make_face(ghost, f)});
+            ghost_edges.push_back({make_edge_key(a, b), make_face(ghost, f)});
           }
       }
     std::sort(ghost_edges.begin(), ghost_edges.end(),

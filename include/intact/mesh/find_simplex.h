@@ -27,6 +27,13 @@ namespace intact
    * Marks u-v as a constrained edge in every tet around it (the convention
    * of mesh/constraints.h); false, and nothing marked, if u-v is not an edge.
    */
+  /**
+   * The vertices around edge (u, v) in rotation order (the infinite vertex
+   * included where the edge is on the hull); empty if (u, v) is no edge.
+   */
+  std::vector<VertexId>
+  vertices_around_edge(TetMesh &mesh, VertexId u, VertexId v, std::vector<TetId> &scratch);
+
   bool
   mark_edge_constrained(TetMesh &mesh, VertexId u, VertexId v, std::vector<TetId> &scratch);
 } // namespace intact

@@ -14,6 +14,7 @@
 #include <intact/mesh/surface_mesh.h>
 #include <intact/mesh/tet_mesh.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <unordered_map>
@@ -46,6 +47,13 @@ namespace intact
     if (a > b)
       std::swap(a, b);
     return {a, b, c};
+  }
+
+  /// An edge named by its two vertex ids, either order.
+  inline std::uint64_t
+  make_edge_key(const VertexId a, const VertexId b)
+  {
+    return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
   }
 
   /// Where a Steiner point was put (paper §3): on an input edge, on an input

@@ -24,8 +24,9 @@ namespace intact
 {
   // mesh_may_be_folded: set it while the mesh holds flat or inverted tets
   // (Steiner point suppression, paper §4).  The flip then also refuses to
-  // make an edge that exists elsewhere, which cannot happen in an embedded
-  // mesh and costs a star search, so the recovery flips of Step 3 skip it.
+  // make an edge that exists elsewhere, or tets that do not pair up with
+  // the outside (cavity_pairs_up): neither can happen in an embedded mesh,
+  // and the star search costs, so the recovery flips of Step 3 skip both.
   struct Flip23Result
   {
     FlipStatus status;

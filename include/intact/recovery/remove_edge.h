@@ -35,8 +35,8 @@ namespace intact
    *   improvement; the default accepts any valid result).
    * @param max_ring  Rings larger than this are refused (wrong_configuration).
    * @param mesh_may_be_folded  Set while the mesh holds flat or inverted
-   *   tets (§4): ring diagonals that are already mesh edges are then
-   *   refused.  In an embedded mesh they cannot exist, and looking costs
+   *   tets (§4): ring diagonals that are already mesh edges, and new tets
+   *   that would not pair up with the outside, are then refused.  In an embedded mesh they cannot exist, and looking costs
    *   a star search per diagonal.
    */
   EdgeRemovalResult

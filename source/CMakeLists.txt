@@ -15,6 +15,7 @@ add_library(intact SHARED
   delaunay/shrink_cavity.cc
   delaunay/delaunay_tetrahedralize.cc
   geometry/quality.cc
+  geometry/mesh_quality.cc
   relocation/star.cc
   relocation/smart_laplacian.cc
   relocation/feasible_region.cc
@@ -37,6 +38,12 @@ add_library(intact SHARED
   recovery/suppression_order.cc
   recovery/relocate_suppressed.cc
   recovery/recover_boundary.cc
+  refinement/domain_mesh.cc
+  refinement/refine_interior.cc
+  optimization/smooth_vertex.cc
+  optimization/improve_by_flips.cc
+  optimization/optimize_mesh.cc
+  refinement/refine_mesh.cc
   io/triangulate_polygon.cc
   io/read_off.cc
   io/read_obj.cc
@@ -46,6 +53,7 @@ add_library(intact SHARED
   io/validate_surface.cc
   io/write_atomically.cc
   io/write_msh.cc
+  io/write_quality_plot.cc
 )
 add_library(intact::intact ALIAS intact)
 target_include_directories(intact PUBLIC

@@ -9,8 +9,12 @@
 #include <intact/io/validate_surface.h>
 #include <intact/io/write_atomically.h>
 #include <intact/io/write_msh.h>
+#include <intact/geometry/mesh_quality.h>
+#include <intact/io/write_quality_plot.h>
 #include <intact/recovery/recover_boundary.h>
+#include <intact/refinement/refine_mesh.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -39,6 +43,12 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
   --hole X,Y,Z          a point inside a cell to leave empty (repeatable)
   --retries N           if Steiner points are left, suppress again with N
                         seeded random orders (default 3; 0 = never)
+  --refine              add interior points (Delaunay refinement) and
+                        optimise (flips, smoothing); the boundary is kept
+  --quality R           with --refine: radius-edge bound (default 1.5)
+  --size H              with --refine: target edge length (default: graded
+                        from the boundary edges)
+  --plot FILE.svg       draw the dihedral-angle distribution
   -q, --quiet           no progress and no summary
   -h, --help            this text
 
@@ -48,10 +58,30 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
 
   struct Arguments
   {
-    std::string input, output, stats;
+    std::string input, output, stats, plot;
     intact::RecoveryOptions options;
+    bool refine = false;
+    intact::MeshRefinementOptions refinement;
     bool quiet = false;
   };
+
+  double
+  parse_number(const std::string &option, const std::string &text)
+  {
+    std::size_t used = 0;
+    double x = 0;
+    try
+      {
+        x = std::stod(text, &used);
+      }
+    catch (const std::exception &)
+      {
+        used = 0;
+      }
+    if (used == 0 || used != text.size())
+      throw std::invalid_argument(option + " takes a number, not '" + text + "'");
+    return x;
+  }
 
   bool
   parse(int argc, char **argv, Arguments &a, std::string &error)
@@ -96,6 +126,22 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
               a.options.suppression_retries = static_cast<unsigned int>(std::stoul(value()));
             else if (arg == "--seed")
               a.options.random_seed = static_cast<std::uint32_t>(std::stoul(value()));
+            else if (arg == "--refine")
+              a.refine = true;
+            else if (arg == "--quality")
+              {
+                a.refinement.refinement.radius_edge_bound = parse_number(arg, value());
+                if (!(a.refinement.refinement.radius_edge_bound >= 1.0))
+                  throw std::invalid_argument("--quality must be at least 1 (a radius-edge bound)");
+              }
+            else if (arg == "--size")
+              {
+                a.refinement.refinement.size = parse_number(arg, value());
+                if (!(a.refinement.refinement.size > 0) || !std::isfinite(a.refinement.refinement.size))
+                  throw std::invalid_argument("--size must be a positive length");
+              }
+            else if (arg == "--plot")
+              a.plot = value();
             else if (arg == "-q" || arg == "--quiet")
               a.quiet = true;
             else if (!arg.empty() && arg[0] == '-')
@@ -201,14 +247,57 @@ main(int argc, char **argv)
       std::cerr << "\nintact-mesh: invalid input '" << args.input << "': " << e.what() << "\n";
       return 2;
     }
+  intact::MeshRefinementReport refinement;
+  if (result.report.success && args.refine)
+    {
+      if (show_progress)
+        args.refinement.refinement.progress = [](std::size_t inserted, std::size_t waiting) {
+          std::fprintf(stderr, "\r%-20s %zu points, %zu bad tets waiting   ", "refinement", inserted, waiting);
+        };
+      try
+        {
+          refinement = intact::refine_mesh(surface, result.mesh, args.refinement);
+        }
+      catch (const intact::Error &e)
+        {
+          std::cerr << "\nintact-mesh: refinement failed: " << e.what() << "\nintact-mesh: no output written\n";
+          return 3;
+        }
+      auto &seconds = result.report.seconds;
+      seconds["refinement"] = refinement.seconds_refinement;
+      seconds["optimization"] = refinement.seconds_optimization;
+      seconds["total"] += refinement.seconds_refinement + refinement.seconds_optimization;
+      result.report.tets = result.mesh.tets.size();
+      result.report.points = result.mesh.points.size();
+      result.report.interior_points = result.report.points - surface.points.size();
+    }
+  const intact::QualityStatistics quality = intact::measure_quality(result.mesh.points, result.mesh.tets);
   if (show_progress)
-    std::fprintf(stderr, "\r%-30s\r", "");
+    std::fprintf(stderr, "\r%-60s\r", "");
   try
     {
       if (!args.stats.empty())
-        intact::write_atomically(args.stats, [&](std::ostream &o) { o << result.report.to_json(); });
+        intact::write_atomically(args.stats, [&](std::ostream &o) {
+          std::string json = result.report.to_json();
+          json.erase(json.find_last_of('}'));
+          o << json.substr(0, json.find_last_not_of(" \n") + 1) << ",\n"
+            << "  \"refined\": " << (args.refine ? "true" : "false") << ",\n"
+            << "  \"refinement_points\": " << refinement.refinement.inserted << ",\n"
+            << "  \"refinement_rejected_boundary\": " << refinement.refinement.rejected_boundary << ",\n"
+            << "  \"refinement_rejected_spacing\": " << refinement.refinement.rejected_spacing << ",\n"
+            << "  \"refinement_point_limit_reached\": "
+            << (refinement.refinement.point_limit_reached ? "true" : "false") << ",\n"
+            << "  \"optimization_edge_removals\": " << refinement.optimization.edge_removals << ",\n"
+            << "  \"optimization_flips_23\": " << refinement.optimization.flips_23 << ",\n"
+            << "  \"optimization_smoothed\": " << refinement.optimization.smoothed << ",\n"
+            << quality.json_fields() << "\n}\n";
+        });
       if (result.report.success)
-        intact::write_volume_mesh(args.output, result.mesh, surface);
+        {
+          intact::write_volume_mesh(args.output, result.mesh, surface);
+          if (!args.plot.empty())
+            intact::write_quality_plot(args.plot, quality, args.input);
+        }
     }
   catch (const std::exception &e)
     {
@@ -216,7 +305,18 @@ main(int argc, char **argv)
       return 1;
     }
   if (!args.quiet)
-    print_summary(result.report);
+    {
+      print_summary(result.report);
+      if (result.report.success)
+        std::fprintf(stderr,
+                     "  quality            dihedral min %.3g deg (mean of tet minima %.3g), gamma min %.3g avg %.3g\n",
+                     quality.dihedral_min, quality.dihedral_min_avg, quality.gamma_min, quality.gamma_avg);
+      if (args.refine && result.report.success)
+        std::fprintf(stderr, "  refinement         %zu points inserted (%.3f s), %zu flips, %zu vertices smoothed (%.3f s)\n",
+                     refinement.refinement.inserted, refinement.seconds_refinement,
+                     refinement.optimization.edge_removals + refinement.optimization.flips_23,
+                     refinement.optimization.smoothed, refinement.seconds_optimization);
+    }
   if (!result.report.success)
     {
       for (const std::string &f : result.report.failures)

@@ -1,9 +1,66 @@
 #include <intact/geometry/quality.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 namespace intact
 {
+  namespace
+  {
+    using Vec = std::array<double, 3>;
+
+    Vec
+    sub(const Point3 &p, const Point3 &q)
+    {
+      return {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
+    }
+
+    Vec
+    cross(const Vec &u, const Vec &v)
+    {
+      return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    }
+
+    double
+    dot(const Vec &u, const Vec &v)
+    {
+      return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    }
+
+    double
+    norm(const Vec &u)
+    {
+      return std::sqrt(dot(u, u));
+    }
+
+    /// Squared lengths of the six edges, in tet_numbering::edge_vertex order.
+    std::array<double, 6>
+    squared_edges(const Point3 *p[4])
+    {
+      constexpr int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+      std::array<double, 6> l;
+      for (int e = 0; e < 6; ++e)
+        {
+          const Vec d = sub(*p[edge[e][0]], *p[edge[e][1]]);
+          l[e] = dot(d, d);
+        }
+      return l;
+    }
+
+    /// Area vector of the face opposite vertex i, pointing out of the tet when it is positive.
+    Vec
+    outward_area_vector(const Point3 *p[4], const int i)
+    {
+      // Faces listed with the opposite vertex on their positive side
+      // (mesh/tet_mesh.h); reversed, they point away from it.
+      constexpr int face[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
+      const Vec n = cross(sub(*p[face[i][1]], *p[face[i][0]]), sub(*p[face[i][2]], *p[face[i][0]]));
+      return {-0.5 * n[0], -0.5 * n[1], -0.5 * n[2]};
+    }
+  } // namespace
+
   double
   signed_volume(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
   {
@@ -18,15 +75,88 @@ namespace intact
   {
     const Point3 *p[4] = {&a, &b, &c, &d};
     double sum = 0;
-    for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j)
-        for (int k = 0; k < 3; ++k)
-          {
-            const double e = (*p[i])[k] - (*p[j])[k];
-            sum += e * e;
-          }
+    for (const double l : squared_edges(p))
+      sum += l;
     if (sum == 0)
       return 0;
     return 72.0 * std::sqrt(3.0) * signed_volume(a, b, c, d) / (sum * std::sqrt(sum));
+  }
+
+  double
+  edge_ratio(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
+  {
+    const Point3 *p[4] = {&a, &b, &c, &d};
+    const auto l = squared_edges(p);
+    const double longest = *std::max_element(l.begin(), l.end());
+    return longest == 0 ? 0 : std::sqrt(*std::min_element(l.begin(), l.end()) / longest);
+  }
+
+  Point3
+  circumcenter(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
+  {
+    const Vec u = sub(b, a), v = sub(c, a), w = sub(d, a);
+    const Vec vw = cross(v, w), wu = cross(w, u), uv = cross(u, v);
+    const double den = 2.0 * dot(u, vw);
+    const double lu = dot(u, u), lv = dot(v, v), lw = dot(w, w);
+    Point3 x;
+    for (int k = 0; k < 3; ++k)
+      x[k] = a[k] + (lu * vw[k] + lv * wu[k] + lw * uv[k]) / den;
+    return x;
+  }
+
+  double
+  radius_ratio(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
+  {
+    const Point3 *p[4] = {&a, &b, &c, &d};
+    const double volume = signed_volume(a, b, c, d);
+    if (!(volume > 0))
+      return 0;
+    double area = 0;
+    for (int i = 0; i < 4; ++i)
+      area += norm(outward_area_vector(p, i));
+    const double inradius = 3.0 * volume / area;
+    const double circumradius = norm(sub(circumcenter(a, b, c, d), a));
+    return std::isfinite(circumradius) && circumradius > 0 ? 3.0 * inradius / circumradius : 0;
+  }
+
+  std::array<double, 6>
+  dihedral_angles(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
+  {
+    const Point3 *p[4] = {&a, &b, &c, &d};
+    std::array<Vec, 4> n;
+    for (int i = 0; i < 4; ++i)
+      n[i] = outward_area_vector(p, i);
+    // The edge (i, j) is shared by the faces opposite the other two vertices.
+    constexpr int other[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
+    std::array<double, 6> angle;
+    for (int e = 0; e < 6; ++e)
+      {
+        const Vec &m = n[other[e][0]], &q = n[other[e][1]];
+        const double den = norm(m) * norm(q);
+        const double cosine = den > 0 ? std::clamp(-dot(m, q) / den, -1.0, 1.0) : 1.0;
+        angle[e] = std::acos(cosine) * 180.0 / std::numbers::pi;
+      }
+    if (!(signed_volume(a, b, c, d) > 0))
+      angle.fill(0.0); // a flat or inverted tet has no interior angle to speak of
+    return angle;
+  }
+
+  double
+  min_dihedral_angle(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
+  {
+    const auto angle = dihedral_angles(a, b, c, d);
+    return *std::min_element(angle.begin(), angle.end());
+  }
+
+  double
+  radius_edge_ratio(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
+  {
+    const Point3 *p[4] = {&a, &b, &c, &d};
+    const auto l = squared_edges(p);
+    const double shortest = std::sqrt(*std::min_element(l.begin(), l.end()));
+    const double r = norm(sub(circumcenter(a, b, c, d), a));
+    if (!std::isfinite(r) || shortest == 0)
+      return std::numeric_limits<double>::infinity();
+    return r / shortest;
   }
 } // namespace intact

@@ -1,10 +1,14 @@
 /**
  * @file
- * Element quality measures (the paper's Table 2 definitions).
+ * Element quality measures, as the paper defines them (Tables 1 and 2),
+ * for one tetrahedron.  Floating point throughout: these measure, they
+ * never decide anything combinatorial (orient3d() does that).
  */
 #pragma once
 
 #include <intact/base/types.h>
+
+#include <array>
 
 namespace intact
 {
@@ -20,4 +24,36 @@ namespace intact
    */
   double
   gamma_quality(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d);
+
+  /// Edge aspect ratio (Table 2): shortest edge / longest edge, in [0, 1].
+  double
+  edge_ratio(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d);
+
+  /**
+   * Radius aspect ratio, normalised: 3 inradius / circumradius, 1 for the
+   * regular tetrahedron and 0 for a flat one.  (Table 2 of the paper lists
+   * inradius / circumradius, which is this divided by 3.)
+   */
+  double
+  radius_ratio(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d);
+
+  /// The six dihedral angles in degrees, at edges (a,b) (a,c) (a,d) (b,c) (b,d) (c,d).
+  std::array<double, 6>
+  dihedral_angles(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d);
+
+  /// The smallest of dihedral_angles(), in degrees.
+  double
+  min_dihedral_angle(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d);
+
+  /**
+   * The centre of the sphere through the four points, in floating point.
+   * For a flat tet the division by its volume makes it far away or
+   * non-finite; callers check with std::isfinite.
+   */
+  Point3
+  circumcenter(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d);
+
+  /// Circumradius / shortest edge: the Delaunay-refinement measure (Shewchuk's radius-edge ratio).
+  double
+  radius_edge_ratio(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d);
 } // namespace intact

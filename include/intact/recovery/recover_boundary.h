@@ -7,6 +7,7 @@
  */
 #pragma once
 
+#include <intact/mesh/volume_mesh.h>
 #include <intact/recovery/suppression_order.h>
 #include <intact/relocation/relocate_point.h>
 
@@ -61,14 +62,6 @@ namespace intact
     /// The report as one JSON object (keys as above).
     std::string
     to_json() const;
-  };
-
-  /// The output: points (the input points first, same indices), positive tets, a region per tet.
-  struct VolumeMesh
-  {
-    std::vector<Point3> points;
-    std::vector<std::array<VertexId, 4>> tets;
-    std::vector<int> regions;
   };
 
   struct BoundaryRecovery

@@ -1,0 +1,35 @@
+/**
+ * @file
+ * Mesh optimisation (the paper's Step 8): quality flips and smoothing of
+ * the free vertices, alternated, aimed at the worst dihedral angles.
+ */
+#pragma once
+
+#include <intact/refinement/domain_mesh.h>
+
+#include <cstddef>
+
+namespace intact
+{
+  struct OptimizationOptions
+  {
+    /// Tets whose smallest dihedral angle is below this (degrees) are worked on.
+    double dihedral_bound = 20.0;
+    /// Rounds of (flips, smoothing); a round that changes nothing ends early.
+    unsigned int rounds = 4;
+  };
+
+  struct OptimizationReport
+  {
+    std::size_t edge_removals = 0, flips_23 = 0, smoothed = 0, rounds = 0;
+  };
+
+  /**
+   * Alternates improve_by_flips() with smooth_vertex() on every free vertex
+   * (id >= n_fixed) of a tet below the bound, in id order.  The boundary
+   * is untouched: input vertices never move and constrained faces are
+   * never flipped.
+   */
+  OptimizationReport
+  optimize_mesh(DomainMesh &domain, const OptimizationOptions &options = {});
+} // namespace intact

@@ -1,0 +1,91 @@
+#include <intact/geometry/quality.h>
+#include <intact/mesh/constraints.h>
+#include <intact/mesh/edge_ring.h>
+#include <intact/optimization/improve_by_flips.h>
+#include <intact/recovery/flip_23.h>
+#include <intact/recovery/remove_edge.h>
+
+#include <algorithm>
+
+namespace intact
+{
+  namespace
+  {
+    double
+    tet_gamma(const TetMesh &mesh, const TetId t)
+    {
+      const VertexId *v = mesh.vertices(t);
+      return gamma_quality(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
+    }
+
+    double
+    tet_min_dihedral(const TetMesh &mesh, const TetId t)
+    {
+      const VertexId *v = mesh.vertices(t);
+      return min_dihedral_angle(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
+    }
+
+    bool
+    try_edge_removals(TetMesh &mesh, const TetId t, EdgeRing &ring)
+    {
+      for (unsigned int e = 0; e < 6; ++e)
+        {
+          if (is_edge_constrained(mesh, t, e) ||
+              collect_edge_ring(mesh, t, e, ring, 12) != EdgeRingStatus::complete)
+            continue;
+          double worst = 1.0;
+          for (const TetId u : ring.tets)
+            worst = std::min(worst, tet_gamma(mesh, u));
+          if (remove_edge(mesh, t, e, worst, 12).status == FlipStatus::done)
+            return true;
+        }
+      return false;
+    }
+
+    /// The 2-3 flip of face @p f of @p t if its three tets beat the two.
+    bool
+    try_flip_23(TetMesh &mesh, const TetId t, const unsigned int f)
+    {
+      const FaceRef r = make_face(t, f);
+      const TetId u = tet_of(mesh.neighbor(t, f));
+      if (is_face_constrained(mesh, r) || mesh.is_ghost(u))
+        return false;
+      const auto &fv = tet_numbering::face_vertex[f];
+      const Point3 &a = mesh.point(mesh.vertex(t, fv[0])), &b = mesh.point(mesh.vertex(t, fv[1])),
+                   &c = mesh.point(mesh.vertex(t, fv[2]));
+      const Point3 &d = mesh.point(mesh.vertex(t, f)), &e = mesh.point(mesh.vertex(u, face_of(mesh.neighbor(t, f))));
+      // (a, b, c) sees d on its positive side; replacing one face vertex by
+      // e gives the three new tets.
+      const double after = std::min({gamma_quality(a, b, e, d), gamma_quality(b, c, e, d), gamma_quality(c, a, e, d)});
+      const double before = std::min(tet_gamma(mesh, t), tet_gamma(mesh, u));
+      if (!(after > before))
+        return false;
+      return flip_23(mesh, r).status == FlipStatus::done;
+    }
+  } // namespace
+
+  FlipImprovement
+  improve_by_flips(TetMesh &mesh, const double dihedral_bound)
+  {
+    FlipImprovement done;
+    EdgeRing ring;
+    const TetId n = static_cast<TetId>(mesh.n_tet_slots());
+    for (TetId t = 0; t < n; ++t)
+      {
+        if (mesh.is_deleted(t) || mesh.is_ghost(t) || !(tet_min_dihedral(mesh, t) < dihedral_bound))
+          continue;
+        if (try_edge_removals(mesh, t, ring))
+          {
+            ++done.edge_removals;
+            continue;
+          }
+        for (unsigned int f = 0; f < 4; ++f)
+          if (try_flip_23(mesh, t, f))
+            {
+              ++done.flips_23;
+              break;
+            }
+      }
+    return done;
+  }
+} // namespace intact

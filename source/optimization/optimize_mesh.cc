@@ -1,0 +1,55 @@
+#include <intact/geometry/quality.h>
+#include <intact/optimization/improve_by_flips.h>
+#include <intact/optimization/optimize_mesh.h>
+#include <intact/optimization/smooth_vertex.h>
+
+#include <algorithm>
+
+namespace intact
+{
+  namespace
+  {
+    /// Free vertices of the tets below the bound, sorted, without repeats.
+    std::vector<VertexId>
+    free_vertices_of_poor_tets(const DomainMesh &domain, const double bound)
+    {
+      const TetMesh &mesh = domain.mesh;
+      std::vector<VertexId> vertices;
+      for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+        {
+          if (mesh.is_deleted(t) || mesh.is_ghost(t))
+            continue;
+          const VertexId *v = mesh.vertices(t);
+          if (!(min_dihedral_angle(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])) < bound))
+            continue;
+          for (unsigned int i = 0; i < 4; ++i)
+            if (v[i] >= domain.n_fixed)
+              vertices.push_back(v[i]);
+        }
+      std::sort(vertices.begin(), vertices.end());
+      vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+      return vertices;
+    }
+  } // namespace
+
+  OptimizationReport
+  optimize_mesh(DomainMesh &domain, const OptimizationOptions &options)
+  {
+    OptimizationReport report;
+    std::vector<TetId> scratch;
+    for (unsigned int round = 0; round < options.rounds; ++round)
+      {
+        ++report.rounds;
+        const FlipImprovement flips = improve_by_flips(domain.mesh, options.dihedral_bound);
+        report.edge_removals += flips.edge_removals;
+        report.flips_23 += flips.flips_23;
+        std::size_t moved = 0;
+        for (const VertexId v : free_vertices_of_poor_tets(domain, options.dihedral_bound))
+          moved += smooth_vertex(domain.mesh, v, scratch) ? 1 : 0;
+        report.smoothed += moved;
+        if (moved == 0 && flips.edge_removals == 0 && flips.flips_23 == 0)
+          break;
+      }
+    return report;
+  }
+} // namespace intact

@@ -1,0 +1,29 @@
+#include <intact/mesh/vertex_star.h>
+#include <intact/optimization/smooth_vertex.h>
+#include <intact/relocation/smart_laplacian.h>
+
+namespace intact
+{
+  bool
+  smooth_vertex(TetMesh &mesh, const VertexId v, std::vector<TetId> &scratch)
+  {
+    scratch.clear();
+    collect_vertex_star(mesh, v, scratch);
+    StarBoundary star;
+    star.faces.reserve(scratch.size());
+    for (const TetId t : scratch)
+      {
+        if (mesh.is_ghost(t))
+          return false;
+        const auto &fv = tet_numbering::face_vertex[mesh.local_index(t, v)];
+        star.faces.push_back({mesh.point(mesh.vertex(t, fv[0])), mesh.point(mesh.vertex(t, fv[1])),
+                              mesh.point(mesh.vertex(t, fv[2]))});
+      }
+    const Point3 p = mesh.point(v);
+    const auto q = smart_laplacian(star, p);
+    if (!q || !(min_quality(star, *q) > min_quality(star, p)))
+      return false;
+    mesh.set_point(v, *q);
+    return true;
+  }
+} // namespace intact

@@ -1,0 +1,326 @@
+#include <intact/delaunay/insert_point.h>
+#include <intact/geometry/quality.h>
+#include <intact/mesh/constraints.h>
+#include <intact/refinement/refine_interior.h>
+
+#include "mesh/orient_replacing.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace intact
+{
+  namespace
+  {
+    using internal::orient_replacing;
+
+    double
+    squared_distance(const Point3 &p, const Point3 &q)
+    {
+      return (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
+    }
+
+    /// Is @p p inside the smallest ball through triangle (a, b, c)?  TetGen's
+    /// encroachment test: such a point would make a thin tet on that face.
+    bool
+    encroaches(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &p)
+    {
+      const std::array<double, 3> u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      const std::array<double, 3> n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+      const double nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+      if (!(nn > 0))
+        return true;
+      const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2], vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+      // centre = a + (uu (v x n) + vv (n x u)) / (2 |n|^2)
+      const std::array<double, 3> vxn{v[1] * n[2] - v[2] * n[1], v[2] * n[0] - v[0] * n[2], v[0] * n[1] - v[1] * n[0]};
+      const std::array<double, 3> nxu{n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2], n[0] * u[1] - n[1] * u[0]};
+      Point3 centre;
+      for (int k = 0; k < 3; ++k)
+        centre[k] = a[k] + (uu * vxn[k] + vv * nxu[k]) / (2 * nn);
+      return squared_distance(p, centre) < squared_distance(a, centre);
+    }
+
+    struct Candidate
+    {
+      TetId tet;
+      std::array<VertexId, 4> vertices;
+    };
+
+    class Refiner
+    {
+    public:
+      Refiner(DomainMesh &domain, const RefinementOptions &options)
+        : domain_(domain)
+        , mesh_(domain.mesh)
+        , options_(options)
+      {
+        workspace_.respect_constraints = true;
+      }
+
+      RefinementReport
+      run();
+
+    private:
+      enum class Outcome
+      {
+        inserted,
+        boundary,
+        spacing,
+      };
+
+      bool
+      is_bad(TetId t) const;
+      TetId
+      locate(const Point3 &p, TetId start);
+      bool
+      encroaches_near(const Point3 &p, TetId t) const;
+      double
+      spacing_ok(const Point3 &p, TetId t) const;
+      Outcome
+      refine_tet(TetId t);
+      Outcome
+      try_point(const Point3 &p, TetId t);
+      std::size_t
+      point_limit() const;
+
+      DomainMesh &domain_;
+      TetMesh &mesh_;
+      const RefinementOptions &options_;
+      RefinementReport report_;
+      InsertWorkspace workspace_;
+      std::uint32_t random_state_ = 0x2545F491u;
+      VertexId spare_ = invalid_vertex;
+      std::vector<Candidate> next_;
+    };
+
+    bool
+    Refiner::is_bad(const TetId t) const
+    {
+      const VertexId *v = mesh_.vertices(t);
+      const Point3 &a = mesh_.point(v[0]), &b = mesh_.point(v[1]), &c = mesh_.point(v[2]), &d = mesh_.point(v[3]);
+      const double ratio = radius_edge_ratio(a, b, c, d);
+      if (ratio > options_.radius_edge_bound)
+        return true;
+      if (options_.size > 0)
+        {
+          // Circumradius of the regular tet of edge h is 0.61 h; 0.75 h
+          // leaves room so that tets near the target are not split.
+          const Point3 x = circumcenter(a, b, c, d);
+          return squared_distance(x, a) > 0.5625 * options_.size * options_.size;
+        }
+      return false;
+    }
+
+    /// A stochastic visibility walk that never crosses a constrained face:
+    /// the tet holding @p p, or invalid_tet when a constraint is in the way.
+    TetId
+    Refiner::locate(const Point3 &p, TetId t)
+    {
+      FaceRef entered = invalid_face;
+      for (unsigned int step = 0; step < 100000; ++step)
+        {
+          random_state_ ^= random_state_ << 13;
+          random_state_ ^= random_state_ >> 17;
+          random_state_ ^= random_state_ << 5;
+          const unsigned int first = random_state_ & 3u;
+          bool moved = false;
+          for (unsigned int i = 0; i < 4 && !moved; ++i)
+            {
+              const unsigned int f = (first + i) & 3u;
+              if (make_face(t, f) == entered || orient_replacing(mesh_, t, f, p) >= 0)
+                continue;
+              if (is_face_constrained(mesh_, make_face(t, f)))
+                return invalid_tet;
+              entered = mesh_.neighbor(t, f);
+              t = tet_of(entered);
+              moved = true;
+            }
+          if (!moved)
+            return t;
+        }
+      return invalid_tet;
+    }
+
+    /// Does @p p encroach a constrained face of @p t or of its neighbours?
+    bool
+    Refiner::encroaches_near(const Point3 &p, const TetId t) const
+    {
+      const auto face_encroached = [&](const TetId u, const unsigned int f) {
+        if (!is_face_constrained(mesh_, make_face(u, f)))
+          return false;
+        const auto &fv = tet_numbering::face_vertex[f];
+        const VertexId *v = mesh_.vertices(u);
+        if (v[fv[0]] == infinite_vertex || v[fv[1]] == infinite_vertex || v[fv[2]] == infinite_vertex)
+          return false;
+        return encroaches(mesh_.point(v[fv[0]]), mesh_.point(v[fv[1]]), mesh_.point(v[fv[2]]), p);
+      };
+      for (unsigned int f = 0; f < 4; ++f)
+        {
+          if (face_encroached(t, f))
+            return true;
+          const TetId u = tet_of(mesh_.neighbor(t, f));
+          if (mesh_.is_ghost(u))
+            continue;
+          for (unsigned int g = 0; g < 4; ++g)
+            if (face_encroached(u, g))
+              return true;
+        }
+      return false;
+    }
+
+    /// The local size at @p p (barycentric in @p t) if no vertex of t or of
+    /// its neighbours is nearer than min_spacing times it; else 0.
+    double
+    Refiner::spacing_ok(const Point3 &p, const TetId t) const
+    {
+      const VertexId *v = mesh_.vertices(t);
+      double weight[4], total = 0;
+      for (unsigned int i = 0; i < 4; ++i)
+        {
+          Point3 q[4] = {mesh_.point(v[0]), mesh_.point(v[1]), mesh_.point(v[2]), mesh_.point(v[3])};
+          q[i] = p;
+          weight[i] = std::max(0.0, signed_volume(q[0], q[1], q[2], q[3]));
+          total += weight[i];
+        }
+      double h = 0;
+      for (unsigned int i = 0; i < 4; ++i)
+        h += (total > 0 ? weight[i] / total : 0.25) * domain_.vertex_size[v[i]];
+      if (options_.size > 0)
+        h = std::min(h, options_.size);
+      const double limit = options_.min_spacing * options_.min_spacing * h * h;
+      const auto far_enough = [&](const TetId u) {
+        for (unsigned int i = 0; i < 4; ++i)
+          {
+            const VertexId w = mesh_.vertex(u, i);
+            if (w != infinite_vertex && squared_distance(mesh_.point(w), p) < limit)
+              return false;
+          }
+        return true;
+      };
+      if (!far_enough(t))
+        return 0;
+      for (unsigned int f = 0; f < 4; ++f)
+        if (!far_enough(tet_of(mesh_.neighbor(t, f))))
+          return 0;
+      return options_.size > 0 ? options_.size : h;
+    }
+
+    Refiner::Outcome
+    Refiner::try_point(const Point3 &p, const TetId t)
+    {
+      const TetId u = locate(p, t);
+      if (u == invalid_tet || encroaches_near(p, u))
+        return Outcome::boundary;
+      const double h = spacing_ok(p, u);
+      if (h == 0)
+        return Outcome::spacing;
+      VertexId v = spare_;
+      if (v == invalid_vertex)
+        v = mesh_.add_vertex(p);
+      else
+        mesh_.set_point(v, p);
+      domain_.vertex_size.resize(mesh_.n_vertices(), 0.0);
+      const InsertResult result = insert_point(mesh_, v, u, workspace_);
+      if (result.status != InsertResult::Status::inserted)
+        {
+          spare_ = v;
+          return Outcome::boundary;
+        }
+      spare_ = invalid_vertex;
+      domain_.vertex_size[v] = h;
+      for (const TetId n : workspace_.new_tets)
+        if (!mesh_.is_ghost(n) && is_bad(n))
+          next_.push_back({n, mesh_.tet(n)});
+      return Outcome::inserted;
+    }
+
+    /// The circumcentre, else points from it back toward the centroid.
+    Refiner::Outcome
+    Refiner::refine_tet(const TetId t)
+    {
+      const VertexId *v = mesh_.vertices(t);
+      const Point3 &a = mesh_.point(v[0]), &b = mesh_.point(v[1]), &c = mesh_.point(v[2]), &d = mesh_.point(v[3]);
+      const Point3 g{(a[0] + b[0] + c[0] + d[0]) / 4, (a[1] + b[1] + c[1] + d[1]) / 4, (a[2] + b[2] + c[2] + d[2]) / 4};
+      Point3 x = circumcenter(a, b, c, d);
+      if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+        x = g;
+      Outcome outcome = Outcome::boundary;
+      for (const double s : {1.0, 0.5, 0.25})
+        {
+          const Point3 p{g[0] + s * (x[0] - g[0]), g[1] + s * (x[1] - g[1]), g[2] + s * (x[2] - g[2])};
+          outcome = try_point(p, t);
+          if (outcome == Outcome::inserted)
+            break;
+        }
+      return outcome;
+    }
+
+    std::size_t
+    Refiner::point_limit() const
+    {
+      if (options_.max_points > 0)
+        return options_.max_points;
+      std::size_t limit = 20 * mesh_.n_vertices() + 1000;
+      if (options_.size > 0)
+        {
+          double volume = 0;
+          for (TetId t = 0; t < mesh_.n_tet_slots(); ++t)
+            if (!mesh_.is_deleted(t) && !mesh_.is_ghost(t))
+              {
+                const VertexId *v = mesh_.vertices(t);
+                volume += signed_volume(mesh_.point(v[0]), mesh_.point(v[1]), mesh_.point(v[2]), mesh_.point(v[3]));
+              }
+          // A mesh of edge h has about 1.5 V / h^3 vertices; allow four times that.
+          limit += static_cast<std::size_t>(std::min(1e9, 6.0 * volume / std::pow(options_.size, 3)));
+        }
+      return limit;
+    }
+
+    RefinementReport
+    Refiner::run()
+    {
+      const std::size_t limit = point_limit();
+      std::vector<Candidate> queue;
+      for (TetId t = 0; t < mesh_.n_tet_slots(); ++t)
+        if (!mesh_.is_deleted(t) && !mesh_.is_ghost(t) && is_bad(t))
+          queue.push_back({t, mesh_.tet(t)});
+      while (!queue.empty() && !report_.point_limit_reached)
+        {
+          ++report_.passes;
+          next_.clear();
+          for (std::size_t i = 0; i < queue.size(); ++i)
+            {
+              const Candidate &c = queue[i];
+              if (mesh_.is_deleted(c.tet) || mesh_.tet(c.tet) != c.vertices || !is_bad(c.tet))
+                continue; // gone since it was queued
+              switch (refine_tet(c.tet))
+                {
+                  case Outcome::inserted:
+                    if (++report_.inserted % 1000 == 0 && options_.progress)
+                      options_.progress(report_.inserted, queue.size() - i + next_.size());
+                    break;
+                  case Outcome::boundary:
+                    ++report_.rejected_boundary;
+                    break;
+                  case Outcome::spacing:
+                    ++report_.rejected_spacing;
+                    break;
+                }
+              if (report_.inserted >= limit)
+                {
+                  report_.point_limit_reached = true;
+                  break;
+                }
+            }
+          queue.swap(next_);
+        }
+      return report_;
+    }
+  } // namespace
+
+  RefinementReport
+  refine_interior(DomainMesh &domain, const RefinementOptions &options)
+  {
+    return Refiner(domain, options).run();
+  }
+} // namespace intact

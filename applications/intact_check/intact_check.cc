@@ -18,9 +18,11 @@
 
 #include <intact/geometry/predicates.h>
 #include <intact/geometry/projection.h>
+#include <intact/geometry/mesh_quality.h>
 #include <intact/geometry/quality.h>
 #include <intact/io/read_obj.h>
 #include <intact/io/write_atomically.h>
+#include <intact/io/write_quality_plot.h>
 #include <intact/recovery/boundary_constraints.h>
 
 #include <cmath>
@@ -109,7 +111,9 @@ namespace
   {
     Volume v;
     for (std::string word; in >> word;)
-      if (word == "Vertices")
+      if (word[0] == '#')
+        std::getline(in, word); // a comment, which may name a section ("# Set of Tetrahedra")
+      else if (word == "Vertices")
         {
           std::size_t n;
           in >> n;
@@ -310,20 +314,27 @@ namespace
 int
 main(int argc, char **argv)
 {
-  std::string surface_path, volume_path, json;
+  std::string surface_path, volume_path, json, plot, against;
   for (int i = 1; i < argc; ++i)
     {
       const std::string a = argv[i];
       if (a == "-h" || a == "--help")
         {
-          std::cout << "usage: intact-check SURFACE(.off|.obj) VOLUME(.msh|.mesh) [--json FILE]\n"
+          std::cout << "usage: intact-check SURFACE(.off|.obj|.stl|.smesh) VOLUME(.msh|.mesh) [--json FILE]\n"
+                       "                    [--plot FILE.svg [--against VOLUME2]]\n"
                        "Checks, with exact predicates, that every tet is positive, every input triangle a face,\n"
-                       "every boundary face an input triangle, no other point on the surface, and the volume.\n"
+                       "every boundary face an input triangle, no other point on the surface, and the volume;\n"
+                       "reports the element quality (gamma, edge and radius ratios, dihedral angles).\n"
+                       "--plot draws VOLUME's dihedral-angle distribution, over VOLUME2's if given.\n"
                        "Exit codes: 0 valid, 1 not valid, 2 a file cannot be read.\n";
           return 0;
         }
       if (a == "--json" && i + 1 < argc)
         json = argv[++i];
+      else if (a == "--plot" && i + 1 < argc)
+        plot = argv[++i];
+      else if (a == "--against" && i + 1 < argc)
+        against = argv[++i];
       else if (surface_path.empty())
         surface_path = a;
       else if (volume_path.empty())
@@ -340,16 +351,22 @@ main(int argc, char **argv)
       return 2;
     }
   SurfaceMesh surface;
-  Volume volume;
+  Volume volume, other;
+  const auto read_volume = [](const std::string &path) {
+    std::ifstream in(path);
+    if (!in)
+      throw std::runtime_error("cannot open '" + path + "'");
+    Volume v = ends_with(path, ".msh") ? read_msh(in) : read_medit(in);
+    if (v.tets.empty())
+      throw std::runtime_error("'" + path + "' has no tetrahedra");
+    return v;
+  };
   try
     {
       surface = read_surface(surface_path);
-      std::ifstream in(volume_path);
-      if (!in)
-        throw std::runtime_error("cannot open '" + volume_path + "'");
-      volume = ends_with(volume_path, ".msh") ? read_msh(in) : read_medit(in);
-      if (volume.tets.empty())
-        throw std::runtime_error("'" + volume_path + "' has no tetrahedra");
+      volume = read_volume(volume_path);
+      if (!against.empty())
+        other = read_volume(against);
     }
   catch (const std::exception &e)
     {
@@ -357,6 +374,7 @@ main(int argc, char **argv)
       return 2;
     }
   const Report r = check(surface, volume);
+  const QualityStatistics quality = measure_quality(volume.points, volume.tets);
   const double difference = std::abs(r.volume - std::abs(r.enclosed)) / std::max(1e-300, std::abs(r.enclosed));
   const bool valid = r.non_positive == 0 && r.overused_faces == 0 && r.missing_triangles == 0 &&
                      r.extra_boundary_faces == 0 && r.boundary_steiner_points == 0 && difference < 1e-9;
@@ -367,11 +385,27 @@ main(int argc, char **argv)
     << ", \"overused_faces\": " << r.overused_faces << ", \"missing_triangles\": " << r.missing_triangles
     << ", \"extra_boundary_faces\": " << r.extra_boundary_faces
     << ", \"boundary_steiner_points\": " << r.boundary_steiner_points << ", \"volume\": " << r.volume
-    << ", \"enclosed_volume\": " << std::abs(r.enclosed) << ", \"relative_volume_difference\": " << difference << "}\n";
+    << ", \"enclosed_volume\": " << std::abs(r.enclosed) << ", \"relative_volume_difference\": " << difference;
+  const std::string full = o.str() + ",\n \"quality\": {\n" + quality.json_fields("   ") + "}}\n";
+  o << "}\n";
   if (!json.empty())
     try
       {
-        write_atomically(json, [&](std::ostream &out) { out << o.str(); });
+        write_atomically(json, [&](std::ostream &out) { out << full; });
+      }
+    catch (const std::exception &e)
+      {
+        std::cerr << "intact-check: " << e.what() << "\n";
+        return 2;
+      }
+  if (!plot.empty())
+    try
+      {
+        if (against.empty())
+          write_quality_plot(plot, quality, volume_path);
+        else
+          write_quality_plot(plot, quality, volume_path, measure_quality(other.points, other.tets), against,
+                             surface_path);
       }
     catch (const std::exception &e)
       {
@@ -383,6 +417,8 @@ main(int argc, char **argv)
   if (difference >= 1e-9)
     std::cerr << "  the tets' volume " << r.volume << " differs from the enclosed volume " << std::abs(r.enclosed)
               << "\n";
-  std::cout << (valid ? "valid: " : "NOT VALID: ") << o.str();
+  std::cout << (valid ? "valid: " : "NOT VALID: ") << o.str() << "quality: dihedral min " << quality.dihedral_min
+            << " deg, max " << quality.dihedral_max << " deg, gamma min " << quality.gamma_min << " avg "
+            << quality.gamma_avg << "\n";
   return valid ? 0 : 1;
 }

@@ -12,13 +12,6 @@ namespace intact
   namespace
   {
     double
-    tet_gamma(const TetMesh &mesh, const TetId t)
-    {
-      const VertexId *v = mesh.vertices(t);
-      return gamma_quality(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
-    }
-
-    double
     tet_min_dihedral(const TetMesh &mesh, const TetId t)
     {
       const VertexId *v = mesh.vertices(t);
@@ -33,10 +26,10 @@ namespace intact
           if (is_edge_constrained(mesh, t, e) ||
               collect_edge_ring(mesh, t, e, ring, 12) != EdgeRingStatus::complete)
             continue;
-          double worst = 1.0;
+          double worst = 180.0;
           for (const TetId u : ring.tets)
-            worst = std::min(worst, tet_gamma(mesh, u));
-          if (remove_edge(mesh, t, e, worst, 12).status == FlipStatus::done)
+            worst = std::min(worst, tet_min_dihedral(mesh, u));
+          if (remove_edge(mesh, t, e, worst, 12, false, QualityMeasure::min_dihedral).status == FlipStatus::done)
             return true;
         }
       return false;
@@ -56,8 +49,11 @@ namespace intact
       const Point3 &d = mesh.point(mesh.vertex(t, f)), &e = mesh.point(mesh.vertex(u, face_of(mesh.neighbor(t, f))));
       // (a, b, c) sees d on its positive side; replacing one face vertex by
       // e gives the three new tets.
-      const double after = std::min({gamma_quality(a, b, e, d), gamma_quality(b, c, e, d), gamma_quality(c, a, e, d)});
-      const double before = std::min(tet_gamma(mesh, t), tet_gamma(mesh, u));
+      if (gamma_quality(a, b, e, d) <= 0 || gamma_quality(b, c, e, d) <= 0 || gamma_quality(c, a, e, d) <= 0)
+        return false;
+      const double after =
+        std::min({min_dihedral_angle(a, b, e, d), min_dihedral_angle(b, c, e, d), min_dihedral_angle(c, a, e, d)});
+      const double before = std::min(tet_min_dihedral(mesh, t), tet_min_dihedral(mesh, u));
       if (!(after > before))
         return false;
       return flip_23(mesh, r).status == FlipStatus::done;

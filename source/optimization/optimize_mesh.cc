@@ -37,6 +37,7 @@ namespace intact
   {
     OptimizationReport report;
     std::vector<TetId> scratch;
+    FeasibleRegionSolver solver;
     for (unsigned int round = 0; round < options.rounds; ++round)
       {
         ++report.rounds;
@@ -45,7 +46,7 @@ namespace intact
         report.flips_23 += flips.flips_23;
         std::size_t moved = 0;
         for (const VertexId v : free_vertices_of_poor_tets(domain, options.dihedral_bound))
-          moved += smooth_vertex(domain.mesh, v, scratch) ? 1 : 0;
+          moved += smooth_vertex(domain.mesh, v, scratch, solver) ? 1 : 0;
         report.smoothed += moved;
         if (moved == 0 && flips.edge_removals == 0 && flips.flips_23 == 0)
           break;

@@ -1,11 +1,12 @@
 #include <intact/mesh/vertex_star.h>
 #include <intact/optimization/smooth_vertex.h>
+#include <intact/relocation/relocate_point.h>
 #include <intact/relocation/smart_laplacian.h>
 
 namespace intact
 {
   bool
-  smooth_vertex(TetMesh &mesh, const VertexId v, std::vector<TetId> &scratch)
+  smooth_vertex(TetMesh &mesh, const VertexId v, std::vector<TetId> &scratch, FeasibleRegionSolver &solver)
   {
     scratch.clear();
     collect_vertex_star(mesh, v, scratch);
@@ -20,10 +21,16 @@ namespace intact
                               mesh.point(mesh.vertex(t, fv[2]))});
       }
     const Point3 p = mesh.point(v);
-    const auto q = smart_laplacian(star, p);
-    if (!q || !(min_quality(star, *q) > min_quality(star, p)))
+    const double now = min_quality(star, p);
+    if (const auto q = smart_laplacian(star, p); q && min_quality(star, *q) > now)
+      {
+        mesh.set_point(v, *q);
+        return true;
+      }
+    const Relocation r = relocate_point(star, p, solver, {false, RegionPoint::best_quality});
+    if (r.status != Relocation::Status::moved || !(r.min_quality > now))
       return false;
-    mesh.set_point(v, *q);
+    mesh.set_point(v, r.position);
     return true;
   }
 } // namespace intact

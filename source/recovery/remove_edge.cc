@@ -22,21 +22,22 @@ namespace intact
 
     TrianglePair
     pair_on(const TetMesh &mesh, const EdgeRing &r, const bool flip_order, unsigned int i, unsigned int j,
-            unsigned int k)
+            unsigned int k, const QualityMeasure measure)
     {
       const VertexId a = r.ring[i], b = flip_order ? r.ring[k] : r.ring[j], c = flip_order ? r.ring[j] : r.ring[k];
       TrianglePair p{{a, b, c, r.u}, {a, c, b, r.v}, invalid};
       auto pt = [&](VertexId x) -> const Point3 & { return mesh.point(x); };
       if (orient3d(pt(a), pt(b), pt(c), pt(r.u)) <= 0 || orient3d(pt(a), pt(c), pt(b), pt(r.v)) <= 0)
         return p;
-      p.quality = std::min(gamma_quality(pt(a), pt(b), pt(c), pt(r.u)), gamma_quality(pt(a), pt(c), pt(b), pt(r.v)));
+      const auto quality = measure == QualityMeasure::gamma ? gamma_quality : min_dihedral_angle;
+      p.quality = std::min(quality(pt(a), pt(b), pt(c), pt(r.u)), quality(pt(a), pt(c), pt(b), pt(r.v)));
       return p;
     }
   } // namespace
 
   EdgeRemovalResult
   remove_edge(TetMesh &mesh, const TetId t, const unsigned int edge, const double min_quality_to_beat,
-              const unsigned int max_ring, const bool mesh_may_be_folded)
+              const unsigned int max_ring, const bool mesh_may_be_folded, const QualityMeasure measure)
   {
     EdgeRing r;
     EdgeRemovalResult result;
@@ -85,7 +86,7 @@ namespace intact
               const double sub = std::min(best[i * n + k], best[k * n + j]);
               if (sub == invalid)
                 continue;
-              const double q = std::min(sub, pair_on(mesh, r, flip_order, i, k, j).quality);
+              const double q = std::min(sub, pair_on(mesh, r, flip_order, i, k, j, measure).quality);
               if (q > best[i * n + j])
                 {
                   best[i * n + j] = q;
@@ -109,7 +110,7 @@ namespace intact
         if (j - i < 2)
           continue;
         const unsigned int k = choice[i * n + j];
-        const TrianglePair p = pair_on(mesh, r, flip_order, i, k, j);
+        const TrianglePair p = pair_on(mesh, r, flip_order, i, k, j, measure);
         fresh.push_back(p.top);
         fresh.push_back(p.bottom);
         stack.push_back({i, k});

@@ -101,6 +101,10 @@ namespace intact
       const double ratio = radius_edge_ratio(a, b, c, d);
       if (ratio > options_.radius_edge_bound)
         return true;
+      // Slivers pass the radius-edge test; their circumcentre is near them,
+      // so inserting it removes them (Shewchuk's sliver exudation by refinement).
+      if (options_.sliver_bound > 0 && min_dihedral_angle(a, b, c, d) < options_.sliver_bound)
+        return true;
       if (options_.size > 0)
         {
           // Circumradius of the regular tet of edge h is 0.61 h; 0.75 h
@@ -152,7 +156,14 @@ namespace intact
         const VertexId *v = mesh_.vertices(u);
         if (v[fv[0]] == infinite_vertex || v[fv[1]] == infinite_vertex || v[fv[2]] == infinite_vertex)
           return false;
-        return encroaches(mesh_.point(v[fv[0]]), mesh_.point(v[fv[1]]), mesh_.point(v[fv[2]]), p);
+        const Point3 &a = mesh_.point(v[fv[0]]), &b = mesh_.point(v[fv[1]]), &c = mesh_.point(v[fv[2]]);
+        // Inside the face's diametral ball p makes a tet on the face, which
+        // is only a problem if that tet is poor (TetGen would split the face).
+        if (!encroaches(a, b, c, p))
+          return false;
+        const double angle = signed_volume(a, b, c, p) > 0 ? min_dihedral_angle(a, b, c, p)
+                                                           : min_dihedral_angle(a, c, b, p);
+        return !(radius_edge_ratio(a, b, c, p) <= options_.radius_edge_bound && angle >= options_.sliver_bound);
       };
       for (unsigned int f = 0; f < 4; ++f)
         {
@@ -234,22 +245,57 @@ namespace intact
       return Outcome::inserted;
     }
 
-    /// The circumcentre, else points from it back toward the centroid.
+    /**
+     * The point a regular tet on face @p f of @p t would have as apex, on
+     * t's side: for a tet flattened onto the boundary (its circumcentre far
+     * away or outside) the one place a new point makes good tets.
+     */
+    Point3
+    apex_above(const TetMesh &mesh, const TetId t, const unsigned int f)
+    {
+      const auto &fv = tet_numbering::face_vertex[f];
+      const Point3 &a = mesh.point(mesh.vertex(t, fv[0])), &b = mesh.point(mesh.vertex(t, fv[1])),
+                   &c = mesh.point(mesh.vertex(t, fv[2]));
+      const std::array<double, 3> u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      // (a, b, c) sees t's apex on its positive side: the normal u x w points there.
+      const std::array<double, 3> n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+      const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      const double edge = std::sqrt((squared_distance(a, b) + squared_distance(b, c) + squared_distance(c, a)) / 3);
+      const double height = std::sqrt(2.0 / 3.0) * edge / length;
+      return {(a[0] + b[0] + c[0]) / 3 + height * n[0], (a[1] + b[1] + c[1]) / 3 + height * n[1],
+              (a[2] + b[2] + c[2]) / 3 + height * n[2]};
+    }
+
+    /// The circumcentre (pulled in when far), points from it back toward
+    /// the centroid, then the apexes above the tet's constrained faces.
     Refiner::Outcome
     Refiner::refine_tet(const TetId t)
     {
       const VertexId *v = mesh_.vertices(t);
       const Point3 &a = mesh_.point(v[0]), &b = mesh_.point(v[1]), &c = mesh_.point(v[2]), &d = mesh_.point(v[3]);
       const Point3 g{(a[0] + b[0] + c[0] + d[0]) / 4, (a[1] + b[1] + c[1] + d[1]) / 4, (a[2] + b[2] + c[2] + d[2]) / 4};
+      double longest = 0;
+      for (const auto &e : tet_numbering::edge_vertex)
+        longest = std::max(longest, squared_distance(mesh_.point(v[e[0]]), mesh_.point(v[e[1]])));
+      longest = std::sqrt(longest);
       Point3 x = circumcenter(a, b, c, d);
       if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
         x = g;
-      Outcome outcome = Outcome::boundary;
+      const double far = std::sqrt(squared_distance(x, g));
+      const double pull = far > 2 * longest ? 2 * longest / far : 1.0;
+      std::array<Point3, 7> candidates;
+      unsigned int n = 0;
       for (const double s : {1.0, 0.5, 0.25})
+        candidates[n++] = {g[0] + pull * s * (x[0] - g[0]), g[1] + pull * s * (x[1] - g[1]),
+                           g[2] + pull * s * (x[2] - g[2])};
+      for (unsigned int f = 0; f < 4; ++f)
+        if (is_face_constrained(mesh_, make_face(t, f)))
+          candidates[n++] = apex_above(mesh_, t, f);
+      Outcome outcome = Outcome::boundary;
+      for (unsigned int i = 0; i < n && outcome != Outcome::inserted; ++i)
         {
-          const Point3 p{g[0] + s * (x[0] - g[0]), g[1] + s * (x[1] - g[1]), g[2] + s * (x[2] - g[2])};
-          outcome = try_point(p, t);
-          if (outcome == Outcome::inserted)
+          outcome = try_point(candidates[i], t);
+          if (mesh_.is_deleted(t))
             break;
         }
       return outcome;

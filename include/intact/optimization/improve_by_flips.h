@@ -2,7 +2,7 @@
  * @file
  * Quality flips (the paper's Step 8): 2-3 flips and edge removals
  * (n -> 2n - 4, which includes 3-2 and 4-4) around poor tets, each done
- * only when it raises the worst quality of the tets it replaces.
+ * only when it raises the worst dihedral angle of the tets it replaces.
  */
 #pragma once
 
@@ -21,7 +21,7 @@ namespace intact
    * One sweep, in slot order, over the real tets whose smallest dihedral
    * angle is below @p dihedral_bound degrees.  For each: remove one of its
    * unconstrained edges if the best triangulation of the ring beats the
-   * worst gamma-quality around the edge, else flip one of its
+   * worst dihedral angle around the edge, else flip one of its
    * unconstrained faces 2-3 if the three new tets beat the two old ones.
    * Constrained faces and edges, and ghosts, are never touched, so the
    * boundary is kept exactly.

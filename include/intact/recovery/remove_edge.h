@@ -13,13 +13,21 @@
 
 namespace intact
 {
+  /// What the triangulation of the ring maximises: the worst gamma-quality
+  /// (boundary recovery) or the worst dihedral angle in degrees (Step 8).
+  enum class QualityMeasure
+  {
+    gamma,
+    min_dihedral,
+  };
+
   struct EdgeRemovalResult
   {
     FlipStatus status;
     /// Tets around the edge before, and tets made (2n - 4) when done.
     unsigned int n_removed = 0;
     std::vector<TetId> tets;
-    /// The worst gamma-quality of the new tets (when done).
+    /// The worst quality of the new tets, in @p measure (when done).
     double min_quality = 0;
   };
 
@@ -41,5 +49,6 @@ namespace intact
    */
   EdgeRemovalResult
   remove_edge(TetMesh &mesh, TetId t, unsigned int edge, double min_quality_to_beat = -1.0,
-              unsigned int max_ring = 16, bool mesh_may_be_folded = false);
+              unsigned int max_ring = 16, bool mesh_may_be_folded = false,
+              QualityMeasure measure = QualityMeasure::gamma);
 } // namespace intact

@@ -18,6 +18,8 @@ namespace intact
   {
     /// A tet is bad when circumradius / shortest edge exceeds this (TetGen's -q).
     double radius_edge_bound = 1.5;
+    /// A tet whose smallest dihedral angle (degrees) is below this is bad too (slivers); 0 turns it off.
+    double sliver_bound = 10.0;
     /// Target edge length; 0 grades the size from the boundary edges instead.
     double size = 0;
     /**

@@ -30,6 +30,8 @@ intact_test(test_io_off)
 intact_test(test_io_obj)
 intact_test(test_io_stl)
 intact_test(test_validate_surface)
+intact_test(test_quality)
+intact_test(test_refinement)
 # Tests read the shared corpus in place (never copied into the repository).
 get_filename_component(INTACT_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" ABSOLUTE)
 target_compile_definitions(test_io_off PRIVATE INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")
@@ -71,3 +73,4 @@ target_link_libraries(test_dealii_poisson PRIVATE intact_dealii Boost::unit_test
 target_compile_definitions(test_dealii_poisson PRIVATE BOOST_TEST_DYN_LINK INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")
 add_test(NAME test_dealii_poisson COMMAND test_dealii_poisson --color_output=no --log_level=message)
 set_tests_properties(test_dealii_poisson PROPERTIES LABELS "corpus")
+target_compile_definitions(test_refinement PRIVATE INTACT_MESHES_DIR="${PROJECT_SOURCE_DIR}/meshes")

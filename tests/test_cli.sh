@@ -17,6 +17,19 @@ no_file() { if ls "$1"* > /dev/null 2>&1; then echo "FAIL: $1 (or a part of it) 
 expect 0 "boundary recovered" -- "$mesh" "$meshes/twisted_tower.off" -o tower.msh --stats tower.json
 [ -s tower.msh ] || { echo "FAIL: no tower.msh"; fail=1; }
 grep -q '"boundary_steiner_points_remaining": 0' tower.json || { echo "FAIL: report"; fail=1; }
+# Refinement: the boundary still passes the independent check, the report
+# carries the quality figures, the plot is drawn.
+expect 0 "refinement" -- "$mesh" "$meshes/twisted_tower.off" -o refined.msh --refine --quality 1.4 --size 0.5 \
+  --stats refined.json --plot refined.svg
+expect 0 "valid" -- "$check" "$meshes/twisted_tower.off" refined.msh --json refined_check.json
+for key in gamma_min gamma_avg edge_ratio_min edge_ratio_avg radius_ratio_min radius_ratio_avg dihedral_min \
+           dihedral_min_avg sharp_angle_histogram; do
+  grep -q "\"$key\"" refined.json || { echo "FAIL: --stats lacks $key"; fail=1; }
+done
+grep -q '"refinement_points": [1-9]' refined.json || { echo "FAIL: no refinement points reported"; fail=1; }
+grep -q '<svg' refined.svg || { echo "FAIL: no plot"; fail=1; }
+expect 1 "takes a number" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --refine --size big
+expect 1 "positive length" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --refine --size -1
 expect 0 "usage" -- "$mesh" --help
 expect 1 "no output file" -- "$mesh" "$meshes/twisted_tower.off"
 expect 1 "unknown option" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --frobnicate

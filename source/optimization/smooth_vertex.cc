@@ -27,7 +27,11 @@ namespace intact
         mesh.set_point(v, *q);
         return true;
       }
-    const Relocation r = relocate_point(star, p, solver, {false, RegionPoint::best_quality});
+    // The Chebyshev centre (one LP, the largest ball in the feasible
+    // region) rather than region vertices: CGAL 5.5's convex_hull_3, which
+    // finds those, reads freed memory on some of these stars (valgrind on
+    // tests/test_refinement.cc; CGAL issues 6543 and 8625).
+    const Relocation r = relocate_point(star, p, solver, {false, RegionPoint::chebyshev_centre});
     if (r.status != Relocation::Status::moved || !(r.min_quality > now))
       return false;
     mesh.set_point(v, r.position);

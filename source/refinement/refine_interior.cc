@@ -158,12 +158,16 @@ namespace intact
           return false;
         const Point3 &a = mesh_.point(v[fv[0]]), &b = mesh_.point(v[fv[1]]), &c = mesh_.point(v[fv[2]]);
         // Inside the face's diametral ball p makes a tet on the face, which
-        // is only a problem if that tet is poor (TetGen would split the face).
+        // is only a problem if that tet is flat (TetGen would split the
+        // face).  Its radius-edge ratio is not asked: where the size field
+        // is finer than the boundary triangles, every point near them
+        // makes tets of poor ratio on them, and refusing those would stop
+        // the refinement at the first layer.
         if (!encroaches(a, b, c, p))
           return false;
         const double angle = signed_volume(a, b, c, p) > 0 ? min_dihedral_angle(a, b, c, p)
                                                            : min_dihedral_angle(a, c, b, p);
-        return !(radius_edge_ratio(a, b, c, p) <= options_.radius_edge_bound && angle >= options_.sliver_bound);
+        return !(angle >= std::max(5.0, options_.sliver_bound));
       };
       for (unsigned int f = 0; f < 4; ++f)
         {
@@ -251,7 +255,7 @@ namespace intact
      * away or outside) the one place a new point makes good tets.
      */
     Point3
-    apex_above(const TetMesh &mesh, const TetId t, const unsigned int f)
+    apex_above(const TetMesh &mesh, const TetId t, const unsigned int f, const double size, const double scale)
     {
       const auto &fv = tet_numbering::face_vertex[f];
       const Point3 &a = mesh.point(mesh.vertex(t, fv[0])), &b = mesh.point(mesh.vertex(t, fv[1])),
@@ -261,7 +265,8 @@ namespace intact
       const std::array<double, 3> n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
       const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
       const double edge = std::sqrt((squared_distance(a, b) + squared_distance(b, c) + squared_distance(c, a)) / 3);
-      const double height = std::sqrt(2.0 / 3.0) * edge / length;
+      // Scaled: a regular tet's apex may crowd the far side of a thin part.
+      const double height = scale * std::sqrt(2.0 / 3.0) * (size > 0 ? std::min(edge, size) : edge) / length;
       return {(a[0] + b[0] + c[0]) / 3 + height * n[0], (a[1] + b[1] + c[1]) / 3 + height * n[1],
               (a[2] + b[2] + c[2]) / 3 + height * n[2]};
     }
@@ -283,14 +288,19 @@ namespace intact
         x = g;
       const double far = std::sqrt(squared_distance(x, g));
       const double pull = far > 2 * longest ? 2 * longest / far : 1.0;
-      std::array<Point3, 7> candidates;
+      std::array<Point3, 15> candidates;
       unsigned int n = 0;
       for (const double s : {1.0, 0.5, 0.25})
         candidates[n++] = {g[0] + pull * s * (x[0] - g[0]), g[1] + pull * s * (x[1] - g[1]),
                            g[2] + pull * s * (x[2] - g[2])};
       for (unsigned int f = 0; f < 4; ++f)
         if (is_face_constrained(mesh_, make_face(t, f)))
-          candidates[n++] = apex_above(mesh_, t, f);
+          {
+            candidates[n++] = apex_above(mesh_, t, f, 0, 1.0);
+            candidates[n++] = apex_above(mesh_, t, f, 0, 0.5);
+            if (options_.size > 0)
+              candidates[n++] = apex_above(mesh_, t, f, options_.size, 1.0);
+          }
       Outcome outcome = Outcome::boundary;
       for (unsigned int i = 0; i < n && outcome != Outcome::inserted; ++i)
         {

@@ -18,7 +18,7 @@ namespace intact
    * tet strictly positive (exact orient3d).  When the centroid does not
    * help (a non-convex star, the paper's Fig. 12, or a Steiner point that
    * the boundary recovery left just off a face) the LP relocation of §4.4
-   * tries the best point of the star's feasible region with @p solver.  A vertex with a ghost in its
+   * tries the centre of the largest ball in the star's feasible region.  A vertex with a ghost in its
    * star (on the hull) is never moved; the caller keeps boundary vertices
    * out.  @p scratch holds the star.
    *

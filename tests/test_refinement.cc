@@ -1,0 +1,225 @@
+// Interior refinement and optimisation (paper Steps 6 and 8) on recovered
+// meshes: the boundary stays exactly the input, new points stay strictly
+// inside, regions keep their volumes, the quality rises, the hard cases
+// terminate, and the result is reproducible.
+#define BOOST_TEST_MODULE refinement
+#include <intact/geometry/mesh_quality.h>
+#include <intact/io/read_off.h>
+#include <intact/refinement/refine_mesh.h>
+
+#include "mesh_properties.h"
+
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <map>
+
+using namespace intact;
+
+namespace
+{
+  /// The 12 triangles of the box [lo, hi], outward, appended to @p s.
+  void
+  add_box(SurfaceMesh &s, const Point3 &lo, const Point3 &hi)
+  {
+    const VertexId o = static_cast<VertexId>(s.points.size());
+    for (int i = 0; i < 8; ++i)
+      s.points.push_back({i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]});
+    const std::array<VertexId, 3> t[12] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                                           {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    for (const auto &f : t)
+      s.triangles.push_back({o + f[0], o + f[1], o + f[2]});
+  }
+
+  SurfaceMesh
+  box(const Point3 &lo, const Point3 &hi)
+  {
+    SurfaceMesh s;
+    add_box(s, lo, hi);
+    return s;
+  }
+
+  /// A triangular prism over (0,0), (1,0), (cos a, sin a): an input angle of a degrees along z.
+  SurfaceMesh
+  wedge(const double degrees)
+  {
+    const double a = degrees * std::acos(-1.0) / 180;
+    SurfaceMesh s;
+    for (const double z : {0.0, 1.0})
+      {
+        s.points.push_back({0, 0, z});
+        s.points.push_back({1, 0, z});
+        s.points.push_back({std::cos(a), std::sin(a), z});
+      }
+    s.triangles = {{0, 2, 1}, {3, 4, 5}};
+    for (VertexId i = 0; i < 3; ++i)
+      {
+        const VertexId j = (i + 1) % 3;
+        s.triangles.push_back({i, j, VertexId(3 + j)});
+        s.triangles.push_back({i, VertexId(3 + j), VertexId(3 + i)});
+      }
+    return s;
+  }
+
+  VolumeMesh
+  recovered(const SurfaceMesh &s)
+  {
+    BoundaryRecovery r = recover_boundary(s);
+    BOOST_REQUIRE(r.report.success);
+    return r.mesh;
+  }
+
+  MeshRefinementOptions
+  with_size(const double h)
+  {
+    MeshRefinementOptions o;
+    o.refinement.size = h;
+    return o;
+  }
+
+  /// Volume of the tets of each region.
+  std::map<int, double>
+  region_volumes(const VolumeMesh &m)
+  {
+    std::map<int, double> v;
+    for (std::size_t i = 0; i < m.tets.size(); ++i)
+      {
+        const auto &t = m.tets[i];
+        v[m.regions[i]] += signed_volume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]);
+      }
+    return v;
+  }
+
+  /// Exactly inside the box [lo, hi], not on its faces.
+  bool
+  strictly_inside(const Point3 &p, const Point3 &lo, const Point3 &hi)
+  {
+    for (int k = 0; k < 3; ++k)
+      if (!(lo[k] < p[k] && p[k] < hi[k]))
+        return false;
+    return true;
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(cube_refined_to_a_size_keeps_its_boundary)
+{
+  const SurfaceMesh s = box({0, 0, 0}, {1, 1, 1});
+  VolumeMesh m = recovered(s);
+  const MeshRefinementReport r = refine_mesh(s, m, with_size(0.2));
+  testing::check_recovered_mesh(s, m);
+  BOOST_TEST(!r.refinement.point_limit_reached);
+  BOOST_TEST(r.refinement.inserted == m.points.size() - s.points.size());
+  // A mesh of edge 0.2 in the unit cube has about 1.5 / 0.2^3 = 190 vertices.
+  BOOST_TEST(m.points.size() > 60u);
+  BOOST_TEST(m.points.size() < 2000u);
+  for (std::size_t v = s.points.size(); v < m.points.size(); ++v)
+    BOOST_TEST_REQUIRE(strictly_inside(m.points[v], {0, 0, 0}, {1, 1, 1}));
+  // The size was asked for: the tets' circumradii are bounded by 0.75 h
+  // where the refinement could act, so edges between two new points are
+  // short; edges to the 8 corners cannot be (the boundary has no other
+  // vertex to offer).
+  std::size_t long_interior_edges = 0, interior_edges = 0;
+  for (const auto &t : m.tets)
+    for (const auto &e : tet_numbering::edge_vertex)
+      {
+        const Point3 &a = m.points[t[e[0]]], &b = m.points[t[e[1]]];
+        const double l = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                                   (a[2] - b[2]) * (a[2] - b[2]));
+        if (t[e[0]] >= s.points.size() && t[e[1]] >= s.points.size())
+          {
+            ++interior_edges;
+            long_interior_edges += l > 0.3;
+          }
+      }
+  BOOST_TEST_MESSAGE("cube: " << m.points.size() << " points, " << long_interior_edges << " of " << interior_edges
+                              << " interior edge slots longer than 1.5 h");
+  BOOST_TEST(interior_edges > 100u);
+  BOOST_TEST(long_interior_edges * 20 < interior_edges);
+}
+
+BOOST_AUTO_TEST_CASE(nested_regions_keep_their_volumes)
+{
+  SurfaceMesh s = box({0, 0, 0}, {3, 3, 3});
+  add_box(s, {1, 1, 1}, {2, 2, 2});
+  VolumeMesh m = recovered(s);
+  const auto before = region_volumes(m);
+  BOOST_REQUIRE_EQUAL(before.size(), 2u);
+  refine_mesh(s, m, with_size(0.5));
+  testing::check_recovered_mesh(s, m, false);
+  const auto after = region_volumes(m);
+  BOOST_REQUIRE_EQUAL(after.size(), 2u);
+  for (const auto &[region, volume] : before)
+    BOOST_TEST(after.at(region) == volume, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(after.at(m.regions[0]) > 0);
+  BOOST_TEST(m.points.size() > s.points.size() + 100);
+}
+
+BOOST_AUTO_TEST_CASE(twisted_tower_quality_rises)
+{
+  const SurfaceMesh s = read_off(INTACT_MESHES_DIR "/twisted_tower.off");
+  VolumeMesh m = recovered(s);
+  const QualityStatistics before = measure_quality(m.points, m.tets);
+  const MeshRefinementReport r = refine_mesh(s, m);
+  testing::check_recovered_mesh(s, m);
+  const QualityStatistics after = measure_quality(m.points, m.tets);
+  BOOST_TEST_MESSAGE("tower: dihedral min " << before.dihedral_min << " -> " << after.dihedral_min << ", gamma avg "
+                                            << before.gamma_avg << " -> " << after.gamma_avg);
+  BOOST_TEST(after.dihedral_min > 5.0);
+  BOOST_TEST(after.dihedral_min > 10 * before.dihedral_min);
+  BOOST_TEST(after.gamma_avg > before.gamma_avg);
+  BOOST_TEST(after.sharp_angle_histogram.back() == 0u);
+  BOOST_TEST(r.optimization.edge_removals + r.optimization.flips_23 + r.optimization.smoothed > 0u);
+}
+
+BOOST_AUTO_TEST_CASE(hard_cases_terminate_with_the_boundary_intact)
+{
+  struct Case
+  {
+    const char *name;
+    SurfaceMesh surface;
+    double size;
+  };
+  const std::vector<Case> cases = {{"thin slab", box({0, 0, 0}, {1, 1, 0.01}), 0.05},
+                                   {"needle", box({0, 0, 0}, {0.01, 0.01, 1}), 0.05},
+                                   {"1 degree wedge", wedge(1.0), 0.1},
+                                   {"0.1 degree wedge", wedge(0.1), 0},
+                                   {"flat box, tiny size", box({0, 0, 0}, {1, 1, 0.1}), 0.02}};
+  for (const Case &c : cases)
+    {
+      BOOST_TEST_CONTEXT(c.name)
+      {
+        VolumeMesh m = recovered(c.surface);
+        const MeshRefinementReport r = refine_mesh(c.surface, m, with_size(c.size));
+        testing::check_recovered_mesh(c.surface, m);
+        BOOST_TEST(!r.refinement.point_limit_reached);
+        BOOST_TEST_MESSAGE(c.name << ": " << r.refinement.inserted << " points, "
+                                  << r.refinement.rejected_boundary + r.refinement.rejected_spacing << " refused");
+      }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(point_limit_is_honoured)
+{
+  const SurfaceMesh s = box({0, 0, 0}, {1, 1, 1});
+  VolumeMesh m = recovered(s);
+  MeshRefinementOptions o = with_size(0.02);
+  o.refinement.max_points = 100;
+  const MeshRefinementReport r = refine_mesh(s, m, o);
+  BOOST_TEST(r.refinement.point_limit_reached);
+  BOOST_TEST(r.refinement.inserted == 100u);
+  testing::check_recovered_mesh(s, m);
+}
+
+BOOST_AUTO_TEST_CASE(refinement_is_deterministic)
+{
+  const SurfaceMesh s = read_off(INTACT_MESHES_DIR "/twisted_tower.off");
+  VolumeMesh a = recovered(s), b = recovered(s);
+  BOOST_TEST_REQUIRE((a.points == b.points));
+  refine_mesh(s, a, with_size(0.3));
+  refine_mesh(s, b, with_size(0.3));
+  // Double parentheses: one exact comparison of the whole vectors, not
+  // Boost.Test's element-wise collection comparison.
+  BOOST_TEST((a.points == b.points));
+  BOOST_TEST((a.tets == b.tets));
+  BOOST_TEST((a.regions == b.regions));
+}

@@ -26,13 +26,7 @@ namespace
       s.points.push_back({std::cos(2 * pi * i / 3), std::sin(2 * pi * i / 3), 0});
     for (unsigned int i = 0; i < 3; ++i)
       s.points.push_back({std::cos(2 * pi * i / 3 + t), std::sin(2 * pi * i / 3 + t), 1});
-    s.triangles = {{0, 2, 1}, {3, 4, 5}};
-    for (VertexId i = 0; i < 3; ++i)
-      {
-        const VertexId j = (i + 1) % 3;
-        s.triangles.push_back({i, j, VertexId(3 + j)});
-        s.triangles.push_back({i, VertexId(3 + j), VertexId(3 + i)});
-      }
+    s.triangles = testing::prism_triangles();
     return s;
   }
 

@@ -51,13 +51,7 @@ namespace
         s.points.push_back({1, 0, z});
         s.points.push_back({std::cos(a), std::sin(a), z});
       }
-    s.triangles = {{0, 2, 1}, {3, 4, 5}};
-    for (VertexId i = 0; i < 3; ++i)
-      {
-        const VertexId j = (i + 1) % 3;
-        s.triangles.push_back({i, j, VertexId(3 + j)});
-        s.triangles.push_back({i, VertexId(3 + j), VertexId(3 + i)});
-      }
+    s.triangles = testing::prism_triangles();
     return s;
   }
 

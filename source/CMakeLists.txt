@@ -42,6 +42,7 @@ add_library(intact SHARED
   refinement/refine_interior.cc
   optimization/smooth_vertex.cc
   optimization/improve_by_flips.cc
+  optimization/insert_in_cavity.cc
   optimization/optimize_mesh.cc
   refinement/refine_mesh.cc
   io/triangulate_polygon.cc

@@ -3,10 +3,13 @@
 // keep every property (tests/mesh_properties.h); a failure must be honest:
 // reasons given, no mesh returned.  The models that succeed today are a
 // floor: losing one is a regression.  Prints the paper's Table 2 per model.
+// Each recovered mesh is then refined (paper Steps 6 and 8) and checked again.
 #define BOOST_TEST_MODULE corpus_recovery
 #include <intact/io/read_obj.h>
 #include <intact/io/validate_surface.h>
+#include <intact/geometry/mesh_quality.h>
 #include <intact/recovery/recover_boundary.h>
+#include <intact/refinement/refine_mesh.h>
 
 #include "mesh_properties.h"
 
@@ -32,6 +35,35 @@ namespace
     // hammer.obj left the list when relocations had to keep gamma >= 1e-10:
     // its "success" had a Steiner point 1e-16 off the boundary.
     "odedstein/nefertiti-lowres.obj", "cgal/rotor.off", "cgal/anchor_dense.off", "cgal/sphere.stl", "cgal/pipe.off"};
+
+  /// Worst dihedral angles (degrees) that `refine_mesh()` reaches today on
+  /// some models, where TetGen -pYq1.4 gets 3.1, 6.7, 6.4 and 7.5 (doc/quality.md):
+  /// falling below is a regression.  am.off is the flat-cap case
+  /// (remove_by_insertion()).
+  const std::vector<std::pair<std::string, double>> refined_dihedral_floor = {
+    {"cgal/am.off", 5.0}, {"cgal/elephant.off", 10.0}, {"cgal/knot1.off", 10.0}, {"cgal/sphere.off", 15.0}};
+
+  /// Refines a recovered mesh: the boundary must survive exactly, and a
+  /// poor worst angle must not fall.
+  void
+  check_refinement(const std::string &name, const SurfaceMesh &s, VolumeMesh mesh, const bool oriented)
+  {
+    const QualityStatistics before = measure_quality(mesh.points, mesh.tets);
+    const MeshRefinementReport r = refine_mesh(s, mesh);
+    testing::check_recovered_mesh(s, mesh, oriented);
+    const QualityStatistics after = measure_quality(mesh.points, mesh.tets);
+    BOOST_TEST_MESSAGE(name << ": refined, " << r.refinement.inserted + r.optimization.inserted << " points, dihedral min "
+                            << before.dihedral_min << " -> " << after.dihedral_min << ", gamma avg "
+                            << before.gamma_avg << " -> " << after.gamma_avg);
+    // Below the optimisation's bound (20 degrees) nothing may get worse;
+    // above it a radius-edge split may trade some angle (spike-10-4.smesh:
+    // 45 -> 24.5 degrees).
+    BOOST_TEST(after.dihedral_min >= std::min(before.dihedral_min, OptimizationOptions{}.dihedral_bound));
+    BOOST_TEST(!r.refinement.point_limit_reached);
+    for (const auto &[model, floor] : refined_dihedral_floor)
+      if (model == name)
+        BOOST_TEST(after.dihedral_min >= floor);
+  }
 } // namespace
 
 BOOST_AUTO_TEST_CASE(every_valid_off_model)
@@ -61,6 +93,7 @@ BOOST_AUTO_TEST_CASE(every_valid_off_model)
           ++n_success;
           BOOST_TEST(t.boundary_steiner_points_remaining == 0u);
           testing::check_recovered_mesh(s, r.mesh);
+          check_refinement(name, s, r.mesh, true);
         }
       else
         {
@@ -89,6 +122,7 @@ BOOST_AUTO_TEST_CASE(tetgen_test_drafts)
       const BoundaryRecovery r = recover_boundary(s, options);
       BOOST_TEST_REQUIRE(r.report.success, (r.report.failures.empty() ? "" : r.report.failures.front()));
       testing::check_recovered_mesh(s, r.mesh, false);
+      check_refinement(name, s, r.mesh, false);
       ++n;
     }
   BOOST_TEST(n >= 20u);

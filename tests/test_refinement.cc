@@ -102,7 +102,7 @@ BOOST_AUTO_TEST_CASE(cube_refined_to_a_size_keeps_its_boundary)
   const MeshRefinementReport r = refine_mesh(s, m, with_size(0.2));
   testing::check_recovered_mesh(s, m);
   BOOST_TEST(!r.refinement.point_limit_reached);
-  BOOST_TEST(r.refinement.inserted == m.points.size() - s.points.size());
+  BOOST_TEST(r.refinement.inserted + r.optimization.inserted == m.points.size() - s.points.size());
   // A mesh of edge 0.2 in the unit cube has about 1.5 / 0.2^3 = 190 vertices.
   BOOST_TEST(m.points.size() > 60u);
   BOOST_TEST(m.points.size() < 2000u);

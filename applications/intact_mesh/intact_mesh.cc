@@ -290,6 +290,7 @@ main(int argc, char **argv)
             << "  \"optimization_edge_removals\": " << refinement.optimization.edge_removals << ",\n"
             << "  \"optimization_flips_23\": " << refinement.optimization.flips_23 << ",\n"
             << "  \"optimization_smoothed\": " << refinement.optimization.smoothed << ",\n"
+            << "  \"optimization_insertions\": " << refinement.optimization.inserted << ",\n"
             << quality.json_fields() << "\n}\n";
         });
       if (result.report.success)
@@ -312,10 +313,13 @@ main(int argc, char **argv)
                      "  quality            dihedral min %.3g deg (mean of tet minima %.3g), gamma min %.3g avg %.3g\n",
                      quality.dihedral_min, quality.dihedral_min_avg, quality.gamma_min, quality.gamma_avg);
       if (args.refine && result.report.success)
-        std::fprintf(stderr, "  refinement         %zu points inserted (%.3f s), %zu flips, %zu vertices smoothed (%.3f s)\n",
+        std::fprintf(stderr,
+                     "  refinement         %zu points inserted (%.3f s); optimisation %zu flips, %zu points, "
+                     "%zu vertices smoothed (%.3f s)\n",
                      refinement.refinement.inserted, refinement.seconds_refinement,
                      refinement.optimization.edge_removals + refinement.optimization.flips_23,
-                     refinement.optimization.smoothed, refinement.seconds_optimization);
+                     refinement.optimization.inserted, refinement.optimization.smoothed,
+                     refinement.seconds_optimization);
     }
   if (!result.report.success)
     {

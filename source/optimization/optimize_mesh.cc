@@ -1,5 +1,6 @@
 #include <intact/geometry/quality.h>
 #include <intact/optimization/improve_by_flips.h>
+#include <intact/optimization/insert_in_cavity.h>
 #include <intact/optimization/optimize_mesh.h>
 #include <intact/optimization/smooth_vertex.h>
 
@@ -44,11 +45,32 @@ namespace intact
         const FlipImprovement flips = improve_by_flips(domain.mesh, options.dihedral_bound);
         report.edge_removals += flips.edge_removals;
         report.flips_23 += flips.flips_23;
+        // Poor tets of three or four boundary vertices: little or nothing to
+        // smooth, so a point goes in.
+        std::size_t inserted = 0;
+        const TetId n_slots = static_cast<TetId>(domain.mesh.n_tet_slots());
+        for (TetId t = 0; t < n_slots; ++t)
+          {
+            const TetMesh &mesh = domain.mesh;
+            if (mesh.is_deleted(t) || mesh.is_ghost(t))
+              continue;
+            const VertexId *v = mesh.vertices(t);
+            const unsigned int fixed =
+              (v[0] < domain.n_fixed) + (v[1] < domain.n_fixed) + (v[2] < domain.n_fixed) + (v[3] < domain.n_fixed);
+            if (fixed < 3 ||
+                !(min_dihedral_angle(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])) <
+                  options.dihedral_bound))
+              continue;
+            if (remove_by_insertion(domain.mesh, t, solver) != invalid_vertex)
+              ++inserted;
+          }
+        domain.vertex_size.resize(domain.mesh.n_vertices(), 0.0);
+        report.inserted += inserted;
         std::size_t moved = 0;
         for (const VertexId v : free_vertices_of_poor_tets(domain, options.dihedral_bound))
           moved += smooth_vertex(domain.mesh, v, scratch, solver) ? 1 : 0;
         report.smoothed += moved;
-        if (moved == 0 && flips.edge_removals == 0 && flips.flips_23 == 0)
+        if (moved == 0 && inserted == 0 && flips.edge_removals == 0 && flips.flips_23 == 0)
           break;
       }
     return report;

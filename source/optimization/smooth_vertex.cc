@@ -1,7 +1,10 @@
+#include <intact/geometry/quality.h>
 #include <intact/mesh/vertex_star.h>
 #include <intact/optimization/smooth_vertex.h>
 #include <intact/relocation/relocate_point.h>
 #include <intact/relocation/smart_laplacian.h>
+
+#include <algorithm>
 
 namespace intact
 {
@@ -20,9 +23,18 @@ namespace intact
         star.faces.push_back({mesh.point(mesh.vertex(t, fv[0])), mesh.point(mesh.vertex(t, fv[1])),
                               mesh.point(mesh.vertex(t, fv[2]))});
       }
+    // Both tries are judged by the worst dihedral angle of the star, the
+    // objective of the whole optimisation (gamma alone let a move trade a
+    // needle for a sliver: hole.off went from 9.3 to 1.2 degrees).
+    const auto worst_angle = [&star](const Point3 &x) {
+      double worst = 180;
+      for (const Triangle3 &f : star.faces)
+        worst = std::min(worst, min_dihedral_angle(f[0], f[1], f[2], x));
+      return worst;
+    };
     const Point3 p = mesh.point(v);
-    const double now = min_quality(star, p);
-    if (const auto q = smart_laplacian(star, p); q && min_quality(star, *q) > now)
+    const double now = worst_angle(p);
+    if (const auto q = smart_laplacian(star, p); q && worst_angle(*q) > now)
       {
         mesh.set_point(v, *q);
         return true;
@@ -32,7 +44,7 @@ namespace intact
     // finds those, reads freed memory on some of these stars (valgrind on
     // tests/test_refinement.cc; CGAL issues 6543 and 8625).
     const Relocation r = relocate_point(star, p, solver, {false, RegionPoint::chebyshev_centre});
-    if (r.status != Relocation::Status::moved || !(r.min_quality > now))
+    if (r.status != Relocation::Status::moved || !(worst_angle(r.position) > now))
       return false;
     mesh.set_point(v, r.position);
     return true;

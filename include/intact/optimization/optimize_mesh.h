@@ -22,11 +22,14 @@ namespace intact
   struct OptimizationReport
   {
     std::size_t edge_removals = 0, flips_23 = 0, smoothed = 0, rounds = 0;
+    /// Points put into poor tets of three or four boundary vertices (remove_by_insertion()).
+    std::size_t inserted = 0;
   };
 
   /**
-   * Alternates improve_by_flips() with smooth_vertex() on every free vertex
-   * (id >= n_fixed) of a tet below the bound, in id order.  The boundary
+   * Alternates improve_by_flips(), remove_by_insertion() on the tets below
+   * the bound with three or four fixed vertices, and smooth_vertex() on every
+   * free vertex (id >= n_fixed) of a tet below the bound, in id order.  The boundary
    * is untouched: input vertices never move and constrained faces are
    * never flipped.
    */

@@ -14,7 +14,7 @@ namespace intact
 {
   /**
    * Moves vertex @p v toward the centroid of its star's vertices if that
-   * strictly raises the worst gamma-quality of the star and keeps every
+   * strictly raises the worst dihedral angle of the star and keeps every
    * tet strictly positive (exact orient3d).  When the centroid does not
    * help (a non-convex star, the paper's Fig. 12, or a Steiner point that
    * the boundary recovery left just off a face) the LP relocation of §4.4

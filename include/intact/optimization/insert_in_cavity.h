@@ -1,0 +1,42 @@
+/**
+ * @file
+ * Point insertion into a cavity chosen by the caller (paper Step 8): the
+ * tool for tets that no flip and no smoothing can improve because all
+ * their vertices are on the boundary — flat caps lying on two nearly
+ * coplanar input triangles, slivers among boundary vertices.  Bowyer–Watson
+ * cannot remove those: the cap's circumsphere is huge and on the wrong
+ * side, so no point above it is in conflict with it.
+ */
+#pragma once
+
+#include <intact/mesh/tet_mesh.h>
+#include <intact/relocation/feasible_region.h>
+
+#include <vector>
+
+namespace intact
+{
+  /**
+   * Replaces the real tets @p cavity (connected, each listed once) by the
+   * star of a new vertex at @p p, if p sees every boundary face of the
+   * cavity strictly from inside (exact orient3d) and no constrained face
+   * or edge would disappear (constrained faces may only bound the cavity;
+   * a constrained edge must lie on a boundary face).  Otherwise nothing
+   * changes.
+   *
+   * @return the new vertex, or invalid_vertex.
+   */
+  VertexId
+  insert_in_cavity(TetMesh &mesh, const std::vector<TetId> &cavity, const Point3 &p);
+
+  /**
+   * Removes the poor tet @p t by inserting one point into the cavity of t
+   * and its neighbours across unconstrained faces, at the centre of the
+   * largest ball in the region from which every boundary face of that
+   * cavity is seen (one LP, relocation module), if the new tets' worst
+   * dihedral angle beats the old ones'.  @return the new vertex, or
+   * invalid_vertex.
+   */
+  VertexId
+  remove_by_insertion(TetMesh &mesh, TetId t, FeasibleRegionSolver &solver);
+} // namespace intact

@@ -1,0 +1,203 @@
+#include <intact/geometry/quality.h>
+#include <intact/mesh/constraints.h>
+#include <intact/optimization/insert_in_cavity.h>
+#include <intact/recovery/relink_cavity.h>
+#include <intact/relocation/relocate_point.h>
+
+#include "mesh/orient_replacing.h"
+
+#include <algorithm>
+
+namespace intact
+{
+  namespace
+  {
+    /// The faces of the cavity that look outside it, as (tet, face); empty
+    /// if a constrained face lies inside or a ghost is in it.
+    std::vector<FaceRef>
+    cavity_boundary(TetMesh &mesh, const std::vector<TetId> &cavity)
+    {
+      std::vector<FaceRef> boundary;
+      for (const TetId t : cavity)
+        mesh.set_flags(t, mesh.flags(t) | TetMesh::mark_a);
+      bool ok = true;
+      for (const TetId t : cavity)
+        {
+          ok = ok && !mesh.is_ghost(t);
+          for (unsigned int f = 0; f < 4 && ok; ++f)
+            {
+              const TetId u = tet_of(mesh.neighbor(t, f));
+              if (!(mesh.flags(u) & TetMesh::mark_a))
+                boundary.push_back(make_face(t, f));
+              else if (is_face_constrained(mesh, make_face(t, f)))
+                ok = false;
+            }
+        }
+      for (const TetId t : cavity)
+        mesh.set_flags(t, mesh.flags(t) & ~TetMesh::mark_a);
+      if (!ok)
+        boundary.clear();
+      return boundary;
+    }
+
+    /// Every constrained edge of the cavity is an edge of a boundary face.
+    bool
+    edges_survive(const TetMesh &mesh, const std::vector<TetId> &cavity, const std::vector<FaceRef> &boundary)
+    {
+      std::vector<std::array<VertexId, 2>> kept;
+      for (const FaceRef r : boundary)
+        {
+          const auto &fv = tet_numbering::face_vertex[face_of(r)];
+          for (int i = 0; i < 3; ++i)
+            {
+              VertexId a = mesh.vertex(tet_of(r), fv[i]), b = mesh.vertex(tet_of(r), fv[(i + 1) % 3]);
+              kept.push_back({std::min(a, b), std::max(a, b)});
+            }
+        }
+      std::sort(kept.begin(), kept.end());
+      for (const TetId t : cavity)
+        for (unsigned int e = 0; e < 6; ++e)
+          if (is_edge_constrained(mesh, t, e))
+            {
+              const VertexId a = mesh.vertex(t, tet_numbering::edge_vertex[e][0]),
+                             b = mesh.vertex(t, tet_numbering::edge_vertex[e][1]);
+              if (!std::binary_search(kept.begin(), kept.end(), std::array<VertexId, 2>{std::min(a, b), std::max(a, b)}))
+                return false;
+            }
+      return true;
+    }
+
+    /// Every vertex of the cavity is on its boundary: a grown cavity may
+    /// swallow a vertex's whole star, and that vertex would be lost.
+    bool
+    vertices_survive(const TetMesh &mesh, const std::vector<TetId> &cavity, const std::vector<FaceRef> &boundary)
+    {
+      std::vector<VertexId> all, kept;
+      for (const TetId t : cavity)
+        for (unsigned int i = 0; i < 4; ++i)
+          all.push_back(mesh.vertex(t, i));
+      for (const FaceRef r : boundary)
+        for (const unsigned int i : tet_numbering::face_vertex[face_of(r)])
+          kept.push_back(mesh.vertex(tet_of(r), i));
+      for (auto *v : {&all, &kept})
+        {
+          std::sort(v->begin(), v->end());
+          v->erase(std::unique(v->begin(), v->end()), v->end());
+        }
+      return all == kept;
+    }
+  } // namespace
+
+  VertexId
+  insert_in_cavity(TetMesh &mesh, const std::vector<TetId> &cavity, const Point3 &p)
+  {
+    const std::vector<FaceRef> boundary = cavity_boundary(mesh, cavity);
+    if (boundary.empty() || !edges_survive(mesh, cavity, boundary) || !vertices_survive(mesh, cavity, boundary))
+      return invalid_vertex;
+    for (const FaceRef r : boundary)
+      if (internal::orient_replacing(mesh, tet_of(r), face_of(r), p) <= 0)
+        return invalid_vertex;
+    std::vector<std::array<VertexId, 4>> fresh;
+    const VertexId v = mesh.add_vertex(p);
+    for (const FaceRef r : boundary)
+      {
+        std::array<VertexId, 4> t = mesh.tet(tet_of(r));
+        t[face_of(r)] = v;
+        fresh.push_back(t);
+      }
+    std::vector<FaceRef> outside;
+    std::vector<std::array<VertexId, 3>> faces;
+    std::vector<std::array<VertexId, 2>> edges;
+    record_cavity(mesh, cavity, outside, faces, edges);
+    std::vector<TetId> made;
+    for (std::size_t i = 0; i < fresh.size(); ++i)
+      if (i < cavity.size())
+        {
+          mesh.set_vertices(cavity[i], fresh[i]);
+          mesh.set_flags(cavity[i], 0);
+          made.push_back(cavity[i]);
+        }
+      else
+        made.push_back(mesh.create_tet(fresh[i][0], fresh[i][1], fresh[i][2], fresh[i][3]));
+    for (std::size_t i = fresh.size(); i < cavity.size(); ++i)
+      mesh.delete_tet(cavity[i]);
+    relink_cavity(mesh, made, outside, faces, edges);
+    return v;
+  }
+
+  namespace
+  {
+    /// Adds to @p cavity the real neighbours of its tets across unconstrained faces.
+    void
+    grow(const TetMesh &mesh, std::vector<TetId> &cavity)
+    {
+      const std::size_t n = cavity.size();
+      for (std::size_t i = 0; i < n; ++i)
+        for (unsigned int f = 0; f < 4; ++f)
+          {
+            const TetId u = tet_of(mesh.neighbor(cavity[i], f));
+            if (!is_face_constrained(mesh, make_face(cavity[i], f)) && !mesh.is_ghost(u) &&
+                std::find(cavity.begin(), cavity.end(), u) == cavity.end())
+              cavity.push_back(u);
+          }
+    }
+
+    double
+    worst_angle(const TetMesh &mesh, const std::vector<TetId> &tets)
+    {
+      double worst = 180;
+      for (const TetId u : tets)
+        {
+          const VertexId *w = mesh.vertices(u);
+          worst =
+            std::min(worst, min_dihedral_angle(mesh.point(w[0]), mesh.point(w[1]), mesh.point(w[2]), mesh.point(w[3])));
+        }
+      return worst;
+    }
+
+    /// The best point for the star of @p boundary, and the worst angle it gives; angle 0 if none.
+    std::pair<Point3, double>
+    best_point(const TetMesh &mesh, const std::vector<FaceRef> &boundary, FeasibleRegionSolver &solver)
+    {
+      StarBoundary star;
+      Point3 centroid{0, 0, 0};
+      for (const FaceRef r : boundary)
+        {
+          const auto &fv = tet_numbering::face_vertex[face_of(r)];
+          const VertexId *w = mesh.vertices(tet_of(r));
+          star.faces.push_back({mesh.point(w[fv[0]]), mesh.point(w[fv[1]]), mesh.point(w[fv[2]])});
+          for (int k = 0; k < 3; ++k)
+            centroid[k] += mesh.point(w[fv[0]])[k] / boundary.size();
+        }
+      const Relocation r = relocate_point(star, centroid, solver, {false, RegionPoint::chebyshev_centre});
+      if (r.status != Relocation::Status::moved)
+        return {centroid, 0.0};
+      double after = 180;
+      for (const Triangle3 &f : star.faces)
+        after = std::min(after, min_dihedral_angle(f[0], f[1], f[2], r.position));
+      return {r.position, after};
+    }
+  } // namespace
+
+  VertexId
+  remove_by_insertion(TetMesh &mesh, const TetId t, FeasibleRegionSolver &solver)
+  {
+    // One layer of neighbours, then two, then three: next to a flat cap the
+    // neighbours are often flat too, and the region that sees one layer is
+    // a sliver (am.off: inradius 1e-8).
+    std::vector<TetId> cavity = {t};
+    for (unsigned int layer = 0; layer < 3; ++layer)
+      {
+        grow(mesh, cavity);
+        if (cavity.size() > 96)
+          return invalid_vertex;
+        const std::vector<FaceRef> boundary = cavity_boundary(mesh, cavity);
+        if (boundary.empty())
+          continue;
+        const auto [p, after] = best_point(mesh, boundary, solver);
+        if (after > worst_angle(mesh, cavity))
+          return insert_in_cavity(mesh, cavity, p);
+      }
+    return invalid_vertex;
+  }
+} // namespace intact

@@ -1,0 +1,96 @@
+// Point insertion into a chosen cavity (optimization/insert_in_cavity.h):
+// done exactly when the point sees every boundary face and nothing
+// constrained or any vertex would be lost; otherwise the mesh is unchanged.
+#define BOOST_TEST_MODULE insert_in_cavity
+#include <intact/mesh/build_from_tets.h>
+#include <intact/mesh/check_validity.h>
+#include <intact/mesh/constraints.h>
+#include <intact/optimization/insert_in_cavity.h>
+
+#include <boost/test/unit_test.hpp>
+
+using namespace intact;
+
+namespace
+{
+  /// Two tets on the triangle (0,0,0) (1,0,0) (0,1,0), apexes above and below.
+  TetMesh
+  bipyramid()
+  {
+    return build_from_tets({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, 1}, {0.3, 0.3, -1}}, {{0, 1, 2, 3}, {0, 2, 1, 4}});
+  }
+
+  std::vector<TetId>
+  real_tets(const TetMesh &mesh)
+  {
+    std::vector<TetId> t;
+    for (TetId i = 0; i < mesh.n_tet_slots(); ++i)
+      if (!mesh.is_deleted(i) && !mesh.is_ghost(i))
+        t.push_back(i);
+    return t;
+  }
+
+  /// The face of tet 0 shared with tet 1.
+  FaceRef
+  shared_face(const TetMesh &mesh)
+  {
+    for (unsigned int f = 0; f < 4; ++f)
+      if (tet_of(mesh.neighbor(0, f)) == 1)
+        return make_face(0, f);
+    return invalid_face;
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(a_point_that_sees_the_boundary_makes_its_star)
+{
+  TetMesh mesh = bipyramid();
+  const VertexId v = insert_in_cavity(mesh, real_tets(mesh), {0.3, 0.3, 0.1});
+  BOOST_TEST_REQUIRE(v == 5u);
+  BOOST_TEST(mesh.n_real_tets() == 6u); // one per boundary face
+  const ValidityReport r = check_validity(mesh);
+  BOOST_TEST(r.valid(), r.summary());
+  for (const TetId t : real_tets(mesh))
+    BOOST_TEST(mesh.has_vertex(t, v));
+}
+
+BOOST_AUTO_TEST_CASE(a_point_that_does_not_see_every_face_changes_nothing)
+{
+  TetMesh mesh = bipyramid();
+  const auto before = real_tets(mesh);
+  // Outside the bipyramid, and on the plane of a boundary face.
+  for (const Point3 p : {Point3{0.3, 0.3, 2}, Point3{0.3, 0, 0.1}})
+    {
+      BOOST_TEST(insert_in_cavity(mesh, real_tets(mesh), p) == invalid_vertex);
+      BOOST_TEST(mesh.n_vertices() == 5u);
+      BOOST_TEST((real_tets(mesh) == before));
+      BOOST_TEST(check_validity(mesh).valid());
+    }
+}
+
+BOOST_AUTO_TEST_CASE(constraints_and_vertices_are_never_lost)
+{
+  TetMesh mesh = bipyramid();
+  set_face_constrained(mesh, shared_face(mesh));
+  BOOST_TEST(insert_in_cavity(mesh, real_tets(mesh), {0.3, 0.3, 0.1}) == invalid_vertex);
+  // The same bipyramid as three tets around the edge joining the apexes:
+  // that edge is inside the cavity, so marking it constrained forbids the
+  // insertion, which is allowed without the mark.
+  for (const bool mark : {false, true})
+    {
+      TetMesh ring = build_from_tets({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, 1}, {0.3, 0.3, -1}},
+                                     {{0, 1, 3, 4}, {1, 2, 3, 4}, {2, 0, 3, 4}});
+      if (mark)
+        for (const TetId t : real_tets(ring))
+          ring.set_flags(t, ring.flags(t) | (TetMesh::constrained_edge_0
+                                             << local_edge(ring.local_index(t, 3), ring.local_index(t, 4))));
+      const VertexId v = insert_in_cavity(ring, real_tets(ring), {0.3, 0.3, 0.1});
+      BOOST_TEST((v == invalid_vertex) == mark);
+      BOOST_TEST(ring.n_real_tets() == (mark ? 3u : 6u));
+      BOOST_TEST(check_validity(ring).valid());
+    }
+  // Four tets around an interior vertex: the cavity would swallow it.
+  TetMesh split = build_from_tets({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.2, 0.2, 0.2}},
+                                  {{4, 1, 2, 3}, {0, 4, 2, 3}, {0, 1, 4, 3}, {0, 1, 2, 4}});
+  BOOST_TEST(insert_in_cavity(split, real_tets(split), {0.25, 0.25, 0.25}) == invalid_vertex);
+  BOOST_TEST(split.n_real_tets() == 4u);
+}

@@ -144,8 +144,26 @@ namespace intact
   double
   min_dihedral_angle(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
   {
-    const auto angle = dihedral_angles(a, b, c, d);
-    return *std::min_element(angle.begin(), angle.end());
+    // The smallest angle has the largest cosine: one arccosine, not six
+    // (this runs for every tet the optimisation looks at).
+    if (!(signed_volume(a, b, c, d) > 0))
+      return 0.0;
+    const Point3 *p[4] = {&a, &b, &c, &d};
+    std::array<Vec, 4> n;
+    std::array<double, 4> length;
+    for (int i = 0; i < 4; ++i)
+      {
+        n[i] = outward_area_vector(p, i);
+        length[i] = norm(n[i]);
+      }
+    double largest = -1.0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        {
+          const double den = length[i] * length[j];
+          largest = std::max(largest, den > 0 ? -dot(n[i], n[j]) / den : 1.0);
+        }
+    return std::acos(std::clamp(largest, -1.0, 1.0)) * 180.0 / std::numbers::pi;
   }
 
   double

@@ -32,8 +32,10 @@ namespace
     "cgal/am.off", "cgal/blob-closed.off", "cgal/cactus.off", "cgal/eight.off", "cgal/helmet.off", "cgal/knot.off",
     "cgal/knot1.off", "cgal/pinion_small.off", "cgal/sphere.off", "cgal/step.off", "polyfem/left_box.obj",
     "polyfem/middle_box.obj", "polyfem/right_box.obj", "draco/multiple_tetrahedrons.obj",
-    // hammer.obj left the list when relocations had to keep gamma >= 1e-10:
-    // its "success" had a Steiner point 1e-16 off the boundary.
+    // hammer.obj left the list when relocations had to keep gamma >= 1e-10
+    // (its "success" had a Steiner point 1e-16 off the boundary) and came
+    // back with unlock_by_restarring().
+    "odedstein/hammer.obj",
     "odedstein/nefertiti-lowres.obj", "cgal/rotor.off", "cgal/anchor_dense.off", "cgal/sphere.stl", "cgal/pipe.off"};
 
   /// Worst dihedral angles (degrees) that `refine_mesh()` reaches today on

@@ -94,3 +94,26 @@ BOOST_AUTO_TEST_CASE(constraints_and_vertices_are_never_lost)
   BOOST_TEST(insert_in_cavity(split, real_tets(split), {0.25, 0.25, 0.25}) == invalid_vertex);
   BOOST_TEST(split.n_real_tets() == 4u);
 }
+
+BOOST_AUTO_TEST_CASE(a_moved_vertex_takes_the_whole_cavity)
+{
+  // Four tets around an interior vertex 4 and the tet beyond face 0-1-2:
+  // vertex 4 moves into the union of all five and re-links it.
+  TetMesh mesh = build_from_tets({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.2, 0.2, 0.2}, {0.3, 0.3, -1}},
+                                 {{4, 1, 2, 3}, {0, 4, 2, 3}, {0, 1, 4, 3}, {0, 1, 2, 4}, {0, 2, 1, 5}});
+  const auto all = real_tets(mesh);
+  BOOST_TEST_REQUIRE(all.size() == 5u);
+  const Point3 p{0.25, 0.25, -0.05};
+  BOOST_TEST(insert_in_cavity(mesh, all, p, 4) == 4u);
+  BOOST_TEST(mesh.n_vertices() == 6u); // no vertex added
+  BOOST_TEST((mesh.point(4) == p));
+  BOOST_TEST(mesh.n_real_tets() == 6u); // the six faces of the union
+  BOOST_TEST(check_validity(mesh).valid(), check_validity(mesh).summary());
+  // A vertex on the cavity's boundary cannot be the one moved, nor one
+  // whose star leaves the cavity.
+  TetMesh other = build_from_tets({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.2, 0.2, 0.2}, {0.3, 0.3, -1}},
+                                  {{4, 1, 2, 3}, {0, 4, 2, 3}, {0, 1, 4, 3}, {0, 1, 2, 4}, {0, 2, 1, 5}});
+  BOOST_TEST(insert_in_cavity(other, real_tets(other), p, 5) == invalid_vertex);
+  BOOST_TEST(insert_in_cavity(other, {0, 1, 2}, p, 4) == invalid_vertex);
+  BOOST_TEST(check_validity(other).valid());
+}

@@ -1,5 +1,6 @@
 #include <intact/geometry/quality.h>
 #include <intact/mesh/constraints.h>
+#include <intact/mesh/vertex_star.h>
 #include <intact/optimization/insert_in_cavity.h>
 #include <intact/recovery/relink_cavity.h>
 #include <intact/relocation/relocate_point.h>
@@ -67,10 +68,12 @@ namespace intact
       return true;
     }
 
-    /// Every vertex of the cavity is on its boundary: a grown cavity may
-    /// swallow a vertex's whole star, and that vertex would be lost.
+    /// Every vertex of the cavity is on its boundary (but @p moved, which
+    /// must not be): a grown cavity may swallow a vertex's whole star, and
+    /// that vertex would be lost.
     bool
-    vertices_survive(const TetMesh &mesh, const std::vector<TetId> &cavity, const std::vector<FaceRef> &boundary)
+    vertices_survive(const TetMesh &mesh, const std::vector<TetId> &cavity, const std::vector<FaceRef> &boundary,
+                     const VertexId moved)
     {
       std::vector<VertexId> all, kept;
       for (const TetId t : cavity)
@@ -84,21 +87,42 @@ namespace intact
           std::sort(v->begin(), v->end());
           v->erase(std::unique(v->begin(), v->end()), v->end());
         }
+      if (moved == invalid_vertex)
+        return all == kept;
+      const auto at = std::lower_bound(all.begin(), all.end(), moved);
+      if (at == all.end() || *at != moved || std::binary_search(kept.begin(), kept.end(), moved))
+        return false;
+      all.erase(at);
       return all == kept;
+    }
+
+    /// Is every tet around @p v in @p cavity?
+    bool
+    star_inside(TetMesh &mesh, const std::vector<TetId> &cavity, const VertexId v)
+    {
+      std::vector<TetId> star;
+      collect_vertex_star(mesh, v, star);
+      for (const TetId t : star)
+        if (std::find(cavity.begin(), cavity.end(), t) == cavity.end())
+          return false;
+      return true;
     }
   } // namespace
 
   VertexId
-  insert_in_cavity(TetMesh &mesh, const std::vector<TetId> &cavity, const Point3 &p)
+  insert_in_cavity(TetMesh &mesh, const std::vector<TetId> &cavity, const Point3 &p, const VertexId moved)
   {
     const std::vector<FaceRef> boundary = cavity_boundary(mesh, cavity);
-    if (boundary.empty() || !edges_survive(mesh, cavity, boundary) || !vertices_survive(mesh, cavity, boundary))
+    if (boundary.empty() || !edges_survive(mesh, cavity, boundary) ||
+        !vertices_survive(mesh, cavity, boundary, moved) ||
+        (moved != invalid_vertex && !star_inside(mesh, cavity, moved)))
       return invalid_vertex;
     for (const FaceRef r : boundary)
       if (internal::orient_replacing(mesh, tet_of(r), face_of(r), p) <= 0)
         return invalid_vertex;
     std::vector<std::array<VertexId, 4>> fresh;
-    const VertexId v = mesh.add_vertex(p);
+    const VertexId v = moved == invalid_vertex ? mesh.add_vertex(p) : moved;
+    mesh.set_point(v, p);
     for (const FaceRef r : boundary)
       {
         std::array<VertexId, 4> t = mesh.tet(tet_of(r));
@@ -155,29 +179,42 @@ namespace intact
       return worst;
     }
 
-    /// The best point for the star of @p boundary, and the worst angle it gives; angle 0 if none.
-    std::pair<Point3, double>
-    best_point(const TetMesh &mesh, const std::vector<FaceRef> &boundary, FeasibleRegionSolver &solver)
-    {
-      StarBoundary star;
-      Point3 centroid{0, 0, 0};
-      for (const FaceRef r : boundary)
-        {
-          const auto &fv = tet_numbering::face_vertex[face_of(r)];
-          const VertexId *w = mesh.vertices(tet_of(r));
-          star.faces.push_back({mesh.point(w[fv[0]]), mesh.point(w[fv[1]]), mesh.point(w[fv[2]])});
-          for (int k = 0; k < 3; ++k)
-            centroid[k] += mesh.point(w[fv[0]])[k] / boundary.size();
-        }
-      const Relocation r = relocate_point(star, centroid, solver, {false, RegionPoint::chebyshev_centre});
-      if (r.status != Relocation::Status::moved)
-        return {centroid, 0.0};
-      double after = 180;
-      for (const Triangle3 &f : star.faces)
-        after = std::min(after, min_dihedral_angle(f[0], f[1], f[2], r.position));
-      return {r.position, after};
-    }
   } // namespace
+
+  CavityPoint
+  best_cavity_point(TetMesh &mesh, const std::vector<TetId> &seed, const unsigned int layers,
+                    FeasibleRegionSolver &solver, const std::size_t max_tets)
+  {
+    CavityPoint best;
+    std::vector<TetId> cavity = seed;
+    for (unsigned int layer = 0; layer < layers; ++layer)
+      grow(mesh, cavity);
+    if (cavity.size() > max_tets)
+      return best;
+    const std::vector<FaceRef> boundary = cavity_boundary(mesh, cavity);
+    if (boundary.empty())
+      return best;
+    StarBoundary star;
+    Point3 centroid{0, 0, 0};
+    for (const FaceRef r : boundary)
+      {
+        const auto &fv = tet_numbering::face_vertex[face_of(r)];
+        const VertexId *w = mesh.vertices(tet_of(r));
+        star.faces.push_back({mesh.point(w[fv[0]]), mesh.point(w[fv[1]]), mesh.point(w[fv[2]])});
+        for (int k = 0; k < 3; ++k)
+          centroid[k] += mesh.point(w[fv[0]])[k] / boundary.size();
+      }
+    const Relocation r = relocate_point(star, centroid, solver, {false, RegionPoint::chebyshev_centre});
+    if (r.status != Relocation::Status::moved)
+      return best;
+    best.cavity = std::move(cavity);
+    best.point = r.position;
+    best.min_dihedral = 180;
+    for (const Triangle3 &f : star.faces)
+      best.min_dihedral = std::min(best.min_dihedral, min_dihedral_angle(f[0], f[1], f[2], r.position));
+    best.min_gamma = min_quality(star, r.position);
+    return best;
+  }
 
   VertexId
   remove_by_insertion(TetMesh &mesh, const TetId t, FeasibleRegionSolver &solver)
@@ -185,18 +222,11 @@ namespace intact
     // One layer of neighbours, then two, then three: next to a flat cap the
     // neighbours are often flat too, and the region that sees one layer is
     // a sliver (am.off: inradius 1e-8).
-    std::vector<TetId> cavity = {t};
-    for (unsigned int layer = 0; layer < 3; ++layer)
+    for (unsigned int layers = 1; layers <= 3; ++layers)
       {
-        grow(mesh, cavity);
-        if (cavity.size() > 96)
-          return invalid_vertex;
-        const std::vector<FaceRef> boundary = cavity_boundary(mesh, cavity);
-        if (boundary.empty())
-          continue;
-        const auto [p, after] = best_point(mesh, boundary, solver);
-        if (after > worst_angle(mesh, cavity))
-          return insert_in_cavity(mesh, cavity, p);
+        const CavityPoint c = best_cavity_point(mesh, {t}, layers, solver);
+        if (!c.cavity.empty() && c.min_dihedral > worst_angle(mesh, c.cavity))
+          return insert_in_cavity(mesh, c.cavity, c.point);
       }
     return invalid_vertex;
   }

@@ -2,6 +2,7 @@
 #include <intact/mesh/vertex_star.h>
 
 #include <algorithm>
+#include <intact/optimization/insert_in_cavity.h>
 #include <intact/recovery/collapse_point.h>
 #include <intact/recovery/flip_23.h>
 #include <intact/recovery/remove_edge.h>
@@ -104,6 +105,21 @@ namespace intact
     return false;
   }
 
+  bool
+  unlock_by_restarring(TetMesh &mesh, const VertexId v, FeasibleRegionSolver &solver)
+  {
+    std::vector<TetId> star;
+    collect_vertex_star(mesh, v, star);
+    for (unsigned int layers = 1; layers <= 3; ++layers)
+      {
+        const CavityPoint c = best_cavity_point(mesh, star, layers, solver);
+        if (!c.cavity.empty() && c.min_gamma >= min_relocated_quality &&
+            insert_in_cavity(mesh, c.cavity, c.point, v) != invalid_vertex)
+          return true;
+      }
+    return false;
+  }
+
   RelocationRounds
   relocate_suppressed(TetMesh &mesh, BoundaryConstraints &bc, const std::vector<VertexId> &points,
                       FeasibleRegionSolver &solver, const RelocationOptions &options, const unsigned int max_rounds)
@@ -171,7 +187,8 @@ namespace intact
                 kept.push_back(v);
             for (const VertexId v : kept)
               unlocked = unlock_by_moving_neighbours(mesh, bc, v, solver) ||
-                         unlock_by_flips(mesh, v, solver, result.face_swaps) || unlocked;
+                         unlock_by_flips(mesh, v, solver, result.face_swaps) ||
+                         unlock_by_restarring(mesh, v, solver) || unlocked;
             if (!unlocked)
               break;
             pending.swap(kept);

@@ -24,10 +24,33 @@ namespace intact
    * a constrained edge must lie on a boundary face).  Otherwise nothing
    * changes.
    *
-   * @return the new vertex, or invalid_vertex.
+   * With @p moved given, no vertex is added: @p moved, a vertex whose
+   * whole star is in the cavity and which is on no boundary face, goes to
+   * @p p and becomes the apex (a relocation with a larger cavity than the
+   * point's own star, for locked Steiner points, paper §3–4).
+   *
+   * @return the new (or moved) vertex, or invalid_vertex.
    */
   VertexId
-  insert_in_cavity(TetMesh &mesh, const std::vector<TetId> &cavity, const Point3 &p);
+  insert_in_cavity(TetMesh &mesh, const std::vector<TetId> &cavity, const Point3 &p,
+                   VertexId moved = invalid_vertex);
+
+  /**
+   * The cavity of @p seed grown by @p layers layers of real neighbours
+   * across unconstrained faces, and the centre of the largest ball in the
+   * region that sees each of its boundary faces (one LP).  Empty cavity if
+   * it grows beyond @p max_tets or its region is empty.
+   */
+  struct CavityPoint
+  {
+    std::vector<TetId> cavity;
+    Point3 point{0, 0, 0};
+    /// The worst dihedral angle and gamma-quality of the tets the point would make.
+    double min_dihedral = 0, min_gamma = 0;
+  };
+  CavityPoint
+  best_cavity_point(TetMesh &mesh, const std::vector<TetId> &seed, unsigned int layers,
+                    FeasibleRegionSolver &solver, std::size_t max_tets = 96);
 
   /**
    * Removes the poor tet @p t by inserting one point into the cavity of t

@@ -45,6 +45,19 @@ namespace intact
   bool
   unlock_by_moving_neighbours(TetMesh &mesh, const BoundaryConstraints &bc, VertexId v, FeasibleRegionSolver &solver);
 
+  /**
+   * Unlocks @p v by relocating it within a larger cavity than its star:
+   * its star grown by one, two, then three layers of neighbours across
+   * unconstrained faces is re-made as the star of v at the centre of the
+   * largest ball that sees the cavity's boundary faces
+   * (insert_in_cavity() with the point moved).  Beyond the paper, whose
+   * relocation keeps the star's link: when the link itself admits no
+   * position (a locked point with flat tets all round), re-linking it is
+   * the remaining way out short of a boundary Steiner point.
+   */
+  bool
+  unlock_by_restarring(TetMesh &mesh, VertexId v, FeasibleRegionSolver &solver);
+
   /// The worst gamma-quality a relocated point's tets may have.  Below it,
   /// the point is as good as on the boundary (volumes that round to zero
   /// or below in floating point), and counts as not moved.

@@ -75,3 +75,11 @@ target_compile_definitions(test_dealii_poisson PRIVATE BOOST_TEST_DYN_LINK INTAC
 add_test(NAME test_dealii_poisson COMMAND test_dealii_poisson --color_output=no --log_level=message)
 set_tests_properties(test_dealii_poisson PROPERTIES LABELS "corpus")
 target_compile_definitions(test_refinement PRIVATE INTACT_MESHES_DIR="${PROJECT_SOURCE_DIR}/meshes")
+
+# Gmsh-driven preprocessing end to end (Debian's python3-gmsh, hence the
+# system interpreter): Gmsh meshes a channel with an embedded sphere, intact
+# fills both regions, Gmsh reads the result back and every triangle is checked.
+add_test(NAME test_gmsh_pipeline
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/applications/gmsh_pipeline.py $<TARGET_FILE:intact-mesh>
+          ${CMAKE_CURRENT_BINARY_DIR}/gmsh_pipeline)
+set_tests_properties(test_gmsh_pipeline PROPERTIES LABELS "unit")

@@ -50,6 +50,7 @@ add_library(intact SHARED
   io/read_obj.cc
   io/read_stl.cc
   io/read_smesh.cc
+  io/read_ply.cc
   io/find_self_intersections.cc
   io/validate_surface.cc
   io/write_atomically.cc

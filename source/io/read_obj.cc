@@ -1,4 +1,5 @@
 #include <intact/io/read_obj.h>
+#include <intact/io/read_ply.h>
 #include <intact/io/read_off.h>
 #include <intact/io/read_smesh.h>
 #include <intact/io/read_stl.h>
@@ -106,6 +107,9 @@ namespace intact
       return read_stl(path);
     if (extension == ".smesh")
       return read_smesh(path);
-    throw InputError(path, 0, "unknown surface format '" + extension + "': intact reads .off, .obj, .stl and .smesh");
+    if (extension == ".ply")
+      return read_ply(path);
+    throw InputError(path, 0,
+                     "unknown surface format '" + extension + "': intact reads .off, .obj, .stl, .ply and .smesh");
   }
 } // namespace intact

@@ -5,6 +5,8 @@
 #include <intact/optimization/smooth_vertex.h>
 
 #include <algorithm>
+#include <array>
+#include <set>
 
 namespace intact
 {
@@ -39,6 +41,7 @@ namespace intact
     OptimizationReport report;
     std::vector<TetId> scratch;
     FeasibleRegionSolver solver;
+    std::set<std::array<VertexId, 4>> refused;
     for (unsigned int round = 0; round < options.rounds; ++round)
       {
         ++report.rounds;
@@ -61,8 +64,17 @@ namespace intact
                 !(min_dihedral_angle(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])) <
                   options.dihedral_bound))
               continue;
+            // A tet of fixed vertices whose cavities admitted no point is
+            // not tried again while it exists unchanged: the LPs on grown
+            // cavities are the optimisation's largest cost (hammer.obj).
+            std::array<VertexId, 4> key{v[0], v[1], v[2], v[3]};
+            std::sort(key.begin(), key.end());
+            if (refused.count(key))
+              continue;
             if (remove_by_insertion(domain.mesh, t, solver) != invalid_vertex)
               ++inserted;
+            else
+              refused.insert(key);
           }
         domain.vertex_size.resize(domain.mesh.n_vertices(), 0.0);
         report.inserted += inserted;

@@ -52,6 +52,7 @@ add_library(intact SHARED
   io/read_smesh.cc
   io/read_ply.cc
   io/find_self_intersections.cc
+  io/surface_checks.cc
   io/validate_surface.cc
   io/write_atomically.cc
   io/write_msh.cc

@@ -122,3 +122,44 @@ BOOST_AUTO_TEST_CASE(self_intersections_are_found_and_touching_is_not)
   v = validate_surface(s);
   BOOST_TEST(has(v.errors, K::self_intersection, "triangle 0 (0 2 1)"));
 }
+
+BOOST_AUTO_TEST_CASE(bowtie_vertex_near_duplicates_and_orientation)
+{
+  using K = SurfaceProblem::Kind;
+  // Two tetrahedra touching at vertex 0 only: a non-manifold vertex.
+  SurfaceMesh s = tetrahedron();
+  s.points.push_back({0, 0, -1});
+  s.points.push_back({0, -1, 0});
+  s.points.push_back({-1, 0, 0});
+  for (const auto &t : std::vector<std::array<VertexId, 3>>{{0, 5, 6}, {0, 4, 5}, {0, 6, 4}, {4, 6, 5}})
+    s.triangles.push_back(t);
+  auto v = validate_surface(s);
+  BOOST_TEST(!v.valid());
+  BOOST_TEST(has(v.errors, K::non_manifold_vertex, "non-manifold vertex 0 at (0, 0, 0): 2 separate fans"));
+
+  // Two tetrahedra sharing a face (two regions and an interface): the
+  // vertices there have edges of three triangles, and are not flagged.
+  SurfaceMesh two = tetrahedron();
+  two.points.push_back({1, 1, 1});
+  for (const auto &t : std::vector<std::array<VertexId, 3>>{{1, 4, 2}, {1, 3, 4}, {2, 4, 3}})
+    two.triangles.push_back(t);
+  v = validate_surface(two);
+  BOOST_TEST(v.valid(), (v.errors.empty() ? "" : v.errors.front().message));
+
+  // The triangles use vertex 4, 1e-13 from vertex 1 (left unused): a
+  // warning, and both are kept.
+  SurfaceMesh near = tetrahedron();
+  near.points.push_back({1 + 1e-13, 0, 0});
+  near.triangles = {{0, 2, 4}, {0, 4, 3}, {0, 3, 2}, {4, 2, 3}};
+  v = validate_surface(near);
+  BOOST_TEST(v.valid());
+  BOOST_TEST(has(v.warnings, K::near_duplicate_vertex, "vertices 1 and 4"));
+  BOOST_TEST(near.points.size() == 5u);
+
+  // One triangle turned over: a note, not an error.
+  SurfaceMesh turned = tetrahedron();
+  std::swap(turned.triangles[3][1], turned.triangles[3][2]);
+  v = validate_surface(turned);
+  BOOST_TEST(v.valid());
+  BOOST_TEST(has(v.warnings, K::inconsistent_orientation, "inconsistent across 3 edge(s)"));
+}

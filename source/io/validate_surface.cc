@@ -4,6 +4,8 @@
 #include <intact/io/validate_surface.h>
 #include <intact/recovery/boundary_constraints.h>
 
+#include "io/surface_checks.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -113,6 +115,17 @@ namespace intact
                   to_string(s.points[s.triangles[p.first][0]]) + " cross each other");
         v.n_errors += n_pairs - std::min(n_pairs, max_reported);
       }
+    std::size_t n_found = 0;
+    for (const std::string &m : internal::non_manifold_vertices(s, max_reported, n_found))
+      error(K::non_manifold_vertex, m);
+    v.n_errors += n_found - std::min(n_found, max_reported);
+    for (const std::string &m : internal::near_duplicate_vertices(s, near_duplicate_tolerance, max_reported, n_found))
+      warning(K::near_duplicate_vertex, m);
+    std::string example;
+    if (const std::size_t n = internal::inconsistently_oriented_edges(s, example); n > 0)
+      warning(K::inconsistent_orientation, "the triangles' orientation is inconsistent across " + std::to_string(n) +
+                                             " edge(s), e.g. " + example +
+                                             ": ignored, the mesher does not need it (outputs are oriented)");
     for (VertexId i = 0; i < s.points.size(); ++i)
       if (!used[i])
         warning(K::unused_vertex, "vertex " + std::to_string(i) + " at " + to_string(s.points[i]) +

@@ -26,6 +26,9 @@ namespace intact
       duplicate_vertex,
       unused_vertex,
       self_intersection,
+      non_manifold_vertex,
+      near_duplicate_vertex,
+      inconsistent_orientation,
     };
     Kind kind;
     std::string message;
@@ -53,11 +56,18 @@ namespace intact
    * Errors: indices out of range, non-finite coordinates, degenerate
    * triangles (a repeated corner, or collinear corners under exact
    * predicates), triangles given twice, open edges (an edge of one
-   * triangle only: the boundary is not closed), and triangles that cross
-   * each other (find_self_intersections()).  Edges of three or more
-   * triangles are accepted: they are where interfaces between regions
-   * meet.  At most @p max_reported problems of each list are kept.
+   * triangle only: the boundary is not closed), triangles that cross
+   * each other (find_self_intersections()), and non-manifold vertices
+   * (separate fans of triangles meeting at one vertex).  Edges of three or
+   * more triangles are accepted: they are where interfaces between regions
+   * meet.  Warnings: merged duplicates, unused vertices, vertices closer
+   * than near_duplicate_tolerance of the model's size, and inconsistent
+   * orientation (ignored: the mesher does not need it).  At most
+   * @p max_reported problems of each list are kept.
    */
+  /// Distinct vertices closer than this fraction of the bounding-box diagonal get a warning.
+  inline constexpr double near_duplicate_tolerance = 1e-10;
+
   SurfaceValidation
   validate_surface(SurfaceMesh &surface, std::size_t max_reported = 20);
 } // namespace intact

@@ -1,0 +1,141 @@
+#include <intact/base/exceptions.h>
+
+#include "io/surface_checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+namespace intact::internal
+{
+  namespace
+  {
+    /// For every directed edge (a, b) of a triangle: the triangle.  Sorted by (min, max).
+    struct HalfEdge
+    {
+      VertexId low, high;
+      bool forward; // a < b
+      std::uint32_t triangle;
+      bool
+      operator<(const HalfEdge &o) const
+      {
+        return std::tie(low, high, triangle) < std::tie(o.low, o.high, o.triangle);
+      }
+    };
+
+    std::vector<HalfEdge>
+    half_edges(const SurfaceMesh &s)
+    {
+      std::vector<HalfEdge> h;
+      h.reserve(3 * s.triangles.size());
+      for (std::uint32_t k = 0; k < s.triangles.size(); ++k)
+        for (int i = 0; i < 3; ++i)
+          {
+            const VertexId a = s.triangles[k][i], b = s.triangles[k][(i + 1) % 3];
+            h.push_back({std::min(a, b), std::max(a, b), a < b, k});
+          }
+      std::sort(h.begin(), h.end());
+      return h;
+    }
+
+    std::size_t
+    find(std::vector<std::size_t> &parent, std::size_t x)
+    {
+      while (parent[x] != x)
+        x = parent[x] = parent[parent[x]];
+      return x;
+    }
+  } // namespace
+
+  std::vector<std::string>
+  non_manifold_vertices(const SurfaceMesh &s, const std::size_t max, std::size_t &n)
+  {
+    n = 0;
+    // Union-find over the corners (triangle, vertex): two corners of the
+    // same vertex join when their triangles share an edge at that vertex.
+    const std::vector<HalfEdge> h = half_edges(s);
+    std::vector<std::size_t> parent(3 * s.triangles.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    const auto corner = [&s](const std::uint32_t k, const VertexId v) {
+      const auto &t = s.triangles[k];
+      return 3 * std::size_t(k) + (t[0] == v ? 0 : t[1] == v ? 1 : 2);
+    };
+    std::vector<char> interface_vertex(s.points.size(), 0);
+    for (std::size_t i = 0; i < h.size();)
+      {
+        std::size_t j = i;
+        while (j < h.size() && h[j].low == h[i].low && h[j].high == h[i].high)
+          ++j;
+        if (j - i != 2)
+          interface_vertex[h[i].low] = interface_vertex[h[i].high] = 1;
+        else
+          for (const VertexId v : {h[i].low, h[i].high})
+            parent[find(parent, corner(h[i].triangle, v))] = find(parent, corner(h[i + 1].triangle, v));
+        i = j;
+      }
+    std::vector<std::size_t> fans(s.points.size(), 0);
+    for (std::size_t c = 0; c < parent.size(); ++c)
+      if (find(parent, c) == c)
+        ++fans[s.triangles[c / 3][c % 3]];
+    std::vector<std::string> messages;
+    for (VertexId v = 0; v < s.points.size(); ++v)
+      if (fans[v] > 1 && !interface_vertex[v] && ++n <= max)
+        messages.push_back("non-manifold vertex " + std::to_string(v) + " at " + to_string(s.points[v]) + ": " +
+                           std::to_string(fans[v]) + " separate fans of triangles meet there");
+    return messages;
+  }
+
+  std::vector<std::string>
+  near_duplicate_vertices(const SurfaceMesh &s, const double relative, const std::size_t max, std::size_t &n)
+  {
+    n = 0;
+    std::vector<std::string> messages;
+    if (s.points.size() < 2)
+      return messages;
+    Point3 lo = s.points[0], hi = lo;
+    for (const Point3 &p : s.points)
+      for (int k = 0; k < 3; ++k)
+        lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+    const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                      (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    const double tolerance = relative * diagonal;
+    std::vector<VertexId> order(s.points.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&s](VertexId a, VertexId b) { return s.points[a] < s.points[b]; });
+    // A sweep along x: only points within the tolerance in x can be close.
+    for (std::size_t i = 0; i < order.size(); ++i)
+      for (std::size_t j = i + 1; j < order.size(); ++j)
+        {
+          const Point3 &p = s.points[order[i]], &q = s.points[order[j]];
+          if (q[0] - p[0] > tolerance)
+            break;
+          const double d = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                                     (p[2] - q[2]) * (p[2] - q[2]));
+          if (d <= tolerance && ++n <= max)
+            messages.push_back("vertices " + std::to_string(std::min(order[i], order[j])) + " and " +
+                               std::to_string(std::max(order[i], order[j])) + " at " + to_string(p) + " are " +
+                               std::to_string(d) + " apart (" + std::to_string(d / diagonal) +
+                               " of the model's size): kept apart, but the tets between them will be needles");
+        }
+    return messages;
+  }
+
+  std::size_t
+  inconsistently_oriented_edges(const SurfaceMesh &s, std::string &example)
+  {
+    const std::vector<HalfEdge> h = half_edges(s);
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < h.size();)
+      {
+        std::size_t j = i;
+        while (j < h.size() && h[j].low == h[i].low && h[j].high == h[i].high)
+          ++j;
+        if (j - i == 2 && h[i].forward == h[i + 1].forward && n++ == 0)
+          example = "edge " + std::to_string(h[i].low) + "-" + std::to_string(h[i].high) + " of triangles " +
+                    std::to_string(h[i].triangle) + " and " + std::to_string(h[i + 1].triangle);
+        i = j;
+      }
+    return n;
+  }
+} // namespace intact::internal

@@ -85,3 +85,8 @@ add_test(NAME test_gmsh_pipeline
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/applications/gmsh_pipeline.py $<TARGET_FILE:intact-mesh>
           ${CMAKE_CURRENT_BINARY_DIR}/gmsh_pipeline)
 set_tests_properties(test_gmsh_pipeline PROPERTIES LABELS "unit")
+
+# The catalogue of malformed inputs: exit code, message, no output file.
+add_test(NAME test_malformed_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_malformed_inputs.sh
+                                            $<TARGET_FILE:intact-mesh> ${CMAKE_CURRENT_BINARY_DIR}/malformed)
+set_tests_properties(test_malformed_inputs PROPERTIES LABELS "unit")

@@ -56,6 +56,7 @@ add_library(intact SHARED
   io/validate_surface.cc
   io/write_atomically.cc
   io/write_msh.cc
+  io/write_vtu.cc
   io/write_quality_plot.cc
 )
 add_library(intact::intact ALIAS intact)

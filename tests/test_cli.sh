@@ -63,6 +63,19 @@ if command -v gmsh > /dev/null; then
   back=$(awk '/^\$Elements/{getline; getline; while ($0 != "$EndElements") { k = $4; if ($1 == 3 && $3 == 4) n += k; for (i = 0; i < k; ++i) getline; getline } } END {print n}' back.msh)
   [ "$tets" = "$back" ] || { echo "FAIL: gmsh read $back tets, intact wrote $tets"; fail=1; }
 fi
+# VTU for ParaView: well-formed XML with as many cells as the .msh has
+# tets, indices in range, a region and a positive gamma per cell.
+expect 0 "boundary recovered" -- "$mesh" "$meshes/twisted_tower.off" -o tower.vtu
+python3 - tower.vtu tower.json << 'PY' || { echo "FAIL: tower.vtu"; fail=1; }
+import json, sys, xml.etree.ElementTree as ET
+piece = ET.parse(sys.argv[1]).getroot().find("UnstructuredGrid/Piece")
+cells, points = int(piece.get("NumberOfCells")), int(piece.get("NumberOfPoints"))
+arrays = {a.get("Name"): a.text.split() for a in piece.iter("DataArray") if a.get("Name")}
+assert cells == json.load(open(sys.argv[2]))["tets"], "cell count"
+assert len(arrays["connectivity"]) == 4 * cells and max(map(int, arrays["connectivity"])) < points
+assert arrays["types"] == ["10"] * cells and len(arrays["region"]) == cells
+assert all(float(g) > 0 for g in arrays["gamma"]) and len(arrays["min_dihedral"]) == cells
+PY
 # intact-check passes intact's output, in both formats, and corpus models.
 expect 0 '"valid": true' -- "$check" "$meshes/twisted_tower.off" tower.msh --json check.json
 grep -q '"valid": true' check.json || { echo "FAIL: check.json"; fail=1; }

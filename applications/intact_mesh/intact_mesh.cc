@@ -31,9 +31,10 @@ INPUT.  Every input triangle is a face of the result, every boundary face
 is an input triangle, and no vertex other than an input vertex lies on the
 boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
 
-  INPUT                 surface mesh: .off (OFF, COFF, NOFF), .obj, .stl,
+  INPUT                 surface mesh: .off (OFF, COFF, NOFF), .obj, .stl, .ply,
                         .smesh (TetGen; its hole points are used)
-  -o, --output FILE     volume mesh: .msh (Gmsh 4.1) or .mesh (MEDIT);
+  -o, --output FILE     volume mesh: .msh (Gmsh 4.1), .mesh (MEDIT) or
+                        .vtu (VTK, with region and quality per cell);
                         written only on success, atomically
   --stats FILE          the run report (the paper's Table 2) as JSON;
                         written on failure too
@@ -162,8 +163,8 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
     };
     if (a.input.empty() || a.output.empty())
       error = a.input.empty() ? "no input file" : "no output file (-o)";
-    else if (!ends_with(a.output, ".msh") && !ends_with(a.output, ".mesh"))
-      error = "unknown output format '" + a.output + "': use .msh (Gmsh 4.1) or .mesh (MEDIT)";
+    else if (!ends_with(a.output, ".msh") && !ends_with(a.output, ".mesh") && !ends_with(a.output, ".vtu"))
+      error = "unknown output format '" + a.output + "': use .msh (Gmsh 4.1), .mesh (MEDIT) or .vtu (VTK)";
     return error.empty();
   }
 

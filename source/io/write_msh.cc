@@ -1,6 +1,7 @@
 #include <intact/base/exceptions.h>
 #include <intact/io/write_atomically.h>
 #include <intact/io/write_msh.h>
+#include <intact/io/write_vtu.h>
 #include <intact/recovery/boundary_constraints.h>
 
 #include <algorithm>
@@ -141,7 +142,9 @@ namespace intact
       write_atomically(path, [&](std::ostream &o) { write_msh(o, volume, surface); });
     else if (ends_with(".mesh"))
       write_atomically(path, [&](std::ostream &o) { write_medit(o, volume, surface); });
+    else if (ends_with(".vtu"))
+      write_atomically(path, [&](std::ostream &o) { write_vtu(o, volume); });
     else
-      throw Error("unknown output format for '" + path + "': use .msh (Gmsh 4.1) or .mesh (MEDIT)");
+      throw Error("unknown output format for '" + path + "': use .msh (Gmsh 4.1), .mesh (MEDIT) or .vtu (VTK)");
   }
 } // namespace intact

@@ -24,7 +24,7 @@ namespace intact
   void
   write_medit(std::ostream &out, const VolumeMesh &volume, const SurfaceMesh &surface);
 
-  /// Writes to @p path atomically, the format chosen by the extension (.msh or .mesh).
+  /// Writes to @p path atomically, the format chosen by the extension (.msh, .mesh or .vtu).
   void
   write_volume_mesh(const std::string &path, const VolumeMesh &volume, const SurfaceMesh &surface);
 } // namespace intact

@@ -61,6 +61,8 @@ install(TARGETS intact EXPORT intactTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The tools open the Gmsh reader at run time (applications/common/read_any_surface.h).
+install(TARGETS intact_gmsh LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT intactTargets NAMESPACE intact::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/intact)
 configure_package_config_file(cmake/intactConfig.cmake.in

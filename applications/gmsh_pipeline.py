@@ -5,8 +5,10 @@
    builds a channel [0, 4] x [0, 1] x [0, 1] with an embedded sphere,
    fragments them into two volumes that share the sphere as an interface,
    and meshes the surfaces.
-2. The surface triangles go to a TetGen .smesh, one facet marker per Gmsh
-   surface, and intact-mesh fills both regions (`-o volume.msh`).
+2. The surface triangles go to intact-mesh three ways: a TetGen .smesh
+   with one facet marker per Gmsh surface, and Gmsh's own .msh files in
+   versions 4.1 and 2.2 with one physical surface per Gmsh surface (read
+   through the Gmsh SDK).  Each run fills both regions (`-o volume.msh`).
 3. Gmsh reads the volume mesh back and the script checks, by coordinates,
    that every surface triangle Gmsh made is a triangle of the output's
    physical surfaces, in the group named after the Gmsh surface's tag
@@ -34,6 +36,8 @@ def surface_mesh(size):
     gmsh.model.occ.synchronize()
     gmsh.option.setNumber("Mesh.MeshSizeMax", size)
     gmsh.model.mesh.generate(2)
+    for _, surface in gmsh.model.getEntities(2):
+        gmsh.model.addPhysicalGroup(2, [surface], surface)
     tags, coords, _ = gmsh.model.mesh.getNodes()
     nodes = {int(t): tuple(coords[3 * i:3 * i + 3]) for i, t in enumerate(tags)}
     triangles = []
@@ -56,6 +60,22 @@ def write_smesh(path, nodes, triangles):
         for surface, (a, b, c) in triangles:
             f.write("3 %d %d %d %d\n" % (index[a], index[b], index[c], surface))
         f.write("0\n0\n")
+
+
+def read_surface_file(path):
+    """Nodes and (physical surface, node triple) triangles of a surface .msh, as Gmsh reads them."""
+    gmsh.model.add(os.path.basename(path))
+    gmsh.merge(path)
+    tags, coords, _ = gmsh.model.mesh.getNodes()
+    nodes = {int(t): tuple(coords[3 * i:3 * i + 3]) for i, t in enumerate(tags)}
+    triangles = []
+    for dim, physical in gmsh.model.getPhysicalGroups(2):
+        for entity in gmsh.model.getEntitiesForPhysicalGroup(dim, physical):
+            _, _, element_nodes = gmsh.model.mesh.getElements(2, entity)
+            for flat in element_nodes:
+                for k in range(0, len(flat), 3):
+                    triangles.append((physical, tuple(int(n) for n in flat[k:k + 3])))
+    return nodes, triangles
 
 
 def read_back(path):
@@ -105,16 +125,32 @@ def main():
     gmsh.option.setNumber("General.Terminal", 0)
     try:
         nodes, triangles = surface_mesh(size)
-        smesh = os.path.join(work, "channel.smesh")
-        volume_path = os.path.join(work, "channel.msh")
-        write_smesh(smesh, nodes, triangles)
-        done = subprocess.run([intact, smesh, "-o", volume_path, "-q"])
-        if done.returncode != 0:
-            print("FAIL: intact-mesh exited %d" % done.returncode)
-            return 1
-        faces, volumes, volume = read_back(volume_path)
+        inputs = [os.path.join(work, name) for name in ("channel.smesh", "channel_41.msh", "channel_22.msh")]
+        write_smesh(inputs[0], nodes, triangles)
+        for path, version in ((inputs[1], 4.1), (inputs[2], 2.2)):
+            gmsh.option.setNumber("Mesh.MshFileVersion", version)
+            gmsh.write(path)
+        # What intact reads from a .msh is what Gmsh wrote, to 16 digits:
+        # the reference for those runs is the file read back, not memory.
+        references = [(nodes, triangles)] + [read_surface_file(p) for p in inputs[1:]]
+        results = []
+        for path in inputs:
+            volume_path = path + ".volume.msh"
+            done = subprocess.run([intact, path, "-o", volume_path, "-q"])
+            if done.returncode != 0:
+                print("FAIL: intact-mesh %s exited %d" % (path, done.returncode))
+                return 1
+            results.append((path, read_back(volume_path)))
     finally:
         gmsh.finalize()
+    failures = 0
+    for (path, result), (ref_nodes, ref_triangles) in zip(results, references):
+        print(os.path.basename(path) + ": ", end="")
+        failures += check(ref_nodes, ref_triangles, *result)
+    return 1 if failures else 0
+
+
+def check(nodes, triangles, faces, volumes, volume):
     failures = 0
     for surface, triangle in triangles:
         key = tuple(sorted(nodes[n] for n in triangle))
@@ -138,7 +174,7 @@ def main():
         print("FAIL: the tets fill %.12g, the channel is 4" % volume)
     print("%d surface triangles from Gmsh; %d problems; %d physical volumes; interface %s; volume %.12g"
           % (len(triangles), failures, len(volumes), sorted(interfaces), volume))
-    return 1 if failures else 0
+    return failures
 
 
 if __name__ == "__main__":

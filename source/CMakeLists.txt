@@ -83,3 +83,10 @@ add_library(intact_dealii SHARED
 )
 target_link_libraries(intact_dealii PUBLIC intact intact_dealii_private)
 target_compile_options(intact_dealii PRIVATE -Wall -Wextra)
+
+# Reading Gmsh files goes through the Gmsh SDK, in a library of its own so
+# that the core never loads Gmsh.
+add_library(intact_gmsh SHARED gmsh/read_gmsh_surface.cc)
+target_link_libraries(intact_gmsh PUBLIC intact PRIVATE ${GMSH_LIBRARY})
+target_include_directories(intact_gmsh PRIVATE ${GMSH_INCLUDE_DIR})
+target_compile_options(intact_gmsh PRIVATE -Wall -Wextra)

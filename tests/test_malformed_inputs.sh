@@ -83,6 +83,13 @@ printf "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n4 0\n3 0 2 1\n3 0 1 3\n3 0 
 check 2 "names node 8" range.smesh
 printf "4 3 0 0\n0 0 0 0\n1 1 0 0\n" > cut.smesh;            check 2 "ends before" cut.smesh
 
+# Gmsh .msh (read through the Gmsh SDK).
+printf "this is no mesh\n" > garbage.msh;                   check 2 "Gmsh cannot read it" garbage.msh
+printf '$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n$EndNodes\n$Elements\n1\n1 3 2 1 1 1 2 3 4\n$EndElements\n' > quads.msh
+check 2 "intact needs triangles" quads.msh
+printf '$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n1 15 2 1 1 1\n$EndElements\n' > points_only.msh
+check 2 "no surface triangles" points_only.msh
+
 # Unknown format, missing file.
 printf "whatever\n" > surface.xyz;                           check 2 "unknown surface format '.xyz'" surface.xyz
 check 1 "cannot open" missing.off

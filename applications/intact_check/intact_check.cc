@@ -19,6 +19,7 @@
 #include <intact/geometry/predicates.h>
 #include <intact/geometry/projection.h>
 #include <intact/geometry/mesh_quality.h>
+#include "common/read_any_surface.h"
 #include <intact/geometry/quality.h>
 #include <intact/io/read_obj.h>
 #include <intact/io/write_atomically.h>
@@ -363,7 +364,7 @@ main(int argc, char **argv)
   };
   try
     {
-      surface = read_surface(surface_path);
+      surface = tools::read_any_surface(surface_path);
       volume = read_volume(volume_path);
       if (!against.empty())
         other = read_volume(against);

@@ -10,6 +10,7 @@
 #include <intact/io/write_atomically.h>
 #include <intact/io/write_msh.h>
 #include <intact/geometry/mesh_quality.h>
+#include "common/read_any_surface.h"
 #include <intact/io/write_quality_plot.h>
 #include <intact/recovery/recover_boundary.h>
 #include <intact/refinement/refine_mesh.h>
@@ -32,6 +33,7 @@ is an input triangle, and no vertex other than an input vertex lies on the
 boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
 
   INPUT                 surface mesh: .off (OFF, COFF, NOFF), .obj, .stl, .ply,
+                        .msh (Gmsh 2.2 or 4.1: physical surfaces become tags),
                         .smesh (TetGen; its hole points are used)
   -o, --output FILE     volume mesh: .msh (Gmsh 4.1), .mesh (MEDIT) or
                         .vtu (VTK, with region and quality per cell);
@@ -212,7 +214,7 @@ main(int argc, char **argv)
   intact::SurfaceMesh surface;
   try
     {
-      surface = intact::read_surface(args.input);
+      surface = intact::tools::read_any_surface(args.input);
     }
   catch (const intact::InputError &e)
     {

@@ -51,6 +51,7 @@ add_library(intact SHARED
   io/read_stl.cc
   io/read_smesh.cc
   io/read_ply.cc
+  io/read_medit.cc
   io/find_self_intersections.cc
   io/surface_checks.cc
   io/validate_surface.cc

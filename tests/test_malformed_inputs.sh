@@ -83,6 +83,10 @@ printf "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n4 0\n3 0 2 1\n3 0 1 3\n3 0 
 check 2 "names node 8" range.smesh
 printf "4 3 0 0\n0 0 0 0\n1 1 0 0\n" > cut.smesh;            check 2 "ends before" cut.smesh
 
+# MEDIT .mesh.
+printf "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n${tet//\\n/ 0\\n}Triangles\n1\n1 2 5 0\nEnd\n" > range.mesh
+check 2 "names vertex 5, outside 1..4" range.mesh
+
 # Gmsh .msh (read through the Gmsh SDK).
 printf "this is no mesh\n" > garbage.msh;                   check 2 "Gmsh cannot read it" garbage.msh
 printf '$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n$EndNodes\n$Elements\n1\n1 3 2 1 1 1 2 3 4\n$EndElements\n' > quads.msh

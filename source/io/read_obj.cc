@@ -1,3 +1,4 @@
+#include <intact/io/read_medit.h>
 #include <intact/io/read_obj.h>
 #include <intact/io/read_ply.h>
 #include <intact/io/read_off.h>
@@ -109,7 +110,9 @@ namespace intact
       return read_smesh(path);
     if (extension == ".ply")
       return read_ply(path);
-    throw InputError(path, 0,
-                     "unknown surface format '" + extension + "': intact reads .off, .obj, .stl, .ply and .smesh");
+    if (extension == ".mesh")
+      return read_medit(path);
+    throw InputError(path, 0, "unknown surface format '" + extension +
+                                "': intact reads .off, .obj, .stl, .ply, .mesh, .smesh (and the tools .msh)");
   }
 } // namespace intact

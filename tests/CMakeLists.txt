@@ -91,3 +91,9 @@ set_tests_properties(test_gmsh_pipeline PROPERTIES LABELS "unit")
 add_test(NAME test_malformed_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_malformed_inputs.sh
                                             $<TARGET_FILE:intact-mesh> ${CMAKE_CURRENT_BINARY_DIR}/malformed)
 set_tests_properties(test_malformed_inputs PROPERTIES LABELS "unit")
+
+# The project's own inputs: meshes/hard_cases.py and the Gmsh .geo models.
+add_test(NAME test_project_meshes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_project_meshes.sh
+                                          $<TARGET_FILE:intact-mesh> $<TARGET_FILE:intact-check>
+                                          ${PROJECT_SOURCE_DIR}/meshes ${CMAKE_CURRENT_BINARY_DIR}/project_meshes)
+set_tests_properties(test_project_meshes PROPERTIES LABELS "unit")

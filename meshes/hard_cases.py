@@ -1,0 +1,136 @@
+#!/usr/bin/env python3
+"""Generators of hard inputs for boundary recovery (issue 5), written as OFF.
+(Chazelle's notched block is meshes/chazelle.geo: Gmsh makes its surface.)
+
+  schonhardt_tiny   Schönhardt's prism twisted by 0.5 degrees: untetrahedralizable
+                    without a Steiner point, and nearly degenerate.
+  wedge             a prism whose cross-section has a 0.5 degree angle.
+  needle            a triangular prism 1000 times longer than wide.
+  stretched_sphere  an icosphere (642 vertices) stretched 1:50.
+  thin_slab         a 1 x 1 x 0.001 box with its faces subdivided.
+
+usage: hard_cases.py OUTPUT_DIR   (writes OUTPUT_DIR/<name>.off for each)
+"""
+import math
+import os
+import sys
+
+
+def write_off(path, points, faces):
+    with open(path, "w") as f:
+        f.write("OFF\n%d %d 0\n" % (len(points), len(faces)))
+        for p in points:
+            f.write("%.17g %.17g %.17g\n" % tuple(p))
+        for t in faces:
+            f.write("%d %s\n" % (len(t), " ".join(map(str, t))))
+
+
+def prism(bottom, top):
+    """Triangular prism, each side quad split along a reflex-making diagonal."""
+    faces = [(0, 2, 1), (3, 4, 5)]
+    for i in range(3):
+        j = (i + 1) % 3
+        faces += [(i, j, 3 + j), (i, 3 + j, 3 + i)]
+    return bottom + top, faces
+
+
+def schonhardt_tiny():
+    twist = math.radians(0.5)
+    bottom = [(math.cos(2 * math.pi * i / 3), math.sin(2 * math.pi * i / 3), 0) for i in range(3)]
+    top = [(math.cos(2 * math.pi * i / 3 + twist), math.sin(2 * math.pi * i / 3 + twist), 1) for i in range(3)]
+    return prism(bottom, top)
+
+
+def needle():
+    return prism([(0, 0, 0), (0.01, 0, 0), (0, 0.01, 0)], [(0, 0, 10), (0.01, 0, 10), (0, 0.01, 10)])
+
+
+def grid_box(size, n):
+    """A box [0, size] with every face split into n x n squares, two triangles each, outward."""
+    points, index, faces = [], {}, []
+
+    def vertex(p):
+        key = tuple(round(x, 12) for x in p)
+        if key not in index:
+            index[key] = len(points)
+            points.append(p)
+        return index[key]
+
+    for axis in range(3):
+        for side in (0, 1):
+            u, v = [a for a in range(3) if a != axis]
+            for i in range(n):
+                for j in range(n):
+                    corner = []
+                    for di, dj in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                        p = [0.0] * 3
+                        p[axis] = side * size[axis]
+                        p[u] = (i + di) * size[u] / n
+                        p[v] = (j + dj) * size[v] / n
+                        corner.append(vertex(p))
+                    a, b, c, d = corner
+                    flip = (axis % 2 == 1) != (side == 1)
+                    faces += [(a, c, b), (a, d, c)] if flip else [(a, b, c), (a, c, d)]
+    return points, faces
+
+
+def wedge():
+    """A prism over a triangle with a 0.5 degree angle: a small input angle along a whole edge."""
+    a = math.radians(0.5)
+    base = [(0, 0, 0), (1, 0, 0), (math.cos(a), math.sin(a), 0)]
+    return prism(base, [(x, y, 1) for x, y, _ in base])
+
+
+def icosphere(levels):
+    t = (1 + 5 ** 0.5) / 2
+    points = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t), (0, -1, -t), (0, 1, -t),
+              (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]
+    faces = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2),
+             (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5), (2, 4, 11),
+             (6, 2, 10), (8, 6, 7), (9, 8, 1)]
+    points = [tuple(c / math.sqrt(sum(x * x for x in p)) for c in p) for p in points]
+    for _ in range(levels):
+        middle, out = {}, []
+
+        def mid(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in middle:
+                p = [(points[a][k] + points[b][k]) / 2 for k in range(3)]
+                r = math.sqrt(sum(x * x for x in p))
+                middle[key] = len(points)
+                points.append(tuple(x / r for x in p))
+            return middle[key]
+
+        for a, b, c in faces:
+            ab, bc, ca = mid(a, b), mid(b, c), mid(c, a)
+            out += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        faces = out
+    return points, faces
+
+
+def stretched_sphere():
+    points, faces = icosphere(3)
+    return [(50 * x, y, z) for x, y, z in points], faces
+
+
+def thin_slab():
+    return grid_box((1.0, 1.0, 0.001), 6)
+
+
+CASES = {"schonhardt_tiny": schonhardt_tiny, "wedge": wedge, "needle": needle,
+         "stretched_sphere": stretched_sphere, "thin_slab": thin_slab}
+
+
+def main():
+    if len(sys.argv) != 2 or sys.argv[1] in ("-h", "--help"):
+        print(__doc__)
+        return 0 if len(sys.argv) == 2 else 1
+    os.makedirs(sys.argv[1], exist_ok=True)
+    for name, make in CASES.items():
+        points, faces = make()
+        write_off(os.path.join(sys.argv[1], name + ".off"), points, faces)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -40,9 +40,13 @@ namespace intact
         return true;
       }
     // The Chebyshev centre (one LP, the largest ball in the feasible
-    // region) rather than region vertices: CGAL 5.5's convex_hull_3, which
-    // finds those, reads freed memory on some of these stars (valgrind on
-    // tests/test_refinement.cc; CGAL issues 6543 and 8625).
+    // region) rather than the region's vertices, which come from CGAL's
+    // convex_hull_3: with them, two refinements of the same mesh in one
+    // process differed (tests/test_refinement.cc), and valgrind reported
+    // reads of freed list nodes in the hull (CGAL issues 6543, 8625).
+    // valgrind ignores the rounding modes of CGAL's interval filters, so
+    // that report alone proves little, and ASan found nothing on the
+    // corpus; the non-determinism was real.  See doc/quality.md.
     const Relocation r = relocate_point(star, p, solver, {false, RegionPoint::chebyshev_centre});
     if (r.status != Relocation::Status::moved || !(worst_angle(r.position) > now))
       return false;

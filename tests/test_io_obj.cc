@@ -83,3 +83,45 @@ BOOST_AUTO_TEST_CASE(smesh_nodes_facets_markers_holes)
       BOOST_TEST(std::string(e.what()).find(":7: facet 0 names node 9, outside 1..4") != std::string::npos);
     }
 }
+
+// TetGen .poly through read_surface: facets as blocks of polygons with a
+// marker, a facet made of two polygons, and the refusals of facet holes
+// and of segments inside a facet.
+BOOST_AUTO_TEST_CASE(poly_facets_of_several_polygons)
+{
+  // A unit cube: five quad facets, and the bottom given as two triangles of one facet.
+  const std::string nodes = "8 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 1 1 0\n5 0 0 1\n6 1 0 1\n7 0 1 1\n8 1 1 1\n";
+  const std::string text = nodes + "6 1\n"
+                                   "2 0 1\n3 1 3 4\n3 1 4 2\n"
+                                   "1 0 2\n4 5 6 8 7\n"
+                                   "1 0 3\n4 1 2 6 5\n"
+                                   "1 0 4\n4 3 7 8 4\n"
+                                   "1 0 5\n4 1 5 7 3\n"
+                                   "1 0 6\n4 2 4 8 6\n"
+                                   "1\n1 0.5 0.5 0.5\n";
+  const SurfaceMesh s = read_surface(write_temp("cube.poly", text));
+  BOOST_TEST(s.points.size() == 8u);
+  BOOST_TEST(s.triangles.size() == 12u);
+  BOOST_TEST(s.tags[0] == 1);
+  BOOST_TEST(s.tags[1] == 1);
+  BOOST_TEST(s.polygon_of[1] == 0u);
+  BOOST_TEST(s.tags.back() == 6);
+  BOOST_TEST(s.holes.size() == 1u);
+  const auto error_of = [](const std::string &name, const std::string &body) {
+    try
+      {
+        read_surface(write_temp(name, body));
+      }
+    catch (const InputError &e)
+      {
+        return std::string(e.what());
+      }
+    return std::string("no error");
+  };
+  BOOST_TEST(error_of("holed.poly", nodes + "1 0\n1 1\n4 1 2 4 3\n1 0.5 0.5 0\n").find("facet 0 of 1 has 1 hole(s)") !=
+             std::string::npos);
+  BOOST_TEST(error_of("segment.poly", nodes + "1 0\n2\n4 1 2 4 3\n2 1 4\n").find("polygon 1 has 2 corner(s)") !=
+             std::string::npos);
+  BOOST_TEST(error_of("index.poly", nodes + "1 0\n1\n3 1 2 11\n").find("names node 11, outside 1..8") !=
+             std::string::npos);
+}

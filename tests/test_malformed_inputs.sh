@@ -82,6 +82,8 @@ check 2 "no end_header" no_end.ply
 printf "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n4 0\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 8\n0\n0\n" > range.smesh
 check 2 "names node 8" range.smesh
 printf "4 3 0 0\n0 0 0 0\n1 1 0 0\n" > cut.smesh;            check 2 "ends before" cut.smesh
+printf "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n1 0\n1 1\n3 0 2 1\n1 0.2 0.2 0\n0\n" > holed.poly
+check 2 "has 1 hole(s)" holed.poly
 
 # MEDIT .mesh.
 printf "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n${tet//\\n/ 0\\n}Triangles\n1\n1 2 5 0\nEnd\n" > range.mesh

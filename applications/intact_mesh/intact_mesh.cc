@@ -35,7 +35,7 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
   INPUT                 surface mesh: .off (OFF, COFF, NOFF), .obj, .stl, .ply,
                         .mesh (MEDIT: triangle references become tags),
                         .msh (Gmsh 2.2 or 4.1: physical surfaces become tags),
-                        .smesh (TetGen; its hole points are used)
+                        .smesh and .poly (TetGen; its hole points are used)
   -o, --output FILE     volume mesh: .msh (Gmsh 4.1), .mesh (MEDIT) or
                         .vtu (VTK, with region and quality per cell);
                         written only on success, atomically

@@ -108,11 +108,13 @@ namespace intact
       return read_stl(path);
     if (extension == ".smesh")
       return read_smesh(path);
+    if (extension == ".poly")
+      return read_poly(path);
     if (extension == ".ply")
       return read_ply(path);
     if (extension == ".mesh")
       return read_medit(path);
     throw InputError(path, 0, "unknown surface format '" + extension +
-                                "': intact reads .off, .obj, .stl, .ply, .mesh, .smesh (and the tools .msh)");
+                                "': intact reads .off, .obj, .stl, .ply, .mesh, .smesh, .poly (and the tools .msh)");
   }
 } // namespace intact

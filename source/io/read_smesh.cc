@@ -49,6 +49,77 @@ namespace intact
           s.points.push_back(p);
         }
     }
+
+    /// The node list, from the file or, for a count of 0, from the .node file beside it.
+    long long
+    read_node_list(internal::LineReader &reader, const std::string &path, SurfaceMesh &s)
+    {
+      std::string line;
+      reader.require(line, "the node list");
+      long long first = 0, n = -1;
+      std::istringstream h(line);
+      internal::parse(h, n);
+      if (n != 0)
+        {
+          read_nodes(reader, line, s, first);
+          return first;
+        }
+      internal::LineReader nodes(path.substr(0, path.rfind('.')) + ".node");
+      std::string header;
+      nodes.require(header, "the node count");
+      read_nodes(nodes, header, s, first);
+      return first;
+    }
+
+    /// Triangulates @p polygon of facet @p f into @p s.
+    void
+    add_polygon(const internal::LineReader &reader, SurfaceMesh &s, const std::vector<VertexId> &polygon,
+                const long long f, const long long tag)
+    {
+      std::string why;
+      const auto triangles = triangulate_polygon(s.points, polygon, why);
+      if (!triangles)
+        reader.fail("facet " + std::to_string(f) + ": " + why);
+      for (const auto &t : *triangles)
+        {
+          s.triangles.push_back(t);
+          s.tags.push_back(static_cast<int>(tag));
+          s.polygon_of.push_back(static_cast<std::uint32_t>(f));
+        }
+    }
+
+    /// The optional hole list at the end (regions are not needed).
+    void
+    read_holes(internal::LineReader &reader, SurfaceMesh &s)
+    {
+      std::string line;
+      if (!reader.next(line))
+        return;
+      std::istringstream hh(line);
+      long long n_holes = 0;
+      if (!internal::parse(hh, n_holes) || n_holes < 0)
+        reader.fail("expected the hole count");
+      for (long long i = 0; i < n_holes; ++i)
+        {
+          reader.require(line, "hole " + std::to_string(i));
+          long long index = 0;
+          s.holes.push_back(indexed_point(reader, line, "hole " + std::to_string(i), index));
+        }
+    }
+
+    /// "count markers" of the facet list.
+    long long
+    facet_count(internal::LineReader &reader, long long &markers)
+    {
+      std::string line;
+      reader.require(line, "the facet list");
+      std::istringstream fh(line);
+      long long n_facets = -1;
+      if (!internal::parse(fh, n_facets) || n_facets < 0)
+        reader.fail("expected the facet count");
+      internal::parse(fh, markers);
+      return n_facets;
+    }
   } // namespace
 
   SurfaceMesh
@@ -56,32 +127,11 @@ namespace intact
   {
     internal::LineReader reader(path);
     SurfaceMesh s;
-    std::string line;
-    reader.require(line, "the node list");
-    long long first = 0;
-    {
-      std::istringstream h(line);
-      long long n = -1;
-      internal::parse(h, n);
-      if (n == 0)
-        {
-          // The nodes are in the .node file beside it.
-          const std::string node_path = path.substr(0, path.rfind('.')) + ".node";
-          internal::LineReader nodes(node_path);
-          std::string header;
-          nodes.require(header, "the node count");
-          read_nodes(nodes, header, s, first);
-        }
-      else
-        read_nodes(reader, line, s, first);
-    }
-    reader.require(line, "the facet list");
-    std::istringstream fh(line);
-    long long n_facets = -1, markers = 0;
-    if (!internal::parse(fh, n_facets) || n_facets < 0)
-      reader.fail("expected the facet count");
-    internal::parse(fh, markers);
+    const long long first = read_node_list(reader, path, s);
+    long long markers = 0;
+    const long long n_facets = facet_count(reader, markers);
     const auto n = static_cast<long long>(s.points.size());
+    std::string line;
     for (long long f = 0; f < n_facets; ++f)
       {
         reader.require(line, "facet " + std::to_string(f) + " of " + std::to_string(n_facets));
@@ -93,31 +143,52 @@ namespace intact
         long long tag = 0;
         if (markers != 0)
           internal::parse(in, tag);
-        std::string why;
-        const auto triangles = triangulate_polygon(s.points, polygon, why);
-        if (!triangles)
-          reader.fail("facet " + std::to_string(f) + ": " + why);
-        for (const auto &t : *triangles)
-          {
-            s.triangles.push_back(t);
-            s.tags.push_back(static_cast<int>(tag));
-            s.polygon_of.push_back(static_cast<std::uint32_t>(f));
-          }
+        add_polygon(reader, s, polygon, f, tag);
       }
-    // Holes (optional at the end of a file); regions are not needed.
-    if (reader.next(line))
+    read_holes(reader, s);
+    if (s.triangles.empty())
+      reader.fail("no facets");
+    return s;
+  }
+
+  SurfaceMesh
+  read_poly(const std::string &path)
+  {
+    internal::LineReader reader(path);
+    SurfaceMesh s;
+    const long long first = read_node_list(reader, path, s);
+    long long markers = 0;
+    const long long n_facets = facet_count(reader, markers);
+    const auto n = static_cast<long long>(s.points.size());
+    std::string line;
+    for (long long f = 0; f < n_facets; ++f)
       {
-        std::istringstream hh(line);
-        long long n_holes = 0;
-        if (!internal::parse(hh, n_holes) || n_holes < 0)
-          reader.fail("expected the hole count");
-        for (long long i = 0; i < n_holes; ++i)
+        const std::string what = "facet " + std::to_string(f) + " of " + std::to_string(n_facets);
+        reader.require(line, what);
+        std::istringstream head(line);
+        long long n_polygons = 0, n_holes = 0, tag = 0;
+        if (!internal::parse(head, n_polygons) || n_polygons < 1)
+          reader.fail(what + ": expected its polygon count");
+        internal::parse(head, n_holes);
+        if (markers != 0)
+          internal::parse(head, tag);
+        if (n_holes != 0)
+          reader.fail(what + " has " + std::to_string(n_holes) +
+                      " hole(s): intact needs facets without holes (give the holed facet as polygons)");
+        for (long long p = 0; p < n_polygons; ++p)
           {
-            reader.require(line, "hole " + std::to_string(i));
-            long long index = 0;
-            s.holes.push_back(indexed_point(reader, line, "hole " + std::to_string(i), index));
+            reader.require(line, what + ", polygon " + std::to_string(p));
+            std::istringstream in(line);
+            long long k = 0;
+            if (!internal::parse(in, k) || k < 1)
+              reader.fail(what + ", polygon " + std::to_string(p) + ": expected its corner count");
+            if (k < 3)
+              reader.fail(what + ", polygon " + std::to_string(p) + " has " + std::to_string(k) +
+                          " corner(s): segments and points inside facets are not supported");
+            add_polygon(reader, s, internal::read_polygon(reader, in, f, k, first, n, "node"), f, tag);
           }
       }
+    read_holes(reader, s);
     if (s.triangles.empty())
       reader.fail("no facets");
     return s;

@@ -17,7 +17,7 @@ namespace intact
   SurfaceMesh
   read_obj(const std::string &path);
 
-  /// Reads a surface by the extension of @p path (.off, .obj, .stl, .ply, .mesh or .smesh).
+  /// Reads a surface by the extension of @p path (.off, .obj, .stl, .ply, .mesh, .smesh or .poly).
   SurfaceMesh
   read_surface(const std::string &path);
 } // namespace intact

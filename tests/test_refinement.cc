@@ -102,6 +102,9 @@ BOOST_AUTO_TEST_CASE(cube_refined_to_a_size_keeps_its_boundary)
   const MeshRefinementReport r = refine_mesh(s, m, with_size(0.2));
   testing::check_recovered_mesh(s, m);
   BOOST_TEST(!r.refinement.point_limit_reached);
+  // The cube's recovery adds no point, so only refinement's and
+  // optimisation's points are there, and none was collapsed.
+  BOOST_TEST(r.optimization.collapsed == 0u);
   BOOST_TEST(r.refinement.inserted + r.optimization.inserted == m.points.size() - s.points.size());
   // A mesh of edge 0.2 in the unit cube has about 1.5 / 0.2^3 = 190 vertices.
   BOOST_TEST(m.points.size() > 60u);

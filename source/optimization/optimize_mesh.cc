@@ -3,6 +3,8 @@
 #include <intact/optimization/insert_in_cavity.h>
 #include <intact/optimization/optimize_mesh.h>
 #include <intact/optimization/smooth_vertex.h>
+#include <intact/mesh/vertex_star.h>
+#include <intact/recovery/collapse_point.h>
 
 #include <algorithm>
 #include <array>
@@ -82,6 +84,34 @@ namespace intact
         for (const VertexId v : free_vertices_of_poor_tets(domain, options.dihedral_bound))
           moved += smooth_vertex(domain.mesh, v, scratch, solver) ? 1 : 0;
         report.smoothed += moved;
+        // A free point still in a sliver after smoothing is trapped (its
+        // star has no better position): it leaves, if the cone that fills
+        // its star from a neighbour is better than the star.  Not the points
+        // refinement placed for a size: beside big boundary faces they are
+        // poor by necessity (tests/test_refinement.cc).
+        std::size_t collapsed = 0;
+        for (const VertexId v : free_vertices_of_poor_tets(domain, options.collapse_bound))
+          {
+            if ((v >= domain.n_recovered && !options.collapse_refinement_points) ||
+                domain.mesh.vertex_tet(v) == invalid_tet)
+              continue;
+            scratch.clear();
+            collect_vertex_star(domain.mesh, v, scratch);
+            double worst = 1.0;
+            bool ghost = false;
+            for (const TetId t : scratch)
+              {
+                ghost = ghost || domain.mesh.is_ghost(t);
+                const VertexId *w = domain.mesh.vertices(t);
+                if (!ghost)
+                  worst = std::min(worst, gamma_quality(domain.mesh.point(w[0]), domain.mesh.point(w[1]),
+                                                        domain.mesh.point(w[2]), domain.mesh.point(w[3])));
+              }
+            if (!ghost && collapse_point(domain.mesh, v, 0, worst).done)
+              ++collapsed;
+          }
+        report.collapsed += collapsed;
+        moved += collapsed;
         if (moved == 0 && inserted == 0 && flips.edge_removals == 0 && flips.flips_23 == 0)
           break;
       }

@@ -102,9 +102,10 @@ namespace intact
   } // namespace
 
   Collapse
-  collapse_point(TetMesh &mesh, const VertexId s, const unsigned int max_layers)
+  collapse_point(TetMesh &mesh, const VertexId s, const unsigned int max_layers, const double min_quality_to_beat)
   {
     Collapse result;
+    result.min_quality = min_quality_to_beat;
     std::vector<TetId> star;
     collect_vertex_star(mesh, s, star);
     std::set<TetId> cavity(star.begin(), star.end());

@@ -67,6 +67,7 @@ namespace intact
     DomainMesh domain;
     domain.mesh = build_from_tets(volume.points, volume.tets);
     domain.n_fixed = static_cast<VertexId>(surface.points.size());
+    domain.n_recovered = static_cast<VertexId>(volume.points.size());
     domain.vertex_size = vertex_sizes(surface, volume);
     std::unordered_set<std::uint64_t> input_edges;
     for (const auto &t : surface.triangles)

@@ -13,7 +13,10 @@ namespace intact
     const auto start = Clock::now();
     report.refinement = refine_interior(domain, options.refinement);
     const auto refined = Clock::now();
-    report.optimization = optimize_mesh(domain, options.optimization);
+    OptimizationOptions optimization = options.optimization;
+    if (options.refinement.size > 0)
+      optimization.collapse_refinement_points = false;
+    report.optimization = optimize_mesh(domain, optimization);
     report.seconds_refinement = std::chrono::duration<double>(refined - start).count();
     report.seconds_optimization = std::chrono::duration<double>(Clock::now() - refined).count();
     volume = extract_volume_mesh(domain);

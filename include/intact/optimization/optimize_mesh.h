@@ -15,6 +15,13 @@ namespace intact
   {
     /// Tets whose smallest dihedral angle is below this (degrees) are worked on.
     double dihedral_bound = 20.0;
+    /// An interior point the recovery left (id in [n_fixed, n_recovered)) in
+    /// a tet whose smallest dihedral angle stays below this (degrees) after
+    /// smoothing may be removed (collapse_point()).
+    double collapse_bound = 5.0;
+    /// Points placed by refinement may be removed too; refine_mesh() turns
+    /// this off when a size was asked for (the points are there for it).
+    bool collapse_refinement_points = true;
     /// Rounds of (flips, smoothing); a round that changes nothing ends early.
     unsigned int rounds = 4;
   };
@@ -24,12 +31,16 @@ namespace intact
     std::size_t edge_removals = 0, flips_23 = 0, smoothed = 0, rounds = 0;
     /// Points put into poor tets of three or four boundary vertices (remove_by_insertion()).
     std::size_t inserted = 0;
+    /// Free vertices removed by collapse_point() because no position helped them.
+    std::size_t collapsed = 0;
   };
 
   /**
    * Alternates improve_by_flips(), remove_by_insertion() on the tets below
    * the bound with three or four fixed vertices, and smooth_vertex() on every
-   * free vertex (id >= n_fixed) of a tet below the bound, in id order.  The boundary
+   * free vertex (id >= n_fixed) of a tet below the bound, in id order;
+   * a recovery point still in a tet below collapse_bound then collapses
+   * onto a neighbour if that raises its star's worst gamma-quality.  The boundary
    * is untouched: input vertices never move and constrained faces are
    * never flipped.
    */

@@ -32,8 +32,10 @@ namespace intact
    * matters when the star itself has no volume: two triangulations of a
    * planar quad, the boundary's and the interior's, with s between them.
    * The cavity may hold no constraint inside, no ghost and no vertex but s.
-   * Nothing changes when no cone qualifies.
+   * Nothing changes when no cone qualifies.  With @p min_quality_to_beat
+   * the cone's worst gamma-quality must also exceed it (the optimisation
+   * removes a trapped interior vertex only when that improves its star).
    */
   Collapse
-  collapse_point(TetMesh &mesh, VertexId s, unsigned int max_layers = 2);
+  collapse_point(TetMesh &mesh, VertexId s, unsigned int max_layers = 2, double min_quality_to_beat = 0);
 } // namespace intact

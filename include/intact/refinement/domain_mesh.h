@@ -29,6 +29,10 @@ namespace intact
     TetMesh mesh;
     /// Vertices [0, n_fixed) are the input vertices: on the boundary, never moved.
     VertexId n_fixed = 0;
+    /// Vertices [n_fixed, n_recovered) are the interior points the boundary
+    /// recovery left (suppressed Steiner points, where suppression put
+    /// them); later ones were placed by refinement.
+    VertexId n_recovered = 0;
     /// The local spacing at each vertex (the size field's samples).
     std::vector<double> vertex_size;
     /**

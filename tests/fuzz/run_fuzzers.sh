@@ -8,7 +8,7 @@ set -eu
 here=$(cd "$(dirname "$0")/../.." && pwd)
 seconds=${1:-600}
 shift || true
-extensions=${*:-off obj stl ply mesh smesh}
+extensions=${*:-off obj stl ply mesh smesh poly}
 out=$here/build-fuzz
 mkdir -p "$out"
 sources="base/exceptions.cc geometry/predicates.cc io/triangulate_polygon.cc io/read_off.cc io/read_obj.cc
@@ -31,6 +31,7 @@ for ext in $extensions; do
     stl) printf 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n' > "$seeds/tri.stl" ;;
     ply) printf 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' > "$seeds/tet.ply" ;;
     mesh) printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\nTriangles\n4\n1 3 2 1\n1 2 4 1\n1 4 3 1\n2 3 4 1\nEnd\n' > "$seeds/tet.mesh" ;;
+    poly) printf '4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n4 1\n1 0 1\n3 0 2 1\n1 0 2\n3 0 1 3\n1 0 3\n3 0 3 2\n1 0 4\n3 1 2 3\n1\n0 0.1 0.1 0.1\n' > "$seeds/tet.poly" ;;
     smesh) printf '4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n4 1\n3 0 2 1 1\n3 0 1 3 1\n3 0 3 2 1\n3 1 2 3 1\n0\n0\n' > "$seeds/tet.smesh" ;;
   esac
   corpus=$out/corpus_$ext

@@ -116,4 +116,7 @@ BOOST_AUTO_TEST_CASE(malformed_files_are_named)
   expect_error("MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 nan 0 0\n", "nan.mesh", "non-finite");
   expect_error("MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 0\nEnd\n", "empty.mesh",
                "needs Vertices and Triangles");
+  // A count whose product with the entry size overflows (found by fuzzing).
+  expect_error("MeshVersionFormatted 2\nDimension 3\nEdges\n9223372036854775807\n1 2 0\n", "huge.mesh",
+               "Edges entry 2: expected a number");
 }

@@ -102,8 +102,11 @@ namespace intact
               }
           }
         else if (const auto it = skipped.find(keyword); it != skipped.end())
-          for (long long i = 0; i < n * it->second; ++i)
-            number<double>(reader, in, line, keyword + " entry " + std::to_string(i / std::max(1, it->second) + 1));
+          // Entry by entry, not count * fields: a huge declared count would
+          // overflow the product (found by tests/fuzz/run_fuzzers.sh).
+          for (long long i = 0; i < n; ++i)
+            for (int j = 0; j < it->second; ++j)
+              number<double>(reader, in, line, keyword + " entry " + std::to_string(i + 1));
         else
           reader.fail("unknown MEDIT section '" + keyword + "'");
       }

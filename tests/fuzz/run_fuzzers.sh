@@ -16,7 +16,9 @@ sources="base/exceptions.cc geometry/predicates.cc io/triangulate_polygon.cc io/
          io/surface_checks.cc io/validate_surface.cc"
 for ext in $extensions; do
   target=$out/fuzz_$ext
-  if [ ! -x "$target" ] || [ "$here/tests/fuzz/fuzz_reader.cc" -nt "$target" ]; then
+  stale=$(find "$here/tests/fuzz/fuzz_reader.cc" "$here/source/io" "$here/source/base" "$here/source/geometry" \
+          "$here/include/intact/io" -newer "$target" 2>/dev/null | head -1)
+  if [ ! -x "$target" ] || [ -n "$stale" ]; then
     clang++ -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -DINTACT_FUZZ_EXTENSION="\".$ext\"" \
       -I"$here/include" -I"$here/source" -I/usr/lib/x86_64-linux-gnu/openmpi/include -I/usr/include/trilinos \
       "$here/tests/fuzz/fuzz_reader.cc" \

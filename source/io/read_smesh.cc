@@ -120,77 +120,78 @@ namespace intact
       internal::parse(fh, markers);
       return n_facets;
     }
+
+    /// The frame both TetGen formats share: nodes, the facet list (each
+    /// facet read by @p read_facet), holes.
+    template <typename ReadFacet>
+    SurfaceMesh
+    read_plc(const std::string &path, const ReadFacet &read_facet)
+    {
+      internal::LineReader reader(path);
+      SurfaceMesh s;
+      const long long first = read_node_list(reader, path, s);
+      long long markers = 0;
+      const long long n_facets = facet_count(reader, markers);
+      for (long long f = 0; f < n_facets; ++f)
+        read_facet(reader, s, f, n_facets, first, markers != 0);
+      read_holes(reader, s);
+      if (s.triangles.empty())
+        reader.fail("no facets");
+      return s;
+    }
   } // namespace
 
   SurfaceMesh
   read_smesh(const std::string &path)
   {
-    internal::LineReader reader(path);
-    SurfaceMesh s;
-    const long long first = read_node_list(reader, path, s);
-    long long markers = 0;
-    const long long n_facets = facet_count(reader, markers);
-    const auto n = static_cast<long long>(s.points.size());
-    std::string line;
-    for (long long f = 0; f < n_facets; ++f)
-      {
-        reader.require(line, "facet " + std::to_string(f) + " of " + std::to_string(n_facets));
-        std::istringstream in(line);
-        long long k = 0;
-        if (!internal::parse(in, k) || k < 3)
-          reader.fail("facet " + std::to_string(f) + ": expected a corner count of 3 or more");
-        const std::vector<VertexId> polygon = internal::read_polygon(reader, in, f, k, first, n, "node");
-        long long tag = 0;
-        if (markers != 0)
-          internal::parse(in, tag);
-        add_polygon(reader, s, polygon, f, tag);
-      }
-    read_holes(reader, s);
-    if (s.triangles.empty())
-      reader.fail("no facets");
-    return s;
+    return read_plc(path, [](internal::LineReader &reader, SurfaceMesh &s, const long long f, const long long n_facets,
+                             const long long first, const bool markers) {
+      std::string line;
+      reader.require(line, "facet " + std::to_string(f) + " of " + std::to_string(n_facets));
+      std::istringstream in(line);
+      long long k = 0;
+      if (!internal::parse(in, k) || k < 3)
+        reader.fail("facet " + std::to_string(f) + ": expected a corner count of 3 or more");
+      const auto n = static_cast<long long>(s.points.size());
+      const std::vector<VertexId> polygon = internal::read_polygon(reader, in, f, k, first, n, "node");
+      long long tag = 0;
+      if (markers)
+        internal::parse(in, tag);
+      add_polygon(reader, s, polygon, f, tag);
+    });
   }
 
   SurfaceMesh
   read_poly(const std::string &path)
   {
-    internal::LineReader reader(path);
-    SurfaceMesh s;
-    const long long first = read_node_list(reader, path, s);
-    long long markers = 0;
-    const long long n_facets = facet_count(reader, markers);
-    const auto n = static_cast<long long>(s.points.size());
-    std::string line;
-    for (long long f = 0; f < n_facets; ++f)
-      {
-        const std::string what = "facet " + std::to_string(f) + " of " + std::to_string(n_facets);
-        reader.require(line, what);
-        std::istringstream head(line);
-        long long n_polygons = 0, n_holes = 0, tag = 0;
-        if (!internal::parse(head, n_polygons) || n_polygons < 1)
-          reader.fail(what + ": expected its polygon count");
-        internal::parse(head, n_holes);
-        if (markers != 0)
-          internal::parse(head, tag);
-        if (n_holes != 0)
-          reader.fail(what + " has " + std::to_string(n_holes) +
-                      " hole(s): intact needs facets without holes (give the holed facet as polygons)");
-        for (long long p = 0; p < n_polygons; ++p)
-          {
-            reader.require(line, what + ", polygon " + std::to_string(p));
-            std::istringstream in(line);
-            long long k = 0;
-            if (!internal::parse(in, k) || k < 1)
-              reader.fail(what + ", polygon " + std::to_string(p) + ": expected its corner count");
-            if (k < 3)
-              reader.fail(what + ", polygon " + std::to_string(p) + " has " + std::to_string(k) +
-                          " corner(s): segments and points inside facets are not supported");
-            add_polygon(reader, s, internal::read_polygon(reader, in, f, k, first, n, "node"), f, tag);
-          }
-      }
-    read_holes(reader, s);
-    if (s.triangles.empty())
-      reader.fail("no facets");
-    return s;
+    return read_plc(path, [](internal::LineReader &reader, SurfaceMesh &s, const long long f, const long long n_facets,
+                             const long long first, const bool markers) {
+      const std::string what = "facet " + std::to_string(f) + " of " + std::to_string(n_facets);
+      std::string line;
+      reader.require(line, what);
+      std::istringstream head(line);
+      long long n_polygons = 0, n_holes = 0, tag = 0;
+      if (!internal::parse(head, n_polygons) || n_polygons < 1)
+        reader.fail(what + ": expected its polygon count");
+      internal::parse(head, n_holes);
+      if (markers)
+        internal::parse(head, tag);
+      if (n_holes != 0)
+        reader.fail(what + " has " + std::to_string(n_holes) +
+                    " hole(s): intact needs facets without holes (give the holed facet as polygons)");
+      const auto n = static_cast<long long>(s.points.size());
+      for (long long p = 0; p < n_polygons; ++p)
+        {
+          reader.require(line, what + ", polygon " + std::to_string(p));
+          std::istringstream in(line);
+          long long k = 0;
+          if (!internal::parse(in, k) || k < 1)
+            reader.fail(what + ", polygon " + std::to_string(p) + ": expected its corner count");
+          if (k < 3)
+            reader.fail(what + ", polygon " + std::to_string(p) + " has " + std::to_string(k) +
+                        " corner(s): segments and points inside facets are not supported");
+          add_polygon(reader, s, internal::read_polygon(reader, in, f, k, first, n, "node"), f, tag);
+        }
+    });
   }
 } // namespace intact

@@ -5,15 +5,18 @@
 // (dependencies.md: inverted cells make CG diverge), and so did Steiner
 // points relocated by 1e-16 (tets of volume 1e-18, negative once refined).
 //
-// Measured: the interpolation error falls at rate 1.9 (P1) and 2.9 (P2),
-// the finite element error only at about 1.0 (P1) and 2.4 (P2).  A mesh
-// of the boundary points alone is made of slivers, which refinement keeps;
-// optimal rates need the interior refinement of issue 6.  The thresholds
-// below are what this mesh gives, with a margin, not the element's optimum.
+// Measured on the boundary points alone (INTACT_POISSON_UNREFINED=1): the
+// finite element error falls at about 1.0 (P1) and 2.4 (P2), because that
+// mesh is made of slivers, which global refinement keeps.  After
+// refine_mesh() (issue 6: interior points, slivers removed) it falls at
+// 1.50 then 1.33 (P1) and 2.42 (P2); the interpolation error at 1.8 and 2.7.
+// The thresholds are those figures with a margin, not the element's optimum
+// (2 and 3), which a finer graded mesh would need.
 #define BOOST_TEST_MODULE dealii_poisson
 #include <intact/dealii/triangulation_from_mesh.h>
 #include <intact/io/read_off.h>
 #include <intact/recovery/recover_boundary.h>
+#include <intact/refinement/refine_mesh.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/grid/tria_accessor.h>
@@ -151,8 +154,10 @@ BOOST_AUTO_TEST_CASE(converges_at_the_element_order)
   const char *model = std::getenv("INTACT_POISSON_MODEL");
   const intact::SurfaceMesh s =
     intact::read_off(model ? std::string(model) : std::string(INTACT_CORPUS_DIR) + "/cgal/elephant.off");
-  const intact::BoundaryRecovery r = intact::recover_boundary(s);
+  intact::BoundaryRecovery r = intact::recover_boundary(s);
   BOOST_TEST_REQUIRE(r.report.success);
+  if (!std::getenv("INTACT_POISSON_UNREFINED"))
+    intact::refine_mesh(s, r.mesh); // issue 6: interior points, slivers removed
   for (const unsigned int degree : {1u, 2u})
     {
       Triangulation<3> tria;
@@ -173,7 +178,7 @@ BOOST_AUTO_TEST_CASE(converges_at_the_element_order)
             {
               const double rate = std::log2(previous / e.l2_error);
               BOOST_TEST_MESSAGE("  rate " << rate);
-              BOOST_TEST(rate > (degree == 1 ? 0.75 : 2.0));
+              BOOST_TEST(rate > (degree == 1 ? (std::getenv("INTACT_POISSON_UNREFINED") ? 0.75 : 1.15) : 2.2));
             }
           previous = e.l2_error;
         }

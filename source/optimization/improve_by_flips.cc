@@ -5,18 +5,15 @@
 #include <intact/recovery/flip_23.h>
 #include <intact/recovery/remove_edge.h>
 
+#include "optimization/tet_angle.h"
+
 #include <algorithm>
 
 namespace intact
 {
   namespace
   {
-    double
-    tet_min_dihedral(const TetMesh &mesh, const TetId t)
-    {
-      const VertexId *v = mesh.vertices(t);
-      return min_dihedral_angle(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
-    }
+    using internal::tet_min_dihedral;
 
     bool
     try_edge_removals(TetMesh &mesh, const TetId t, EdgeRing &ring)

@@ -6,6 +6,7 @@
 #include <intact/relocation/relocate_point.h>
 
 #include "mesh/orient_replacing.h"
+#include "optimization/tet_angle.h"
 
 #include <algorithm>
 
@@ -171,14 +172,9 @@ namespace intact
     {
       double worst = 180;
       for (const TetId u : tets)
-        {
-          const VertexId *w = mesh.vertices(u);
-          worst =
-            std::min(worst, min_dihedral_angle(mesh.point(w[0]), mesh.point(w[1]), mesh.point(w[2]), mesh.point(w[3])));
-        }
+        worst = std::min(worst, internal::tet_min_dihedral(mesh, u));
       return worst;
     }
-
   } // namespace
 
   CavityPoint
@@ -209,9 +205,7 @@ namespace intact
       return best;
     best.cavity = std::move(cavity);
     best.point = r.position;
-    best.min_dihedral = 180;
-    for (const Triangle3 &f : star.faces)
-      best.min_dihedral = std::min(best.min_dihedral, min_dihedral_angle(f[0], f[1], f[2], r.position));
+    best.min_dihedral = min_dihedral(star, r.position);
     best.min_gamma = min_quality(star, r.position);
     return best;
   }

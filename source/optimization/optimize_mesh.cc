@@ -3,8 +3,10 @@
 #include <intact/optimization/insert_in_cavity.h>
 #include <intact/optimization/optimize_mesh.h>
 #include <intact/optimization/smooth_vertex.h>
-#include <intact/mesh/vertex_star.h>
 #include <intact/recovery/collapse_point.h>
+#include <intact/recovery/relocate_suppressed.h>
+
+#include "optimization/tet_angle.h"
 
 #include <algorithm>
 #include <array>
@@ -24,9 +26,9 @@ namespace intact
         {
           if (mesh.is_deleted(t) || mesh.is_ghost(t))
             continue;
-          const VertexId *v = mesh.vertices(t);
-          if (!(min_dihedral_angle(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])) < bound))
+          if (!(internal::tet_min_dihedral(mesh, t) < bound))
             continue;
+          const VertexId *v = mesh.vertices(t);
           for (unsigned int i = 0; i < 4; ++i)
             if (v[i] >= domain.n_fixed)
               vertices.push_back(v[i]);
@@ -62,9 +64,7 @@ namespace intact
             const VertexId *v = mesh.vertices(t);
             const unsigned int fixed =
               (v[0] < domain.n_fixed) + (v[1] < domain.n_fixed) + (v[2] < domain.n_fixed) + (v[3] < domain.n_fixed);
-            if (fixed < 3 ||
-                !(min_dihedral_angle(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])) <
-                  options.dihedral_bound))
+            if (fixed < 3 || !(internal::tet_min_dihedral(mesh, t) < options.dihedral_bound))
               continue;
             // A tet of fixed vertices whose cavities admitted no point is
             // not tried again while it exists unchanged: the LPs on grown
@@ -95,19 +95,9 @@ namespace intact
             if ((v >= domain.n_recovered && !options.collapse_refinement_points) ||
                 domain.mesh.vertex_tet(v) == invalid_tet)
               continue;
-            scratch.clear();
-            collect_vertex_star(domain.mesh, v, scratch);
-            double worst = 1.0;
-            bool ghost = false;
-            for (const TetId t : scratch)
-              {
-                ghost = ghost || domain.mesh.is_ghost(t);
-                const VertexId *w = domain.mesh.vertices(t);
-                if (!ghost)
-                  worst = std::min(worst, gamma_quality(domain.mesh.point(w[0]), domain.mesh.point(w[1]),
-                                                        domain.mesh.point(w[2]), domain.mesh.point(w[3])));
-              }
-            if (!ghost && collapse_point(domain.mesh, v, 0, worst).done)
+            // A free vertex is on no ghost: the ghosts' faces are input triangles.
+            const double worst = min_quality(star_boundary(domain.mesh, v, scratch), domain.mesh.point(v));
+            if (collapse_point(domain.mesh, v, 0, worst).done)
               ++collapsed;
           }
         report.collapsed += collapsed;

@@ -1,10 +1,7 @@
-#include <intact/geometry/quality.h>
 #include <intact/mesh/vertex_star.h>
 #include <intact/optimization/smooth_vertex.h>
 #include <intact/relocation/relocate_point.h>
 #include <intact/relocation/smart_laplacian.h>
-
-#include <algorithm>
 
 namespace intact
 {
@@ -26,15 +23,9 @@ namespace intact
     // Both tries are judged by the worst dihedral angle of the star, the
     // objective of the whole optimisation (gamma alone let a move trade a
     // needle for a sliver: hole.off went from 9.3 to 1.2 degrees).
-    const auto worst_angle = [&star](const Point3 &x) {
-      double worst = 180;
-      for (const Triangle3 &f : star.faces)
-        worst = std::min(worst, min_dihedral_angle(f[0], f[1], f[2], x));
-      return worst;
-    };
     const Point3 p = mesh.point(v);
-    const double now = worst_angle(p);
-    if (const auto q = smart_laplacian(star, p); q && worst_angle(*q) > now)
+    const double now = min_dihedral(star, p);
+    if (const auto q = smart_laplacian(star, p); q && min_dihedral(star, *q) > now)
       {
         mesh.set_point(v, *q);
         return true;
@@ -48,7 +39,7 @@ namespace intact
     // that report alone proves little, and ASan found nothing on the
     // corpus; the non-determinism was real.  See doc/quality.md.
     const Relocation r = relocate_point(star, p, solver, {false, RegionPoint::chebyshev_centre});
-    if (r.status != Relocation::Status::moved || !(worst_angle(r.position) > now))
+    if (r.status != Relocation::Status::moved || !(min_dihedral(star, r.position) > now))
       return false;
     mesh.set_point(v, r.position);
     return true;

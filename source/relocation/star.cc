@@ -36,6 +36,15 @@ namespace intact
     return q;
   }
 
+  double
+  min_dihedral(const StarBoundary &star, const Point3 &p)
+  {
+    double worst = 180;
+    for (const Triangle3 &f : star.faces)
+      worst = std::min(worst, min_dihedral_angle(f[0], f[1], f[2], p));
+    return worst;
+  }
+
   Point3
   star_vertex_centroid(const StarBoundary &star)
   {

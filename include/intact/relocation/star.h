@@ -40,6 +40,10 @@ namespace intact
   double
   min_quality(const StarBoundary &star, const Point3 &p);
 
+  /// The smallest dihedral angle (degrees) of the tets (face, p); 0 if any is flat or inverted.
+  double
+  min_dihedral(const StarBoundary &star, const Point3 &p);
+
   /// The average of the distinct vertices of the star's faces.
   Point3
   star_vertex_centroid(const StarBoundary &star);

@@ -9,6 +9,7 @@ add_library(intact SHARED
   mesh/renumber_vertices.cc
   mesh/find_simplex.cc
   mesh/edge_ring.cc
+  mesh/locate_in_mesh.cc
   delaunay/spatial_sort.cc
   delaunay/locate_point.cc
   delaunay/insert_point.cc
@@ -81,6 +82,7 @@ set_target_properties(intact PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${P
 add_library(intact_dealii SHARED
   dealii/triangulation_from_mesh.cc
   dealii/mesh_from_triangulation.cc
+  dealii/transfer_field.cc
 )
 target_link_libraries(intact_dealii PUBLIC intact intact_dealii_private)
 target_compile_options(intact_dealii PRIVATE -Wall -Wextra)

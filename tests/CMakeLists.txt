@@ -97,3 +97,10 @@ add_test(NAME test_project_meshes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_
                                           $<TARGET_FILE:intact-mesh> $<TARGET_FILE:intact-check>
                                           ${PROJECT_SOURCE_DIR}/meshes ${CMAKE_CURRENT_BINARY_DIR}/project_meshes)
 set_tests_properties(test_project_meshes PROPERTIES LABELS "unit")
+
+# Field transfer between meshes for FE_SimplexP fields (issue 7).
+add_executable(test_field_transfer test_field_transfer.cc)
+target_link_libraries(test_field_transfer PRIVATE intact_dealii Boost::unit_test_framework)
+target_compile_definitions(test_field_transfer PRIVATE BOOST_TEST_DYN_LINK)
+add_test(NAME test_field_transfer COMMAND test_field_transfer --color_output=no --log_level=message)
+set_tests_properties(test_field_transfer PROPERTIES LABELS "unit")

@@ -46,6 +46,12 @@ add_library(intact SHARED
   optimization/insert_in_cavity.cc
   optimization/optimize_mesh.cc
   refinement/refine_mesh.cc
+  remesh/remesh_state.cc
+  remesh/relax_vertices.cc
+  remesh/find_cavities.cc
+  remesh/remesh_cavity.cc
+  remesh/optimize_region.cc
+  remesh/moving_mesh.cc
   io/triangulate_polygon.cc
   io/read_off.cc
   io/read_obj.cc

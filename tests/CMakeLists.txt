@@ -104,3 +104,4 @@ target_link_libraries(test_field_transfer PRIVATE intact_dealii Boost::unit_test
 target_compile_definitions(test_field_transfer PRIVATE BOOST_TEST_DYN_LINK)
 add_test(NAME test_field_transfer COMMAND test_field_transfer --color_output=no --log_level=message)
 set_tests_properties(test_field_transfer PROPERTIES LABELS "unit")
+intact_test(test_remesh)

@@ -1,0 +1,260 @@
+#include "remesh_state.h"
+
+#include <intact/base/exceptions.h>
+#include <intact/geometry/predicates.h>
+#include <intact/geometry/quality.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+
+namespace intact
+{
+  struct MovingMesh::State : remesh::RemeshState
+  {};
+
+  MovingMesh::MovingMesh(const VolumeMesh &mesh, const SurfaceMesh &surface)
+    : state_(std::make_unique<State>())
+  {
+    State &s = *state_;
+    if (mesh.points.size() < surface.points.size() || mesh.regions.size() != mesh.tets.size())
+      throw Error("MovingMesh: the mesh must have the surface's points first and one region per tet");
+    for (std::size_t i = 0; i < surface.points.size(); ++i)
+      if (mesh.points[i] != surface.points[i])
+        throw Error("MovingMesh: mesh point " + std::to_string(i) + " is not surface point " + std::to_string(i));
+    s.surface = surface;
+    s.n_surface = surface.points.size();
+    s.points = mesh.points;
+    s.vertex_tets.resize(mesh.points.size());
+    std::unordered_map<FaceKey, int, FaceKeyHash> faces;
+    for (const auto &t : surface.triangles)
+      faces[make_face_key(t[0], t[1], t[2])] = 0;
+    for (std::size_t i = 0; i < mesh.tets.size(); ++i)
+      {
+        const auto &t = mesh.tets[i];
+        for (const VertexId v : t)
+          if (v >= mesh.points.size())
+            throw Error("MovingMesh: tet " + std::to_string(i) + " names vertex " + std::to_string(v));
+        if (orient3d(s.points[t[0]], s.points[t[1]], s.points[t[2]], s.points[t[3]]) <= 0)
+          throw Error("MovingMesh: tet " + std::to_string(i) + " is not strictly positive");
+        s.add_tet(t, mesh.regions[i]);
+        for (unsigned int f = 0; f < 4; ++f)
+          if (auto it = faces.find(make_face_key(t[(f + 1) % 4], t[(f + 2) % 4], t[(f + 3) % 4])); it != faces.end())
+            ++it->second;
+      }
+    for (std::size_t k = 0; k < surface.triangles.size(); ++k)
+      {
+        const auto &t = surface.triangles[k];
+        if (faces[make_face_key(t[0], t[1], t[2])] == 0)
+          throw Error("MovingMesh: surface triangle " + std::to_string(k) + " is not a face of the mesh");
+        s.constrained.insert(make_face_key(t[0], t[1], t[2]));
+      }
+    for (VertexId v = static_cast<VertexId>(mesh.points.size()); v-- > s.n_surface;)
+      if (s.vertex_tets[v].empty())
+        s.free_vertices.push_back(v);
+  }
+
+  MovingMesh::~MovingMesh() = default;
+  MovingMesh::MovingMesh(MovingMesh &&) noexcept = default;
+  MovingMesh &
+  MovingMesh::operator=(MovingMesh &&) noexcept = default;
+
+  const SurfaceMesh &
+  MovingMesh::surface() const
+  {
+    return state_->surface;
+  }
+
+  std::size_t
+  MovingMesh::n_tets() const
+  {
+    return state_->n_live;
+  }
+
+  VolumeMesh
+  MovingMesh::volume() const
+  {
+    const State &s = *state_;
+    VolumeMesh out;
+    std::vector<VertexId> id(s.points.size(), invalid_vertex);
+    for (VertexId v = 0; v < s.points.size(); ++v)
+      if (v < s.n_surface || !s.vertex_tets[v].empty())
+        {
+          id[v] = static_cast<VertexId>(out.points.size());
+          out.points.push_back(s.points[v]);
+        }
+    for (TetId t = 0; t < s.tets.size(); ++t)
+      if (s.alive[t])
+        {
+          const auto &v = s.tets[t];
+          out.tets.push_back({id[v[0]], id[v[1]], id[v[2]], id[v[3]]});
+          out.regions.push_back(s.regions[t]);
+        }
+    return out;
+  }
+
+  namespace
+  {
+    double
+    worst_dihedral(const remesh::RemeshState &s, const std::vector<TetId> &tets)
+    {
+      double worst = 180;
+      for (const TetId t : tets)
+        if (s.alive[t])
+          {
+            const auto &v = s.tets[t];
+            worst = std::min(worst, min_dihedral_angle(s.points[v[0]], s.points[v[1]], s.points[v[2]], s.points[v[3]]));
+          }
+      return worst;
+    }
+
+    /// Remeshes every part of @p cavity, growing the parts that fail;
+    /// returns the parts and their meshes, or an empty list and a reason.
+    std::vector<std::pair<std::vector<TetId>, remesh::CavityMesh>>
+    remesh_parts(const remesh::RemeshState &s, std::vector<TetId> &cavity, const RemeshOptions &options,
+                 RemeshReport &report)
+    {
+      std::map<std::vector<TetId>, remesh::CavityMesh> done;
+      for (unsigned int growth = 0;; ++growth)
+        {
+          std::vector<std::pair<std::vector<TetId>, remesh::CavityMesh>> parts;
+          std::vector<TetId> grow, extra;
+          std::string failure;
+          if (!remesh::close_cavity(s, cavity, 8))
+            {
+              report.reason = "the cavity's boundary stays pinched (not a manifold) after 8 rounds of growth";
+              return {};
+            }
+          for (auto &part : remesh::cavity_components(s, cavity))
+            {
+              auto it = done.find(part);
+              if (it == done.end())
+                it = done.emplace(part, remesh::remesh_cavity(s, part, options)).first;
+              const remesh::CavityMesh &m = it->second;
+              // A part that fails, or meets the threshold only with more
+              // room, grows; the last growths accept a quality miss.
+              if (!m.ok)
+                {
+                  grow.insert(grow.end(), part.begin(), part.end());
+                  extra.insert(extra.end(), m.grow.begin(), m.grow.end());
+                  if (!m.ok)
+                    failure = m.failure + " (cavity of " + std::to_string(part.size()) + " tets)";
+                }
+              parts.emplace_back(std::move(part), m);
+            }
+          if (grow.empty())
+            return parts;
+          if (growth == options.max_growth)
+            {
+              report.reason = failure.empty() ? "the cavities could not be remeshed" : failure;
+              return {};
+            }
+          ++report.growth_steps;
+          remesh::grow_cavity(s, grow, 1);
+          cavity.insert(cavity.end(), grow.begin(), grow.end());
+          cavity.insert(cavity.end(), extra.begin(), extra.end());
+          std::sort(cavity.begin(), cavity.end());
+          cavity.erase(std::unique(cavity.begin(), cavity.end()), cavity.end());
+        }
+    }
+  } // namespace
+
+  RemeshReport
+  MovingMesh::move(const std::vector<VertexId> &vertices, const std::vector<Point3> &positions,
+                   const RemeshOptions &options)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    State &s = *state_;
+    if (vertices.size() != positions.size())
+      throw Error("MovingMesh::move: " + std::to_string(vertices.size()) + " vertices but " +
+                  std::to_string(positions.size()) + " positions");
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      {
+        if (vertices[i] >= s.n_surface)
+          throw Error("MovingMesh::move: vertex " + std::to_string(vertices[i]) + " is not a surface vertex");
+        for (const double x : positions[i])
+          if (!std::isfinite(x))
+            throw InvalidPointError(i, positions[i]);
+      }
+    RemeshReport report;
+    report.moved_vertices = vertices.size();
+    // Positions before the step, to undo it.
+    std::vector<std::pair<VertexId, Point3>> undo;
+    std::vector<Point3> displacement;
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      {
+        const VertexId v = vertices[i];
+        undo.emplace_back(v, s.points[v]);
+        displacement.push_back(
+          {positions[i][0] - s.points[v][0], positions[i][1] - s.points[v][1], positions[i][2] - s.points[v][2]});
+        s.points[v] = positions[i];
+      }
+    std::vector<VertexId> band;
+    for (const auto &[v, u] : remesh::relax_vertices(s, vertices, displacement, options))
+      {
+        undo.emplace_back(v, s.points[v]);
+        band.push_back(v);
+        for (int k = 0; k < 3; ++k)
+          s.points[v][k] += u[k];
+      }
+    report.relaxed_vertices = band.size();
+    std::vector<VertexId> touched = vertices;
+    touched.insert(touched.end(), band.begin(), band.end());
+    const std::vector<TetId> moved_tets = remesh::tets_of(s, touched);
+    std::vector<TetId> cavity = remesh::bad_tets(s, moved_tets, options.dihedral_threshold);
+    report.bad_tets = cavity.size();
+    std::vector<TetId> added;
+    if (!cavity.empty())
+      {
+        remesh::grow_cavity(s, cavity, options.cavity_layers);
+        auto parts = remesh_parts(s, cavity, options, report);
+        if (parts.empty())
+          {
+            for (const auto &[v, p] : undo) // nothing was committed: only the positions go back
+              s.points[v] = p;
+            report.status = RemeshStatus::failed;
+            report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            return report;
+          }
+        for (auto &[part, mesh] : parts)
+          {
+            ++report.cavities;
+            report.cavity_tets += part.size();
+            report.new_points += mesh.new_points.size();
+            const auto n = remesh::stitch_cavity(s, part, mesh);
+            added.insert(added.end(), n.begin(), n.end());
+          }
+        report.new_tets = added.size();
+      }
+    for (std::size_t k = 0; k < vertices.size(); ++k)
+      s.surface.points[vertices[k]] = positions[k];
+    // Optimise where the step left tets below the threshold: the new ones
+    // and the moved neighbourhood, with the free vertices around them.
+    std::vector<TetId> touched_tets = added;
+    for (const TetId t : moved_tets)
+      if (s.alive[t])
+        touched_tets.push_back(t);
+    std::sort(touched_tets.begin(), touched_tets.end());
+    touched_tets.erase(std::unique(touched_tets.begin(), touched_tets.end()), touched_tets.end());
+    if (!touched_tets.empty() && worst_dihedral(s, touched_tets) < options.dihedral_threshold)
+      {
+        const std::vector<TetId> improved =
+          remesh::optimize_region(s, remesh::bad_tets(s, touched_tets, options.dihedral_threshold), options);
+        if (!improved.empty())
+          {
+            ++report.optimized_regions;
+            touched_tets.insert(touched_tets.end(), improved.begin(), improved.end());
+          }
+      }
+    added = std::move(touched_tets);
+    report.worst_dihedral = worst_dihedral(s, added);
+    if (report.worst_dihedral < options.dihedral_threshold)
+      {
+        report.status = RemeshStatus::quality_missed;
+        report.reason = "worst dihedral angle " + std::to_string(report.worst_dihedral) + " below the threshold";
+      }
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+  }
+} // namespace intact

@@ -1,0 +1,195 @@
+// Local remeshing around a moving interface (issue 7): a solid (a hole)
+// moves inside a box; every step must keep the interface triangles as
+// faces with their exact new coordinates, leave only strictly positive
+// tets that fill exactly the fluid's volume, touch only a neighbourhood of
+// the solid, and undo itself completely when it cannot succeed.
+#define BOOST_TEST_MODULE remesh
+#include "test_support.h"
+
+#include <intact/base/exceptions.h>
+#include <intact/geometry/predicates.h>
+#include <intact/geometry/quality.h>
+#include <intact/recovery/boundary_constraints.h>
+#include <intact/recovery/recover_boundary.h>
+#include <intact/refinement/refine_mesh.h>
+#include <intact/remesh/moving_mesh.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <map>
+
+using namespace intact;
+
+namespace
+{
+  /// A box [-2, 2]^3 (tag 1) around a ball of radius 0.5 (tag 2, a hole).
+  SurfaceMesh
+  box_with_ball()
+  {
+    SurfaceMesh s = testing::radial_surface(2, [](const auto &) { return 0.5; });
+    for (int &t : s.tags)
+      t = 2;
+    const VertexId o = static_cast<VertexId>(s.points.size());
+    for (int i = 0; i < 8; ++i)
+      s.points.push_back({i & 1 ? 2.0 : -2.0, i & 2 ? 2.0 : -2.0, i & 4 ? 2.0 : -2.0});
+    const int quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+    for (const auto &q : quads)
+      {
+        s.triangles.push_back({o + q[0], o + q[1], o + q[2]});
+        s.triangles.push_back({o + q[0], o + q[2], o + q[3]});
+        s.tags.push_back(1);
+        s.tags.push_back(1);
+      }
+    return s;
+  }
+
+  MovingMesh
+  initial_mesh(const SurfaceMesh &s)
+  {
+    RecoveryOptions options;
+    options.holes = {{0, 0, 0}};
+    BoundaryRecovery r = recover_boundary(s, options);
+    BOOST_TEST_REQUIRE(r.report.success);
+    MeshRefinementOptions refine;
+    refine.refinement.size = 0.35;
+    refine_mesh(s, r.mesh, refine);
+    return MovingMesh(r.mesh, s);
+  }
+
+  /// The fluid's volume: the box's less the ball's (each shell's own sign).
+  double
+  enclosed_volume(const SurfaceMesh &s)
+  {
+    std::map<int, double> shell;
+    for (std::size_t k = 0; k < s.triangles.size(); ++k)
+      {
+        const auto &t = s.triangles[k];
+        shell[s.tags[k]] += signed_volume({0, 0, 0}, s.points[t[0]], s.points[t[1]], s.points[t[2]]);
+      }
+    return std::abs(shell[1]) - std::abs(shell[2]);
+  }
+
+  /// The properties a step promises, from the arrays alone.
+  void
+  check_mesh(const MovingMesh &m)
+  {
+    const VolumeMesh v = m.volume();
+    const SurfaceMesh &s = m.surface();
+    for (std::size_t i = 0; i < s.points.size(); ++i)
+      BOOST_REQUIRE(v.points[i] == s.points[i]); // the interface's exact coordinates
+    std::map<FaceKey, int> faces;
+    double volume = 0;
+    for (const auto &t : v.tets)
+      {
+        BOOST_REQUIRE_EQUAL(orient3d(v.points[t[0]], v.points[t[1]], v.points[t[2]], v.points[t[3]]), 1);
+        for (unsigned int f = 0; f < 4; ++f)
+          ++faces[make_face_key(t[(f + 1) % 4], t[(f + 2) % 4], t[(f + 3) % 4])];
+        volume += signed_volume(v.points[t[0]], v.points[t[1]], v.points[t[2]], v.points[t[3]]);
+      }
+    std::map<FaceKey, int> input;
+    for (const auto &t : s.triangles)
+      {
+        const FaceKey k = make_face_key(t[0], t[1], t[2]);
+        ++input[k];
+        BOOST_REQUIRE_MESSAGE(faces[k] == 1, "surface triangle " << k[0] << " " << k[1] << " " << k[2]
+                                                                  << " is a face of " << faces[k] << " tets");
+      }
+    for (const auto &[k, n] : faces)
+      {
+        BOOST_REQUIRE(n <= 2);
+        if (n == 1)
+          BOOST_REQUIRE(input.count(k)); // no other boundary face: no Steiner point on the surface
+      }
+    BOOST_CHECK_CLOSE(volume, enclosed_volume(s), 1e-8); // no overlap, no gap
+  }
+
+  /// The ball's vertices (tag 2) and their positions after a shift by @p d.
+  std::pair<std::vector<VertexId>, std::vector<Point3>>
+  shifted_ball(const MovingMesh &m, const Point3 &d)
+  {
+    std::vector<VertexId> ids;
+    std::vector<Point3> to;
+    const SurfaceMesh &s = m.surface();
+    std::vector<char> seen(s.points.size(), 0);
+    for (std::size_t k = 0; k < s.triangles.size(); ++k)
+      if (s.tags[k] == 2)
+        for (const VertexId v : s.triangles[k])
+          if (!seen[v]++)
+            {
+              ids.push_back(v);
+              to.push_back({s.points[v][0] + d[0], s.points[v][1] + d[1], s.points[v][2] + d[2]});
+            }
+    return {ids, to};
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(the_mesh_is_taken_as_it_is)
+{
+  const MovingMesh m = initial_mesh(box_with_ball());
+  check_mesh(m);
+}
+
+BOOST_AUTO_TEST_CASE(a_ball_moving_further_than_an_element_keeps_its_faces)
+{
+  MovingMesh m = initial_mesh(box_with_ball());
+  const std::size_t n = m.n_tets();
+  // 0.4 per step: more than the ball's own edges (about 0.3), so the
+  // first layer of tets would invert without remeshing.
+  std::size_t spoilt = 0;
+  for (int step = 0; step < 6; ++step)
+    {
+      // Back and forth: x goes 0.3, 0.6, 0.3, 0, -0.3, 0 and stays 0.9 from the wall.
+      const double dx = step < 2 || step == 5 ? 0.3 : -0.3;
+      const auto [ids, to] = shifted_ball(m, {dx, 0.15 * (step % 2 ? -1 : 1), 0.05});
+      RemeshOptions options;
+      const RemeshReport r = m.move(ids, to, options);
+      BOOST_TEST_MESSAGE("step " << step << ": bad " << r.bad_tets << ", " << r.cavities << " cavities of "
+                                 << r.cavity_tets << " tets -> " << r.new_tets << " tets, " << r.new_points
+                                 << " new points, growth " << r.growth_steps << ", optimised " << r.optimized_regions << ", worst dihedral "
+                                 << r.worst_dihedral << ", " << r.seconds << " s, " << r.reason);
+      BOOST_TEST_REQUIRE((r.status != RemeshStatus::failed));
+      spoilt += r.bad_tets;
+      BOOST_TEST(r.cavity_tets < n / 2); // local
+      check_mesh(m);
+    }
+  BOOST_TEST(spoilt > 0u); // the moves did spoil tets: the remeshing was needed
+}
+
+BOOST_AUTO_TEST_CASE(an_impossible_move_changes_nothing)
+{
+  MovingMesh m = initial_mesh(box_with_ball());
+  const VolumeMesh before = m.volume();
+  // Through the box's wall: the ball's triangles would cross fixed faces.
+  const auto [ids, to] = shifted_ball(m, {1.8, 0, 0});
+  const RemeshReport r = m.move(ids, to);
+  BOOST_TEST((r.status == RemeshStatus::failed));
+  BOOST_TEST(!r.reason.empty());
+  BOOST_TEST_MESSAGE("refused: " << r.reason);
+  const VolumeMesh after = m.volume();
+  BOOST_TEST((after.points == before.points));
+  BOOST_TEST((after.tets == before.tets));
+  check_mesh(m);
+}
+
+BOOST_AUTO_TEST_CASE(bad_arguments_are_refused_by_name)
+{
+  MovingMesh m = initial_mesh(box_with_ball());
+  const VertexId free_vertex = static_cast<VertexId>(m.surface().points.size());
+  BOOST_CHECK_THROW(m.move({free_vertex}, {{0, 0, 0}}), Error);
+  BOOST_CHECK_THROW(m.move({0}, {{std::nan(""), 0, 0}}), Error);
+  BOOST_CHECK_THROW(m.move({0, 1}, {{0, 0, 0}}), Error);
+}
+
+BOOST_AUTO_TEST_CASE(the_same_moves_give_the_same_mesh)
+{
+  MovingMesh a = initial_mesh(box_with_ball()), b = initial_mesh(box_with_ball());
+  for (int step = 0; step < 2; ++step)
+    {
+      const auto [ids, to] = shifted_ball(a, {0.25, 0, 0});
+      a.move(ids, to);
+      b.move(ids, to);
+    }
+  BOOST_TEST((a.volume().points == b.volume().points));
+  BOOST_TEST((a.volume().tets == b.volume().tets));
+}

@@ -11,3 +11,7 @@ add_dependencies(intact-check intact_gmsh)
 install(TARGETS intact-check RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_include_directories(intact-mesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(intact-check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The FSI time loop (issue 7): remesh, check, transfer, solve, every step.
+add_executable(fsi-moving-interface fsi_moving_interface/fsi_moving_interface.cc)
+target_link_libraries(fsi-moving-interface PRIVATE intact_dealii)

@@ -158,9 +158,24 @@ namespace intact::remesh
   {
     for (unsigned int round = 0; round < rounds; ++round)
       {
+        // A tet outside whose every neighbour is inside is a pocket: in.
+        std::unordered_set<TetId> in(cavity.begin(), cavity.end());
+        std::vector<TetId> pockets;
+        for (const TetId t : cavity)
+          for (unsigned int f = 0; f < 4; ++f)
+            if (const TetId n = state.neighbour(t, f); n != invalid_tet && !in.count(n))
+              {
+                bool enclosed = true;
+                for (unsigned int g = 0; g < 4 && enclosed; ++g)
+                  if (const TetId m = state.neighbour(n, g); m != invalid_tet && !in.count(m))
+                    enclosed = false;
+                if (enclosed)
+                  pockets.push_back(n);
+              }
         const std::vector<VertexId> pinched = pinched_vertices(state, cavity);
-        if (pinched.empty())
+        if (pinched.empty() && pockets.empty())
           return true;
+        cavity.insert(cavity.end(), pockets.begin(), pockets.end());
         for (const VertexId v : pinched)
           cavity.insert(cavity.end(), state.vertex_tets[v].begin(), state.vertex_tets[v].end());
         std::sort(cavity.begin(), cavity.end());

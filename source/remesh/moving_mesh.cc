@@ -116,14 +116,15 @@ namespace intact
                  RemeshReport &report)
     {
       std::map<std::vector<TetId>, remesh::CavityMesh> done;
+      unsigned int layers = 0; // growths by a layer, beside those by crossed tets
       for (unsigned int growth = 0;; ++growth)
         {
           std::vector<std::pair<std::vector<TetId>, remesh::CavityMesh>> parts;
           std::vector<TetId> grow, extra;
           std::string failure;
-          if (!remesh::close_cavity(s, cavity, 8))
+          if (!remesh::close_cavity(s, cavity, 32))
             {
-              report.reason = "the cavity's boundary stays pinched (not a manifold) after 8 rounds of growth";
+              report.reason = "the cavity's boundary stays pinched (not a manifold) after 32 rounds of growth";
               return {};
             }
           for (auto &part : remesh::cavity_components(s, cavity))
@@ -132,26 +133,31 @@ namespace intact
               if (it == done.end())
                 it = done.emplace(part, remesh::remesh_cavity(s, part, options)).first;
               const remesh::CavityMesh &m = it->second;
-              // A part that fails, or meets the threshold only with more
-              // room, grows; the last growths accept a quality miss.
+              // A part that the moved surface crosses takes in the tets it
+              // crosses; a part that fails otherwise grows by a layer.
               if (!m.ok)
                 {
-                  grow.insert(grow.end(), part.begin(), part.end());
-                  extra.insert(extra.end(), m.grow.begin(), m.grow.end());
-                  if (!m.ok)
-                    failure = m.failure + " (cavity of " + std::to_string(part.size()) + " tets)";
+                  failure = m.failure + " (cavity of " + std::to_string(part.size()) + " tets)";
+                  if (!m.grow.empty())
+                    extra.insert(extra.end(), m.grow.begin(), m.grow.end());
+                  else
+                    grow.insert(grow.end(), part.begin(), part.end());
                 }
               parts.emplace_back(std::move(part), m);
             }
-          if (grow.empty())
+          if (grow.empty() && extra.empty())
             return parts;
-          if (growth == options.max_growth)
+          if (layers == options.max_growth || growth == options.max_growth + 16)
             {
-              report.reason = failure.empty() ? "the cavities could not be remeshed" : failure;
+              report.reason = failure;
               return {};
             }
           ++report.growth_steps;
-          remesh::grow_cavity(s, grow, 1);
+          if (!grow.empty())
+            {
+              ++layers;
+              remesh::grow_cavity(s, grow, 1);
+            }
           cavity.insert(cavity.end(), grow.begin(), grow.end());
           cavity.insert(cavity.end(), extra.begin(), extra.end());
           std::sort(cavity.begin(), cavity.end());

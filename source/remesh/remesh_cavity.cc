@@ -160,6 +160,26 @@ namespace intact::remesh
       }
     if (!map_regions(c, recovered.mesh, result.failure))
       return result;
+    // The new tets must fill what the old ones did, counted with their
+    // signs (inverted ones negative).  They do not when the motion folded
+    // old tets over tets outside the cavity: the cavity's faces then bound
+    // a region other than the one its tets stand for, and it must grow.
+    double old_volume = 0, new_volume = 0, scale = 0;
+    for (const TetId t : cavity)
+      {
+        const auto &v = state.tets[t];
+        const double w = signed_volume(state.points[v[0]], state.points[v[1]], state.points[v[2]], state.points[v[3]]);
+        old_volume += w;
+        scale += std::abs(w);
+      }
+    for (const auto &v : recovered.mesh.tets)
+      new_volume += signed_volume(recovered.mesh.points[v[0]], recovered.mesh.points[v[1]], recovered.mesh.points[v[2]],
+                                  recovered.mesh.points[v[3]]);
+    if (std::abs(new_volume - old_volume) > 1e-9 * scale)
+      {
+        result.failure = "the cavity's faces bound another region than its tets (folded by the motion)";
+        return result;
+      }
     if (options.refine)
       refine_mesh(c.surface, recovered.mesh, options.refinement);
     result.global = std::move(c.global);

@@ -105,3 +105,8 @@ target_compile_definitions(test_field_transfer PRIVATE BOOST_TEST_DYN_LINK)
 add_test(NAME test_field_transfer COMMAND test_field_transfer --color_output=no --log_level=message)
 set_tests_properties(test_field_transfer PROPERTIES LABELS "unit")
 intact_test(test_remesh)
+
+# The FSI time loop, a short run (issue 7).
+add_test(NAME test_fsi_demo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_fsi_demo.sh
+                                    $<TARGET_FILE:fsi-moving-interface> ${CMAKE_CURRENT_BINARY_DIR}/fsi_demo)
+set_tests_properties(test_fsi_demo PROPERTIES LABELS "unit")

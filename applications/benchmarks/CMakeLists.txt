@@ -7,3 +7,7 @@ target_link_libraries(intact-bench-delaunay PRIVATE intact CGAL::CGAL)
 
 add_executable(intact-bench-relocation bench_relocation.cc)
 target_link_libraries(intact-bench-relocation PRIVATE intact CGAL::CGAL)
+
+# Local remeshing against meshing the whole domain again (issue 7).
+add_executable(intact-bench-remesh bench_remesh.cc)
+target_link_libraries(intact-bench-remesh PRIVATE intact)

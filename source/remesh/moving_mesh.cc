@@ -214,7 +214,10 @@ namespace intact
     if (!cavity.empty())
       {
         remesh::grow_cavity(s, cavity, options.cavity_layers);
+        const auto found = std::chrono::steady_clock::now();
+        report.seconds_relax_and_find = std::chrono::duration<double>(found - start).count();
         auto parts = remesh_parts(s, cavity, options, report);
+        report.seconds_cavities = std::chrono::duration<double>(std::chrono::steady_clock::now() - found).count();
         if (parts.empty())
           {
             for (const auto &[v, p] : undo) // nothing was committed: only the positions go back
@@ -245,8 +248,10 @@ namespace intact
     touched_tets.erase(std::unique(touched_tets.begin(), touched_tets.end()), touched_tets.end());
     if (!touched_tets.empty() && worst_dihedral(s, touched_tets) < options.dihedral_threshold)
       {
+        const auto optimizing = std::chrono::steady_clock::now();
         const std::vector<TetId> improved =
           remesh::optimize_region(s, remesh::bad_tets(s, touched_tets, options.dihedral_threshold), options);
+        report.seconds_optimize = std::chrono::duration<double>(std::chrono::steady_clock::now() - optimizing).count();
         if (!improved.empty())
           {
             ++report.optimized_regions;

@@ -79,6 +79,9 @@ namespace intact
     /// neighbourhood's tets.
     double worst_dihedral = 180;
     double seconds = 0;
+    /// Parts of it: motion, relaxation and the search for bad tets; the
+    /// cavities (recovery, refinement, growth, stitching); the optimisation.
+    double seconds_relax_and_find = 0, seconds_cavities = 0, seconds_optimize = 0;
   };
 
   /**

@@ -113,9 +113,9 @@ main(int argc, char **argv)
         }
     }
   const bool have_tetgen = std::system(("command -v " + tetgen + " > /dev/null 2>&1").c_str()) == 0;
-  std::cout << "scale  tets      step_median_s  step_max_s  cavity_tets  whole_intact_s  whole/step  "
-               "whole_tetgen_pYQ_s  tetgen/step\n";
-  std::vector<double> medians;
+  std::cout << "scale  tets      step_median_s  step_max_s  cavity_tets  us_per_cavity_tet  whole_intact_s  "
+               "whole/step  recovery_intact_s  recovery_tetgen_pYQ_s\n";
+  std::vector<double> medians, per_tet;
   for (const int k : scales)
     {
       fsi::ChannelWithBody g = fsi::make_channel_with_body(4.0 * k, k, k, 2 * size, 3);
@@ -126,7 +126,7 @@ main(int argc, char **argv)
       intact::RemeshOptions options;
       options.refinement.refinement.size = size;
       std::vector<double> times;
-      double cavity = 0;
+      double cavity = 0, total = 0;
       for (unsigned int step = 1; step <= steps; ++step)
         {
           const intact::RemeshReport r = moving.move(g.body_vertices, fsi::body_positions(g, step), options);
@@ -136,6 +136,7 @@ main(int argc, char **argv)
               return 3;
             }
           times.push_back(r.seconds);
+          total += r.seconds;
           if (std::getenv("INTACT_BENCH_VERBOSE"))
             std::cerr << "  scale " << k << " step " << step << ": " << r.seconds << " s (find " << r.seconds_relax_and_find
                       << ", cavities " << r.seconds_cavities << ", optimise " << r.seconds_optimize << "), cavity "
@@ -150,16 +151,18 @@ main(int argc, char **argv)
       // remeshing would have to.
       const intact::Point3 hole = centroid(fsi::body_positions(g, steps));
       const auto start = Clock::now();
-      mesh_domain(moving.surface(), hole, size, ignored);
+      double recovery = 0;
+      mesh_domain(moving.surface(), hole, size, recovery);
       const double whole = seconds_since(start);
+      per_tet.push_back(1e6 * total / std::max(1.0, cavity));
       const double tg = have_tetgen ? run_tetgen(tetgen, moving.surface(), hole) : -1;
       std::cout << std::setw(5) << k << "  " << std::setw(8) << tets << "  " << std::setw(13) << median << "  "
-                << std::setw(10) << sorted.back() << "  " << std::setw(11) << cavity / steps << "  " << std::setw(14)
-                << whole << "  " << std::setw(10) << whole / median << "  " << std::setw(18) << tg << "  "
-                << std::setw(11) << (tg > 0 ? tg / median : 0) << std::endl;
+                << std::setw(10) << sorted.back() << "  " << std::setw(11) << cavity / steps << "  " << std::setw(17)
+                << per_tet.back() << "  " << std::setw(14) << whole << "  " << std::setw(10) << whole / median << "  "
+                << std::setw(17) << recovery << "  " << std::setw(21) << tg << std::endl;
     }
-  if (medians.size() > 1)
-    std::cout << "step time ratio scale " << scales[1] << " / scale " << scales[0] << ": " << medians[1] / medians[0]
-              << "\n";
+  for (std::size_t i = 1; i < medians.size(); ++i)
+    std::cout << "scale " << scales[i] << " / scale " << scales[0] << ": median step time ratio "
+              << medians[i] / medians[0] << ", time per cavity tet ratio " << per_tet[i] / per_tet[0] << "\n";
   return 0;
 }

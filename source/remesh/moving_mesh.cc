@@ -96,6 +96,16 @@ namespace intact
 
   namespace
   {
+    /// The live ones of @p tets, sorted, each once (slots are reused).
+    std::vector<TetId>
+    live(const remesh::RemeshState &s, std::vector<TetId> tets)
+    {
+      std::sort(tets.begin(), tets.end());
+      tets.erase(std::unique(tets.begin(), tets.end()), tets.end());
+      tets.erase(std::remove_if(tets.begin(), tets.end(), [&](const TetId t) { return !s.alive[t]; }), tets.end());
+      return tets;
+    }
+
     double
     worst_dihedral(const remesh::RemeshState &s, const std::vector<TetId> &tets)
     {
@@ -207,7 +217,10 @@ namespace intact
     report.relaxed_vertices = band.size();
     std::vector<VertexId> touched = vertices;
     touched.insert(touched.end(), band.begin(), band.end());
-    const std::vector<TetId> moved_tets = remesh::tets_of(s, touched);
+    std::vector<TetId> moved_tets = remesh::tets_of(s, touched);
+    // The tets an earlier step left below the threshold are looked at again.
+    moved_tets.insert(moved_tets.end(), s.pending_bad.begin(), s.pending_bad.end());
+    moved_tets = live(s, moved_tets);
     std::vector<TetId> cavity = remesh::bad_tets(s, moved_tets, options.dihedral_threshold);
     report.bad_tets = cavity.size();
     std::vector<TetId> added;
@@ -246,18 +259,24 @@ namespace intact
         touched_tets.push_back(t);
     std::sort(touched_tets.begin(), touched_tets.end());
     touched_tets.erase(std::unique(touched_tets.begin(), touched_tets.end()), touched_tets.end());
-    if (!touched_tets.empty() && worst_dihedral(s, touched_tets) < options.dihedral_threshold)
+    // A few rounds: each works on what the previous one left below the
+    // threshold, and stops when it cannot raise the worst angle.
+    const auto optimizing = std::chrono::steady_clock::now();
+    for (unsigned int round = 0; round < 3; ++round)
       {
-        const auto optimizing = std::chrono::steady_clock::now();
-        const std::vector<TetId> improved =
-          remesh::optimize_region(s, remesh::bad_tets(s, touched_tets, options.dihedral_threshold), options);
-        report.seconds_optimize = std::chrono::duration<double>(std::chrono::steady_clock::now() - optimizing).count();
-        if (!improved.empty())
-          {
-            ++report.optimized_regions;
-            touched_tets.insert(touched_tets.end(), improved.begin(), improved.end());
-          }
+        std::vector<TetId> bad = remesh::bad_tets(s, live(s, touched_tets), options.dihedral_threshold);
+        if (bad.empty())
+          break;
+        const std::vector<TetId> improved = remesh::optimize_region(s, std::move(bad), options);
+        if (improved.empty())
+          break;
+        ++report.optimized_regions;
+        touched_tets.insert(touched_tets.end(), improved.begin(), improved.end());
       }
+    report.seconds_optimize = std::chrono::duration<double>(std::chrono::steady_clock::now() - optimizing).count();
+    touched_tets = live(s, touched_tets);
+    // What is still below the threshold is taken up again by the next step.
+    s.pending_bad = remesh::bad_tets(s, touched_tets, options.dihedral_threshold);
     added = std::move(touched_tets);
     report.worst_dihedral = worst_dihedral(s, added);
     if (report.worst_dihedral < options.dihedral_threshold)

@@ -33,6 +33,9 @@ namespace intact::remesh
     std::vector<VertexId> free_vertices;
     std::unordered_set<FaceKey, FaceKeyHash> constrained;
     std::size_t n_live = 0;
+    /// Tets the last step left below the threshold (their slots may have
+    /// been reused since: the next step checks them again).
+    std::vector<TetId> pending_bad;
 
     /// The tet across face @p f (opposite vertex f) of @p t, or invalid_tet.
     TetId

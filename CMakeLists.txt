@@ -65,6 +65,13 @@ install(TARGETS intact EXPORT intactTargets
 install(TARGETS intact_gmsh LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT intactTargets NAMESPACE intact::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/intact)
+# The deal.II hand-off (triangulations, field transfer) is a component of its
+# own, intact::intact_dealii: only its consumers need deal.II.
+install(TARGETS intact_dealii intact_dealii_private EXPORT intactDealiiTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT intactDealiiTargets NAMESPACE intact::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/intact)
 configure_package_config_file(cmake/intactConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/intactConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/intact)

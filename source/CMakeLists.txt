@@ -84,13 +84,16 @@ target_link_options(intact PRIVATE -Wl,--as-needed)
 set_target_properties(intact PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
 # The hand-off to deal.II is a library of its own: its headers include
-# deal.II, which the core's never do.  Built in the tree (not installed yet).
+# deal.II, which the core's never do; installed as intact::intact_dealii.
 add_library(intact_dealii SHARED
   dealii/triangulation_from_mesh.cc
   dealii/mesh_from_triangulation.cc
   dealii/transfer_field.cc
 )
 target_link_libraries(intact_dealii PUBLIC intact intact_dealii_private)
+# Installed beside libintact, which it finds there even when the consumer's
+# own run path is a RUNPATH (deal.II links with new dtags), not inherited.
+set_target_properties(intact_dealii PROPERTIES INSTALL_RPATH "$ORIGIN")
 target_compile_options(intact_dealii PRIVATE -Wall -Wextra)
 
 # Reading Gmsh files goes through the Gmsh SDK, in a library of its own so

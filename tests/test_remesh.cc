@@ -23,24 +23,40 @@ using namespace intact;
 
 namespace
 {
-  /// A box [-2, 2]^3 (tag 1) around a ball of radius 0.5 (tag 2, a hole).
+  /// A box [-2, 2]^3 (tag 1, each face an 8 x 8 grid of triangle pairs)
+  /// around a ball of radius 0.5 (tag 2, a hole).
   SurfaceMesh
   box_with_ball()
   {
     SurfaceMesh s = testing::radial_surface(2, [](const auto &) { return 0.5; });
     for (int &t : s.tags)
       t = 2;
-    const VertexId o = static_cast<VertexId>(s.points.size());
-    for (int i = 0; i < 8; ++i)
-      s.points.push_back({i & 1 ? 2.0 : -2.0, i & 2 ? 2.0 : -2.0, i & 4 ? 2.0 : -2.0});
-    const int quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
-    for (const auto &q : quads)
-      {
-        s.triangles.push_back({o + q[0], o + q[1], o + q[2]});
-        s.triangles.push_back({o + q[0], o + q[2], o + q[3]});
-        s.tags.push_back(1);
-        s.tags.push_back(1);
-      }
+    std::map<Point3, VertexId> index;
+    auto vertex = [&](const Point3 &p) {
+      auto [it, fresh] = index.emplace(p, static_cast<VertexId>(s.points.size()));
+      if (fresh)
+        s.points.push_back(p);
+      return it->second;
+    };
+    const int n = 8;
+    for (int axis = 0; axis < 3; ++axis)
+      for (const double side : {-2.0, 2.0})
+        for (int i = 0; i < n; ++i)
+          for (int j = 0; j < n; ++j)
+            {
+              auto at = [&](int a, int b) {
+                Point3 p{};
+                p[axis] = side;
+                p[(axis + 1) % 3] = -2 + 4.0 * a / n;
+                p[(axis + 2) % 3] = -2 + 4.0 * b / n;
+                return vertex(p);
+              };
+              const VertexId a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+              s.triangles.push_back({a, b, c});
+              s.triangles.push_back({a, c, d});
+              s.tags.push_back(1);
+              s.tags.push_back(1);
+            }
     return s;
   }
 
@@ -57,17 +73,19 @@ namespace
     return MovingMesh(r.mesh, s);
   }
 
-  /// The fluid's volume: the box's less the ball's (each shell's own sign).
+  /// The fluid's volume: the box's (64) less the ball's, from its
+  /// consistently oriented triangles.
   double
   enclosed_volume(const SurfaceMesh &s)
   {
-    std::map<int, double> shell;
+    double ball = 0;
     for (std::size_t k = 0; k < s.triangles.size(); ++k)
-      {
-        const auto &t = s.triangles[k];
-        shell[s.tags[k]] += signed_volume({0, 0, 0}, s.points[t[0]], s.points[t[1]], s.points[t[2]]);
-      }
-    return std::abs(shell[1]) - std::abs(shell[2]);
+      if (s.tags[k] == 2)
+        {
+          const auto &t = s.triangles[k];
+          ball += signed_volume({0, 0, 0}, s.points[t[0]], s.points[t[1]], s.points[t[2]]);
+        }
+    return 64 - std::abs(ball);
   }
 
   /// The properties a step promises, from the arrays alone.

@@ -8,6 +8,7 @@
 // -pYQ, recovery only, when the program is there) in the same run.
 //
 // usage: intact-bench-remesh [--size H] [--steps N] [--scales 1,2,4] [--tetgen PATH]
+//                            [--layers L] [--rounds R]   (RemeshOptions::cavity_layers, optimisation rounds)
 #include "../fsi_moving_interface/channel_with_body.h"
 
 #include <intact/recovery/recover_boundary.h>
@@ -88,8 +89,10 @@ main(int argc, char **argv)
 {
   double size = 0.2;
   unsigned int steps = 10;
-  std::vector<int> scales = {1, 2, 4};
+  std::vector<double> scales = {1, 2, 4};
   std::string tetgen = "tetgen";
+  intact::RemeshOptions defaults;
+  unsigned int layers = defaults.cavity_layers, rounds = defaults.refinement.optimization.rounds;
   for (int i = 1; i + 1 < argc; i += 2)
     {
       const std::string a = argv[i], v = argv[i + 1];
@@ -99,34 +102,41 @@ main(int argc, char **argv)
         steps = std::stoul(v);
       else if (a == "--tetgen")
         tetgen = v;
+      else if (a == "--layers")
+        layers = std::stoul(v);
+      else if (a == "--rounds")
+        rounds = std::stoul(v);
       else if (a == "--scales")
         {
           scales.clear();
           std::stringstream ss(v);
           for (std::string x; std::getline(ss, x, ',');)
-            scales.push_back(std::stoi(x));
+            scales.push_back(std::stod(x));
         }
       else
         {
-          std::cerr << "usage: intact-bench-remesh [--size H] [--steps N] [--scales 1,2,4] [--tetgen PATH]\n";
+          std::cerr << "usage: intact-bench-remesh [--size H] [--steps N] [--scales 1,2,4] [--tetgen PATH] [--layers L] "
+                       "[--rounds R]\n";
           return 1;
         }
     }
   const bool have_tetgen = std::system(("command -v " + tetgen + " > /dev/null 2>&1").c_str()) == 0;
   std::cout << "scale  tets      step_median_s  step_max_s  cavity_tets  us_per_cavity_tet  whole_intact_s  "
-               "whole/step  recovery_intact_s  recovery_tetgen_pYQ_s\n";
+               "whole/step  recovery_intact_s  recovery_tetgen_pYQ_s  worst_dihedral\n";
   std::vector<double> medians, per_tet;
-  for (const int k : scales)
+  for (const double k : scales)
     {
-      fsi::ChannelWithBody g = fsi::make_channel_with_body(4.0 * k, k, k, 2 * size, 3);
+      fsi::ChannelWithBody g = fsi::make_channel_with_body(4 * k, k, k, 2 * size, 3);
       g.body_centre = {1.5, 0.5 * k, 0.5 * k};
       double ignored = 0;
       intact::MovingMesh moving(mesh_domain(g.surface, centroid(g.body_reference), size, ignored), g.surface);
       const std::size_t tets = moving.n_tets();
       intact::RemeshOptions options;
       options.refinement.refinement.size = size;
+      options.cavity_layers = layers;
+      options.refinement.optimization.rounds = rounds;
       std::vector<double> times;
-      double cavity = 0, total = 0;
+      double cavity = 0, total = 0, worst = 180;
       for (unsigned int step = 1; step <= steps; ++step)
         {
           const intact::RemeshReport r = moving.move(g.body_vertices, fsi::body_positions(g, step), options);
@@ -136,6 +146,7 @@ main(int argc, char **argv)
               return 3;
             }
           times.push_back(r.seconds);
+          worst = std::min(worst, r.worst_dihedral);
           total += r.seconds;
           if (std::getenv("INTACT_BENCH_VERBOSE"))
             std::cerr << "  scale " << k << " step " << step << ": " << r.seconds << " s (find " << r.seconds_relax_and_find
@@ -159,7 +170,7 @@ main(int argc, char **argv)
       std::cout << std::setw(5) << k << "  " << std::setw(8) << tets << "  " << std::setw(13) << median << "  "
                 << std::setw(10) << sorted.back() << "  " << std::setw(11) << cavity / steps << "  " << std::setw(17)
                 << per_tet.back() << "  " << std::setw(14) << whole << "  " << std::setw(10) << whole / median << "  "
-                << std::setw(17) << recovery << "  " << std::setw(21) << tg << std::endl;
+                << std::setw(17) << recovery << "  " << std::setw(21) << tg << "  " << std::setw(13) << worst << std::endl;
     }
   for (std::size_t i = 1; i < medians.size(); ++i)
     std::cout << "scale " << scales[i] << " / scale " << scales[0] << ": median step time ratio "

@@ -37,6 +37,23 @@ namespace intact::remesh
     return bad;
   }
 
+  std::vector<TetId>
+  free_vertex_stars(const RemeshState &state, const std::vector<TetId> &bad)
+  {
+    std::vector<VertexId> free;
+    for (const TetId t : bad)
+      for (const VertexId v : state.tets[t])
+        if (v >= state.n_surface)
+          free.push_back(v);
+    std::sort(free.begin(), free.end());
+    free.erase(std::unique(free.begin(), free.end()), free.end());
+    std::vector<TetId> cavity = tets_of(state, free);
+    cavity.insert(cavity.end(), bad.begin(), bad.end());
+    std::sort(cavity.begin(), cavity.end());
+    cavity.erase(std::unique(cavity.begin(), cavity.end()), cavity.end());
+    return cavity;
+  }
+
   void
   grow_cavity(const RemeshState &state, std::vector<TetId> &cavity, const unsigned int layers)
   {

@@ -226,6 +226,7 @@ namespace intact
     std::vector<TetId> added;
     if (!cavity.empty())
       {
+        cavity = remesh::free_vertex_stars(s, cavity);
         remesh::grow_cavity(s, cavity, options.cavity_layers);
         const auto found = std::chrono::steady_clock::now();
         report.seconds_relax_and_find = std::chrono::duration<double>(found - start).count();

@@ -12,6 +12,7 @@
 #include <intact/recovery/recover_boundary.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <unordered_map>
 #include <unordered_set>
@@ -113,6 +114,20 @@ namespace intact::remesh
       out.regions.resize(kept);
       return true;
     }
+
+    double
+    mean_edge_length(const RemeshState &state, const std::vector<TetId> &cavity)
+    {
+      double sum = 0;
+      for (const TetId t : cavity)
+        for (unsigned int i = 0; i < 4; ++i)
+          for (unsigned int j = i + 1; j < 4; ++j)
+            {
+              const Point3 &a = state.points[state.tets[t][i]], &b = state.points[state.tets[t][j]];
+              sum += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+            }
+      return sum / (6.0 * std::max<std::size_t>(1, cavity.size()));
+    }
   } // namespace
 
   CavityMesh
@@ -181,7 +196,15 @@ namespace intact::remesh
         return result;
       }
     if (options.refine)
-      refine_mesh(c.surface, recovered.mesh, options.refinement);
+      {
+        // Without a size of its own, the cavity keeps the one it had: a
+        // mesh refined to size H has a mean edge length of about 0.92 H
+        // (measured on a refined box), so H is 1.1 times the old tets' mean.
+        MeshRefinementOptions refinement = options.refinement;
+        if (refinement.refinement.size <= 0)
+          refinement.refinement.size = 1.1 * mean_edge_length(state, cavity);
+        refine_mesh(c.surface, recovered.mesh, refinement);
+      }
     result.global = std::move(c.global);
     result.new_points.assign(recovered.mesh.points.begin() + n_points, recovered.mesh.points.end());
     result.tets = std::move(recovered.mesh.tets);

@@ -67,6 +67,15 @@ namespace intact::remesh
   std::vector<TetId>
   bad_tets(const RemeshState &state, const std::vector<TetId> &candidates, double threshold);
 
+  /**
+   * @p bad and every tet of a free vertex of a tet in @p bad (sorted): the
+   * free vertices of bad tets are then inside the cavity, where the
+   * remeshing replaces them, instead of fixed on its boundary, where no
+   * new tet could move them.
+   */
+  std::vector<TetId>
+  free_vertex_stars(const RemeshState &state, const std::vector<TetId> &bad);
+
   /// Adds @p layers layers of face neighbours to @p cavity (kept sorted).
   void
   grow_cavity(const RemeshState &state, std::vector<TetId> &cavity, unsigned int layers);

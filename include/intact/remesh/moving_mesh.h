@@ -5,7 +5,8 @@
  *
  * The interface vertices move; the free vertices near them follow by a
  * discrete harmonic extension of the motion; tets that are then inverted
- * or worse than a threshold are grown into cavities, and each cavity is
+ * or worse than a threshold, with the stars of their free vertices, are
+ * grown into cavities, and each cavity is
  * meshed again through the boundary recovery engine (recover_boundary(),
  * the paper's Algorithm 1) with its own boundary and the interface
  * triangles inside it as the input surface.  So the cavity faces and the
@@ -39,7 +40,8 @@ namespace intact
     /// Tets of the moved neighbourhood with a dihedral angle below this
     /// (degrees), or not strictly positive, are remeshed.
     double dihedral_threshold = 5.0;
-    /// Layers of face neighbours added around the bad tets at first.
+    /// Layers of face neighbours added at first around the bad tets and
+    /// the stars of their free vertices.
     unsigned int cavity_layers = 1;
     /// How many times a cavity that cannot be remeshed grows by a layer.
     unsigned int max_growth = 6;
@@ -49,6 +51,8 @@ namespace intact
     unsigned int relax_sweeps = 20;
     /// Refine and optimise inside each cavity after recovery (issue 6).
     bool refine = true;
+    /// Without refinement.refinement.size, a cavity is refined to the size
+    /// of the tets it replaces (1.1 times their mean edge length).
     MeshRefinementOptions refinement;
   };
 

@@ -352,7 +352,9 @@ namespace
         if (!options.quiet)
           std::cout << "step " << step << ": " << mesh.tets.size() << " tets, cavity " << last_remesh.cavity_tets
                     << " -> " << last_remesh.new_tets << " tets, remesh " << std::fixed << std::setprecision(3)
-                    << last_remesh.seconds << " s, worst dihedral " << std::setprecision(2) << mesh_worst
+                    << last_remesh.seconds << " s"
+                    << (last_remesh.substeps > 1 ? " in " + std::to_string(last_remesh.substeps) + " substeps" : "")
+                    << ", worst dihedral " << std::setprecision(2) << mesh_worst
                     << std::defaultfloat << ", interface exact (" << moving->surface().triangles.size()
                     << " triangles), transferred " << transfer.points << " values (" << transfer.outside
                     << " outside), CG " << iterations << ", step "

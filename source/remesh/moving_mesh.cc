@@ -180,6 +180,53 @@ namespace intact
   MovingMesh::move(const std::vector<VertexId> &vertices, const std::vector<Point3> &positions,
                    const RemeshOptions &options)
   {
+    RemeshReport report = move_once(vertices, positions, options);
+    if (report.status != RemeshStatus::failed || options.max_substeps < 2)
+      return report;
+    // A move too large to remesh in one go is made in two halves (the
+    // positions interpolated linearly), each of which may halve again.
+    // If the halves fail too, the mesh must be as before: keep a copy.
+    // O(mesh), but only on this rare path.
+    const State before = *state_;
+    const State &s = *state_;
+    std::vector<Point3> middle(positions.size());
+    for (std::size_t i = 0; i < positions.size(); ++i)
+      for (int d = 0; d < 3; ++d)
+        middle[i][d] = 0.5 * (s.points[vertices[i]][d] + positions[i][d]);
+    RemeshOptions half = options;
+    half.max_substeps = options.max_substeps / 2;
+    RemeshReport first = move(vertices, middle, half);
+    RemeshReport second;
+    if (first.status != RemeshStatus::failed)
+      second = move(vertices, positions, half);
+    if (first.status == RemeshStatus::failed || second.status == RemeshStatus::failed)
+      {
+        *state_ = before;
+        report.reason += "; in halves too: " + (first.status == RemeshStatus::failed ? first.reason : second.reason);
+        return report;
+      }
+    second.substeps = first.substeps + second.substeps;
+    second.moved_vertices = report.moved_vertices;
+    for (const RemeshReport *r : {&first, &report})
+      {
+        second.relaxed_vertices += r->relaxed_vertices;
+        second.bad_tets += r->bad_tets;
+        second.cavities += r->cavities;
+        second.cavity_tets += r->cavity_tets;
+        second.new_tets += r->new_tets;
+        second.new_points += r->new_points;
+        second.growth_steps += r->growth_steps;
+        second.optimized_regions += r->optimized_regions;
+        second.seconds += r->seconds;
+      }
+    second.worst_dihedral = std::min(first.worst_dihedral, second.worst_dihedral);
+    return second;
+  }
+
+  RemeshReport
+  MovingMesh::move_once(const std::vector<VertexId> &vertices, const std::vector<Point3> &positions,
+                        const RemeshOptions &options)
+  {
     const auto start = std::chrono::steady_clock::now();
     State &s = *state_;
     if (vertices.size() != positions.size())

@@ -49,6 +49,9 @@ namespace intact
     unsigned int relax_layers = 3;
     /// Jacobi sweeps of the harmonic extension of the motion.
     unsigned int relax_sweeps = 20;
+    /// A move that fails is made in 2 halves, each of which may halve
+    /// again, up to this many substeps in all (1: never).
+    unsigned int max_substeps = 4;
     /// Refine and optimise inside each cavity after recovery (issue 6).
     bool refine = true;
     /// Without refinement.refinement.size, a cavity is refined to the size
@@ -77,8 +80,10 @@ namespace intact
     std::size_t cavities = 0, cavity_tets = 0, new_tets = 0, new_points = 0;
     /// Layers added beyond cavity_layers because a cavity failed first.
     std::size_t growth_steps = 0;
-    /// 1 if the optimisation after stitching changed the mesh.
+    /// Optimisation rounds that changed the mesh.
     std::size_t optimized_regions = 0;
+    /// Substeps the move was made in (more than 1 when it had to be halved).
+    std::size_t substeps = 1;
     /// Worst dihedral angle (degrees) over the new tets and the moved
     /// neighbourhood's tets.
     double worst_dihedral = 180;
@@ -111,7 +116,9 @@ namespace intact
 
     /**
      * Moves surface vertex @p vertices[i] to @p positions[i], relaxes the
-     * free vertices near them and remeshes where needed.  Throws
+     * free vertices near them and remeshes where needed; a move that
+     * cannot be remeshed at once is made in halves (options.max_substeps).
+     * Throws
      * intact::Error for a vertex that is not a surface vertex or a
      * position that is not finite; every other failure is a
      * RemeshStatus::failed report, with the mesh unchanged.
@@ -134,6 +141,11 @@ namespace intact
     n_tets() const;
 
   private:
+    /// One attempt at the whole move (move() halves it when this fails).
+    RemeshReport
+    move_once(const std::vector<VertexId> &vertices, const std::vector<Point3> &positions,
+              const RemeshOptions &options);
+
     struct State;
     std::unique_ptr<State> state_;
   };

@@ -37,6 +37,7 @@ add_library(intact SHARED
   recovery/remove_exterior.cc
   recovery/suppress_steiner_point.cc
   recovery/suppression_order.cc
+  recovery/remesh_locked_point.cc
   recovery/relocate_suppressed.cc
   recovery/recover_boundary.cc
   refinement/domain_mesh.cc

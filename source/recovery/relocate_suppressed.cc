@@ -7,6 +7,7 @@
 #include <intact/recovery/flip_23.h>
 #include <intact/recovery/remove_edge.h>
 #include <intact/recovery/relocate_suppressed.h>
+#include <intact/recovery/remesh_locked_point.h>
 
 namespace intact
 {
@@ -141,6 +142,7 @@ namespace intact
     // Unlocking costs LPs and flips for every pending point: a few passes
     // settle what they can, more only repeat the same refusals.
     constexpr unsigned int max_unlock_passes = 6;
+    constexpr std::size_t max_points_to_remesh = 16;
     unsigned int unlock_passes = 0;
     for (unsigned int round = 0; round < max_rounds && !pending.empty(); ++round)
       {
@@ -185,12 +187,29 @@ namespace intact
                 }
               else
                 kept.push_back(v);
+            // Meshing a neighbourhood again costs a recovery each: it is for
+            // the last few points, not for hundreds (CAD planes, which it
+            // does not rescue anyway).
+            const bool remesh = kept.size() <= max_points_to_remesh;
             for (const VertexId v : kept)
-              unlocked = unlock_by_moving_neighbours(mesh, bc, v, solver) ||
-                         unlock_by_flips(mesh, v, solver, result.face_swaps) ||
-                         unlock_by_restarring(mesh, v, solver) || unlocked;
+              {
+                if (mesh.vertex_tet(v) == invalid_tet) // remeshed away with a neighbour's cavity
+                  continue;
+                std::vector<VertexId> removed;
+                const bool done = unlock_by_moving_neighbours(mesh, bc, v, solver) ||
+                                  unlock_by_flips(mesh, v, solver, result.face_swaps) ||
+                                  unlock_by_restarring(mesh, v, solver) ||
+                                  (remesh && remesh_locked_point(mesh, bc, v, removed));
+                for (const VertexId x : removed)
+                  bc.steiner[bc.steiner_of_vertex.at(x)].state = SteinerState::interior;
+                result.remeshed += !removed.empty();
+                unlocked = done || unlocked;
+              }
             if (!unlocked)
               break;
+            kept.erase(std::remove_if(kept.begin(), kept.end(),
+                                      [&](const VertexId x) { return mesh.vertex_tet(x) == invalid_tet; }),
+                       kept.end());
             pending.swap(kept);
             continue;
           }

@@ -75,6 +75,8 @@ namespace intact
     unsigned int face_swaps = 0;
     /// Locked points removed from the mesh by collapse_point().
     unsigned int collapsed = 0;
+    /// Locked points whose neighbourhood was meshed again (remesh_locked_point()).
+    unsigned int remeshed = 0;
     /// Points that could not be moved at all.
     std::vector<VertexId> remaining;
   };

@@ -19,6 +19,10 @@ namespace intact
   {
     /// Nesting depth of remesh_locked_point() in this thread.
     thread_local unsigned int depth = 0;
+    /// Layers a locked point's star grows by, at most (boot.obj needs 5),
+    /// and the largest cavity tried.
+    constexpr unsigned int max_layers = 5;
+    constexpr std::size_t max_cavity = 400;
 
     struct DepthGuard
     {
@@ -171,10 +175,10 @@ namespace intact
     const DepthGuard guard;
     std::vector<TetId> cavity;
     collect_vertex_star(mesh, v, cavity);
-    for (unsigned int layers = 1; layers <= 3; ++layers)
+    for (unsigned int layers = 1; layers <= max_layers; ++layers)
       {
         grow(mesh, cavity);
-        if (cavity.size() > 400)
+        if (cavity.size() > max_cavity)
           return false;
         if (try_cavity(mesh, bc, cavity, removed))
           return true;

@@ -24,7 +24,7 @@
 namespace intact
 {
   /**
-   * Replaces the star of @p v, grown by 1 to 3 layers of real tets across
+   * Replaces the star of @p v, grown by 1 to 5 layers of real tets across
    * unconstrained faces, by a fresh recovery of its boundary, if that
    * succeeds with no flat tet (gamma >= min_relocated_quality), loses no
    * vertex but Steiner points of @p bc (every other one is kept), and

@@ -1,4 +1,5 @@
-// The paper's edge configuration of Fig. 3 with exact coordinates: the
+// The paper's edge configuration of Fig. 3 and facet configuration of Fig. 7
+// with exact coordinates: the
 // suppression orders and the locked points they leave (§3.1.2), then the
 // relocation rounds (§4) that open every flat tet.
 #define BOOST_TEST_MODULE steiner_suppression
@@ -15,6 +16,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
+#include <map>
 
 using namespace intact;
 
@@ -137,4 +139,122 @@ BOOST_AUTO_TEST_CASE(four_of_six_orders_leave_two_locked_points)
   } while (std::next_permutation(order.begin(), order.end()));
   BOOST_TEST(two_locked == 4u);
   BOOST_TEST(one_locked == 2u);
+}
+
+namespace
+{
+  /// Tet A B C D whose facet ABC (z = 0) holds four Steiner points with the
+  /// weights of the paper's Fig. 7a: S1 and S4 have 3 Steiner neighbours,
+  /// S2 and S3 have 2 (S2 and S3 do not share a subface).
+  struct FacetWithFourSteinerPoints
+  {
+    SurfaceMesh surface;
+    TetMesh mesh;
+    BoundaryConstraints bc;
+    std::vector<int> regions;
+    static constexpr VertexId A = 0, B = 1, C = 2, D = 3, S1 = 4, S2 = 5, S3 = 6, S4 = 7;
+
+    FacetWithFourSteinerPoints()
+    {
+      surface.points = {{0, 0, 0}, {6, 0, 0}, {3, 6, 0}, {3, 2, 4}};
+      surface.triangles = {{A, B, C}, {A, B, D}, {B, C, D}, {C, A, D}};
+      std::vector<Point3> points = surface.points;
+      points.insert(points.end(), {{3.2, 2, 0}, {3.6, 3.4, 0}, {2.2, 1.2, 0}, {2, 2.6, 0}});
+      // The subfaces of ABC, each with apex D.
+      const std::array<VertexId, 3> subfaces[9] = {{A, B, S3},  {B, S1, S3}, {S1, S4, S3}, {S4, A, S3}, {B, C, S2},
+                                                   {C, S4, S2}, {S4, S1, S2}, {S1, B, S2}, {C, A, S4}};
+      std::vector<std::array<VertexId, 4>> tets;
+      for (const auto &f : subfaces)
+        {
+          std::array<VertexId, 4> t{f[0], f[1], f[2], D};
+          if (orient3d(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) < 0)
+            std::swap(t[0], t[1]);
+          tets.push_back(t);
+        }
+      mesh = build_from_tets(points, tets);
+      bc = BoundaryConstraints::from_surface(surface);
+      for (const VertexId s : {S1, S2, S3, S4})
+        {
+          bc.add_steiner(s, SteinerKind::face, 0);
+          bc.facet_steiner[0].push_back(s);
+        }
+      std::vector<TetId> scratch;
+      auto constrain = [&](VertexId a, VertexId b, VertexId c, std::uint32_t facet) {
+        set_face_constrained(mesh, find_face(mesh, a, b, c, scratch));
+        bc.subfaces[make_face_key(a, b, c)] = facet;
+      };
+      for (const auto &f : subfaces)
+        constrain(f[0], f[1], f[2], 0);
+      constrain(A, B, D, 1);
+      constrain(B, C, D, 2);
+      constrain(C, A, D, 3);
+      for (const auto &e : {std::array<VertexId, 2>{A, B}, {B, C}, {C, A}, {A, D}, {B, D}, {C, D}})
+        BOOST_REQUIRE(mark_edge_constrained(mesh, e[0], e[1], scratch));
+      const RegionAssignment r = remove_exterior(mesh, bc, surface, regions);
+      BOOST_REQUIRE(r.problem.empty());
+      BOOST_REQUIRE_EQUAL(r.n_regions, 1u);
+    }
+
+    /// Suppresses in @p order; returns the points locked afterwards.
+    std::vector<VertexId>
+    suppress(const std::vector<VertexId> &order, FeasibleRegionSolver &solver)
+    {
+      for (const VertexId s : order)
+        {
+          const Suppression r = suppress_steiner_point(mesh, bc, surface, s, regions);
+          BOOST_REQUIRE_MESSAGE(r.done, r.reason);
+        }
+      std::vector<VertexId> locked;
+      std::vector<TetId> scratch;
+      for (const VertexId s : {S1, S2, S3, S4})
+        if (is_locked(mesh, s, solver, scratch))
+          locked.push_back(s);
+      return locked;
+    }
+  };
+} // namespace
+
+BOOST_AUTO_TEST_CASE(fig7_weights_and_the_weighted_order)
+{
+  FacetWithFourSteinerPoints m;
+  std::vector<TetId> scratch;
+  const unsigned int expected[4] = {3, 2, 2, 3};
+  for (const VertexId s : {m.S1, m.S2, m.S3, m.S4})
+    BOOST_TEST(steiner_weight(m.mesh, m.bc, 0, s, scratch) == expected[s - m.S1]);
+  FeasibleRegionSolver solver;
+  // Ascending weight, ties by id: S2, S3, S1, S4.
+  // The paper (§3.2.2, Fig. 7b): the weighted order leaves 2 locked
+  // points, S1 and S4.
+  const auto locked = m.suppress({m.S2, m.S3, m.S1, m.S4}, solver);
+  BOOST_TEST(locked == (std::vector<VertexId>{m.S1, m.S4}), boost::test_tools::per_element());
+  for (const auto &t : m.surface.triangles)
+    BOOST_TEST(is_face_constrained(m.mesh, find_face(m.mesh, t[0], t[1], t[2], scratch)));
+  const RelocationRounds r = relocate_suppressed(m.mesh, m.bc, {m.S2, m.S3, m.S1, m.S4}, solver);
+  BOOST_TEST(r.remaining.empty());
+  BOOST_TEST(check_validity(m.mesh).valid());
+}
+
+BOOST_AUTO_TEST_CASE(fig7_all_24_orders)
+{
+  std::vector<VertexId> order = {4, 5, 6, 7};
+  std::map<std::size_t, unsigned int> by_locked;
+  do
+    {
+      FacetWithFourSteinerPoints m;
+      FeasibleRegionSolver solver;
+      ++by_locked[m.suppress(order, solver).size()];
+      const RelocationRounds r = relocate_suppressed(m.mesh, m.bc, order, solver);
+      BOOST_TEST(r.remaining.empty());
+      BOOST_TEST(check_validity(m.mesh).valid());
+  } while (std::next_permutation(order.begin(), order.end()));
+  for (const auto &[n, count] : by_locked)
+    BOOST_TEST_MESSAGE(count << " of 24 orders leave " << n << " locked points");
+  // The paper counts 20 of 24 orders with 3 locked points for its
+  // suppression (Fig. 7c).  Ours re-triangulates each fan by exact ear
+  // clipping and locks fewer: 8 orders leave 3, 15 leave 2 and one leaves
+  // 1 (measured; a change here is a change of the suppression).  The
+  // weighted order's 2 is still at or below 23 of the 24.
+  BOOST_TEST(by_locked[3] == 8u);
+  BOOST_TEST(by_locked[2] == 15u);
+  BOOST_TEST(by_locked[1] == 1u);
 }

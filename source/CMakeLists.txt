@@ -32,11 +32,13 @@ add_library(intact SHARED
   recovery/recover_segment.cc
   recovery/boundary_constraints.cc
   recovery/split_edge.cc
+  recovery/split_face.cc
   recovery/collapse_point.cc
   recovery/recover_facet.cc
   recovery/remove_exterior.cc
   recovery/suppress_steiner_point.cc
   recovery/suppression_order.cc
+  recovery/equal_weight_point.cc
   recovery/remesh_locked_point.cc
   recovery/relocate_suppressed.cc
   recovery/recover_boundary.cc

@@ -8,6 +8,7 @@
 #include <intact/mesh/check_validity.h>
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/find_simplex.h>
+#include <intact/recovery/equal_weight_point.h>
 #include <intact/recovery/relocate_suppressed.h>
 #include <intact/recovery/remove_exterior.h>
 #include <intact/recovery/suppress_steiner_point.h>
@@ -143,26 +144,24 @@ BOOST_AUTO_TEST_CASE(four_of_six_orders_leave_two_locked_points)
 
 namespace
 {
-  /// Tet A B C D whose facet ABC (z = 0) holds four Steiner points with the
-  /// weights of the paper's Fig. 7a: S1 and S4 have 3 Steiner neighbours,
-  /// S2 and S3 have 2 (S2 and S3 do not share a subface).
-  struct FacetWithFourSteinerPoints
+  /// Tet A B C D whose facet ABC (z = 0) holds Steiner points S1, S2, ...
+  /// (vertices 4, 5, ...) on the given subfaces, each with apex D: a
+  /// semi-constrained mesh after facet recovery.
+  struct SubdividedFacet
   {
     SurfaceMesh surface;
     TetMesh mesh;
     BoundaryConstraints bc;
     std::vector<int> regions;
-    static constexpr VertexId A = 0, B = 1, C = 2, D = 3, S1 = 4, S2 = 5, S3 = 6, S4 = 7;
+    std::vector<VertexId> steiner;
+    static constexpr VertexId A = 0, B = 1, C = 2, D = 3;
 
-    FacetWithFourSteinerPoints()
+    SubdividedFacet(const std::vector<Point3> &points_on_abc, const std::vector<std::array<VertexId, 3>> &subfaces)
     {
       surface.points = {{0, 0, 0}, {6, 0, 0}, {3, 6, 0}, {3, 2, 4}};
       surface.triangles = {{A, B, C}, {A, B, D}, {B, C, D}, {C, A, D}};
       std::vector<Point3> points = surface.points;
-      points.insert(points.end(), {{3.2, 2, 0}, {3.6, 3.4, 0}, {2.2, 1.2, 0}, {2, 2.6, 0}});
-      // The subfaces of ABC, each with apex D.
-      const std::array<VertexId, 3> subfaces[9] = {{A, B, S3},  {B, S1, S3}, {S1, S4, S3}, {S4, A, S3}, {B, C, S2},
-                                                   {C, S4, S2}, {S4, S1, S2}, {S1, B, S2}, {C, A, S4}};
+      points.insert(points.end(), points_on_abc.begin(), points_on_abc.end());
       std::vector<std::array<VertexId, 4>> tets;
       for (const auto &f : subfaces)
         {
@@ -173,10 +172,11 @@ namespace
         }
       mesh = build_from_tets(points, tets);
       bc = BoundaryConstraints::from_surface(surface);
-      for (const VertexId s : {S1, S2, S3, S4})
+      for (VertexId s = 4; s < points.size(); ++s)
         {
           bc.add_steiner(s, SteinerKind::face, 0);
           bc.facet_steiner[0].push_back(s);
+          steiner.push_back(s);
         }
       std::vector<TetId> scratch;
       auto constrain = [&](VertexId a, VertexId b, VertexId c, std::uint32_t facet) {
@@ -195,7 +195,7 @@ namespace
       BOOST_REQUIRE_EQUAL(r.n_regions, 1u);
     }
 
-    /// Suppresses in @p order; returns the points locked afterwards.
+    /// Suppresses in @p order; returns the points of @p order locked afterwards.
     std::vector<VertexId>
     suppress(const std::vector<VertexId> &order, FeasibleRegionSolver &solver)
     {
@@ -206,30 +206,55 @@ namespace
         }
       std::vector<VertexId> locked;
       std::vector<TetId> scratch;
-      for (const VertexId s : {S1, S2, S3, S4})
+      std::vector<VertexId> sorted = order;
+      std::sort(sorted.begin(), sorted.end());
+      for (const VertexId s : sorted)
         if (is_locked(mesh, s, solver, scratch))
           locked.push_back(s);
       return locked;
     }
   };
+
+  constexpr VertexId S1 = 4, S2 = 5, S3 = 6, S4 = 7;
+
+  /// The paper's Fig. 7a: S1 and S4 have 3 Steiner neighbours, S2 and S3
+  /// have 2 (they share no subface).
+  SubdividedFacet
+  fig7()
+  {
+    constexpr VertexId A = 0, B = 1, C = 2;
+    return SubdividedFacet({{3.2, 2, 0}, {3.6, 3.4, 0}, {2.2, 1.2, 0}, {2, 2.6, 0}},
+                           {{A, B, S3}, {B, S1, S3}, {S1, S4, S3}, {S4, A, S3}, {B, C, S2}, {C, S4, S2}, {S4, S1, S2},
+                            {S1, B, S2}, {C, A, S4}});
+  }
+
+  /// The paper's Fig. 8a (Case I): S1 S2 S3 span a subface, each has 2
+  /// Steiner neighbours.
+  SubdividedFacet
+  case_one()
+  {
+    constexpr VertexId A = 0, B = 1, C = 2;
+    return SubdividedFacet({{3.8, 2.4, 0}, {2.2, 2.4, 0}, {3, 1, 0}},
+                           {{S1, S2, S3}, {A, S3, S2}, {B, S1, S3}, {C, S2, S1}, {S1, B, C}, {S2, C, A}, {S3, A, B}});
+  }
 } // namespace
 
 BOOST_AUTO_TEST_CASE(fig7_weights_and_the_weighted_order)
 {
-  FacetWithFourSteinerPoints m;
+  SubdividedFacet m = fig7();
   std::vector<TetId> scratch;
   const unsigned int expected[4] = {3, 2, 2, 3};
-  for (const VertexId s : {m.S1, m.S2, m.S3, m.S4})
-    BOOST_TEST(steiner_weight(m.mesh, m.bc, 0, s, scratch) == expected[s - m.S1]);
+  for (const VertexId s : {S1, S2, S3, S4})
+    BOOST_TEST(steiner_weight(m.mesh, m.bc, 0, s, scratch) == expected[s - S1]);
   FeasibleRegionSolver solver;
   // Ascending weight, ties by id: S2, S3, S1, S4.
   // The paper (§3.2.2, Fig. 7b): the weighted order leaves 2 locked
   // points, S1 and S4.
-  const auto locked = m.suppress({m.S2, m.S3, m.S1, m.S4}, solver);
-  BOOST_TEST(locked == (std::vector<VertexId>{m.S1, m.S4}), boost::test_tools::per_element());
+  const auto locked = m.suppress({S2, S3, S1, S4}, solver);
+  BOOST_TEST(locked == (std::vector<VertexId>{S1, S4}), boost::test_tools::per_element());
   for (const auto &t : m.surface.triangles)
     BOOST_TEST(is_face_constrained(m.mesh, find_face(m.mesh, t[0], t[1], t[2], scratch)));
-  const RelocationRounds r = relocate_suppressed(m.mesh, m.bc, {m.S2, m.S3, m.S1, m.S4}, solver);
+  const RelocationRounds r = relocate_suppressed(m.mesh, m.bc, {S2, S3, S1, S4}, solver);
   BOOST_TEST(r.remaining.empty());
   BOOST_TEST(check_validity(m.mesh).valid());
 }
@@ -240,7 +265,7 @@ BOOST_AUTO_TEST_CASE(fig7_all_24_orders)
   std::map<std::size_t, unsigned int> by_locked;
   do
     {
-      FacetWithFourSteinerPoints m;
+      SubdividedFacet m = fig7();
       FeasibleRegionSolver solver;
       ++by_locked[m.suppress(order, solver).size()];
       const RelocationRounds r = relocate_suppressed(m.mesh, m.bc, order, solver);
@@ -257,4 +282,67 @@ BOOST_AUTO_TEST_CASE(fig7_all_24_orders)
   BOOST_TEST(by_locked[3] == 8u);
   BOOST_TEST(by_locked[2] == 15u);
   BOOST_TEST(by_locked[1] == 1u);
+}
+
+BOOST_AUTO_TEST_CASE(case_one_extra_point_leaves_one_locked_point)
+{
+  // Without the extra point: every order of the three equal weights.
+  std::vector<VertexId> order = {S1, S2, S3};
+  std::map<std::size_t, unsigned int> without;
+  do
+    {
+      SubdividedFacet m = case_one();
+      FeasibleRegionSolver solver;
+      ++without[m.suppress(order, solver).size()];
+  } while (std::next_permutation(order.begin(), order.end()));
+  for (const auto &[n, count] : without)
+    BOOST_TEST_MESSAGE("without P: " << count << " of 6 orders leave " << n << " locked points");
+  // Measured: half the orders lock 2 points (as the George-Du elements of
+  // Fig. 8c do), half lock 1.
+  BOOST_TEST(without[2] == 3u);
+  BOOST_TEST(without[1] == 3u);
+  // With it (§3.2.2, Fig. 8b): P at the barycentre of S1 S2 S3, suppressed last.
+  SubdividedFacet m = case_one();
+  std::vector<TetId> scratch;
+  for (const VertexId s : {S1, S2, S3})
+    BOOST_TEST(steiner_weight(m.mesh, m.bc, 0, s, scratch) == 2u);
+  const VertexId p = add_equal_weight_point(m.mesh, m.bc, m.regions, 0, scratch);
+  BOOST_TEST_REQUIRE(p != invalid_vertex);
+  BOOST_TEST(check_validity(m.mesh).valid());
+  BOOST_TEST(m.bc.facet_steiner[0].size() == 4u);
+  FeasibleRegionSolver solver;
+  const auto locked = m.suppress({S1, S2, S3, p}, solver);
+  BOOST_TEST_MESSAGE("with P: locked " << locked.size());
+  BOOST_TEST(locked == (std::vector<VertexId>{p}), boost::test_tools::per_element());
+  for (const auto &t : m.surface.triangles)
+    BOOST_TEST(is_face_constrained(m.mesh, find_face(m.mesh, t[0], t[1], t[2], scratch)));
+  const RelocationRounds r = relocate_suppressed(m.mesh, m.bc, {S1, S2, S3, p}, solver);
+  BOOST_TEST(r.remaining.empty());
+  BOOST_TEST(check_validity(m.mesh).valid());
+}
+
+BOOST_AUTO_TEST_CASE(case_one_with_the_extra_point_every_order_locks_one)
+{
+  std::vector<VertexId> order = {S1, S2, S3};
+  do
+    {
+      SubdividedFacet m = case_one();
+      std::vector<TetId> scratch;
+      const VertexId p = add_equal_weight_point(m.mesh, m.bc, m.regions, 0, scratch);
+      BOOST_TEST_REQUIRE(p != invalid_vertex);
+      std::vector<VertexId> with_p = order;
+      with_p.push_back(p);
+      FeasibleRegionSolver solver;
+      BOOST_TEST(m.suppress(with_p, solver).size() == 1u);
+      BOOST_TEST(relocate_suppressed(m.mesh, m.bc, with_p, solver).remaining.empty());
+      BOOST_TEST(check_validity(m.mesh).valid());
+  } while (std::next_permutation(order.begin(), order.end()));
+}
+
+BOOST_AUTO_TEST_CASE(unequal_weights_get_no_extra_point)
+{
+  SubdividedFacet m = fig7();
+  std::vector<TetId> scratch;
+  BOOST_TEST(add_equal_weight_point(m.mesh, m.bc, m.regions, 0, scratch) == invalid_vertex);
+  BOOST_TEST(m.bc.facet_steiner[0].size() == 4u);
 }

@@ -8,6 +8,7 @@
 #include <intact/recovery/recover_edge_by_flips.h>
 #include <intact/recovery/recover_edge_in_plane.h>
 #include <intact/recovery/recover_face_by_flips.h>
+#include <intact/recovery/equal_weight_point.h>
 #include <intact/recovery/recover_facet.h>
 #include <intact/recovery/recover_segment.h>
 #include <intact/recovery/relocate_suppressed.h>
@@ -218,6 +219,7 @@ namespace intact
           run.report.relocations_lp += r.by_linear_programming;
           run.report.face_swaps += r.face_swaps;
           run.report.collapsed_points += r.collapsed;
+          run.report.remeshed_points += r.remeshed;
           if (failed.size() == todo.size() && r.iterations == 0)
             break;
           todo.swap(failed);
@@ -249,12 +251,21 @@ namespace intact
             }
           else
             {
+              // Cases I and II of §3.2.2: equal weights get the extra point
+              // first, and it is suppressed last.
+              const VertexId extra = add_equal_weight_point(run.mesh, run.bc, run.tet_region, k, run.scratch);
               std::vector<std::pair<unsigned int, VertexId>> weighted;
               for (const VertexId s : run.bc.facet_steiner[k])
-                weighted.emplace_back(steiner_weight(run.mesh, run.bc, k, s, run.scratch), s);
+                if (s != extra)
+                  weighted.emplace_back(steiner_weight(run.mesh, run.bc, k, s, run.scratch), s);
               std::sort(weighted.begin(), weighted.end());
               for (const auto &w : weighted)
                 facet_order.push_back(w.second);
+              if (extra != invalid_vertex)
+                {
+                  facet_order.push_back(extra);
+                  ++run.report.equal_weight_points;
+                }
             }
           suppress_and_relocate(run, facet_order, solver);
         }
@@ -310,7 +321,8 @@ namespace intact
           auto &r = run.report;
           r.suppression_attempts = attempt + 1;
           r.suppression_iterations = r.locked_points = r.relocations_laplacian = r.relocations_lp = 0;
-          r.face_swaps = r.collapsed_points = r.boundary_steiner_points_remaining = 0;
+          r.face_swaps = r.collapsed_points = r.remeshed_points = r.equal_weight_points = 0;
+          r.boundary_steiner_points_remaining = 0;
           r.failures.clear();
           suppress_steiner_points(run);
           verify(run);
@@ -417,6 +429,8 @@ namespace intact
       {"relocations_lp", relocations_lp},
       {"face_swaps", face_swaps},
       {"collapsed_points", collapsed_points},
+      {"remeshed_points", remeshed_points},
+      {"equal_weight_points", equal_weight_points},
       {"suppression_attempts", suppression_attempts},
       {"boundary_steiner_points_remaining", boundary_steiner_points_remaining},
       {"interior_points", interior_points},

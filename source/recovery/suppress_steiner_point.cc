@@ -65,10 +65,12 @@ namespace intact
     }
 
     /// Ear clipping with exact 2D signs; ears whose diagonal is a mesh
-    /// edge are not taken; among the others the roundest first.
+    /// edge are not taken; among the others those whose diagonal reaches
+    /// @p apex first (the equal-weight extra point, so that the polygon
+    /// becomes a fan from it, as in the paper's Fig. 8b), then the roundest.
     bool
     triangulate_fan(TetMesh &mesh, const FacetPlane &plane, Fan &fan, std::vector<TetId> &scratch,
-                    std::vector<std::array<VertexId, 2>> &blocking)
+                    std::vector<std::array<VertexId, 2>> &blocking, const VertexId apex)
     {
       std::vector<VertexId> poly = fan.polygon;
       if (poly.size() < 3)
@@ -110,7 +112,8 @@ namespace intact
               };
               const double twice_area =
                 std::abs((pb[0] - pa[0]) * (pc[1] - pa[1]) - (pc[0] - pa[0]) * (pb[1] - pa[1]));
-              const double quality = twice_area / (sq(pa, pb) + sq(pb, pc) + sq(pc, pa));
+              const double quality =
+                twice_area / (sq(pa, pb) + sq(pb, pc) + sq(pc, pa)) + ((a == apex || c == apex) ? 1.0 : 0.0);
               if (quality > best_quality)
                 best = i, best_quality = quality;
             }
@@ -363,7 +366,13 @@ namespace intact
         const auto &tri = surface.triangles[facet];
         const FacetPlane plane(surface.points[tri[0]], surface.points[tri[1]], surface.points[tri[2]]);
         std::vector<std::array<VertexId, 2>> blocking;
-        if (triangulate_fan(mesh, plane, fan, scratch, blocking))
+        VertexId apex = invalid_vertex;
+        for (const VertexId v : fan.polygon)
+          if (const auto it = bc.steiner_of_vertex.find(v);
+              it != bc.steiner_of_vertex.end() && bc.steiner[it->second].kind == SteinerKind::extra &&
+              bc.steiner[it->second].state == SteinerState::on_boundary)
+            apex = v;
+        if (triangulate_fan(mesh, plane, fan, scratch, blocking, apex))
           continue;
         // The diagonals it needs are edges through the domain: remove one
         // by a flip (never a constrained one) and start again.

@@ -52,6 +52,10 @@ namespace intact
     /// Beyond the paper: flips made for locked points, and locked points
     /// removed by collapsing them onto a neighbour.
     std::size_t face_swaps = 0, collapsed_points = 0;
+    /// Locked points whose neighbourhood was meshed again (remesh_locked_point()).
+    std::size_t remeshed_points = 0;
+    /// Extra points of the equal-weight Cases I and II (§3.2.2).
+    std::size_t equal_weight_points = 0;
     /// 1 if the first order finished; more if retries were needed.
     std::size_t suppression_attempts = 0;
     std::size_t boundary_steiner_points_remaining = 0;

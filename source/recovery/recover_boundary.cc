@@ -212,7 +212,8 @@ namespace intact
               else
                 failed.push_back(todo[i]);
             }
-          const RelocationRounds r = relocate_suppressed(run.mesh, run.bc, suppressed, solver, run.options.relocation);
+          const RelocationRounds r = relocate_suppressed(run.mesh, run.bc, suppressed, solver, run.options.relocation, 64,
+                                                         run.options.remesh_locked_points);
           run.report.suppression_iterations += r.iterations;
           run.report.locked_points += r.locked;
           run.report.relocations_laplacian += r.by_laplacian;

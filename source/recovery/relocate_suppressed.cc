@@ -123,7 +123,8 @@ namespace intact
 
   RelocationRounds
   relocate_suppressed(TetMesh &mesh, BoundaryConstraints &bc, const std::vector<VertexId> &points,
-                      FeasibleRegionSolver &solver, const RelocationOptions &options, const unsigned int max_rounds)
+                      FeasibleRegionSolver &solver, const RelocationOptions &options, const unsigned int max_rounds,
+                      const bool remesh_locked)
   {
     RelocationRounds result;
     std::vector<TetId> scratch;
@@ -190,7 +191,7 @@ namespace intact
             // Meshing a neighbourhood again costs a recovery each: it is for
             // the last few points, not for hundreds (CAD planes, which it
             // does not rescue anyway).
-            const bool remesh = kept.size() <= max_points_to_remesh;
+            const bool remesh = remesh_locked && kept.size() <= max_points_to_remesh;
             for (const VertexId v : kept)
               {
                 if (mesh.vertex_tet(v) == invalid_tet) // remeshed away with a neighbour's cavity

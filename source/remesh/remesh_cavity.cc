@@ -160,7 +160,9 @@ namespace intact::remesh
     BoundaryRecovery recovered;
     try
       {
-        recovered = recover_boundary(c.surface);
+        RecoveryOptions recovery;
+        recovery.remesh_locked_points = false; // a failed cavity grows: cheaper
+        recovered = recover_boundary(c.surface, recovery);
       }
     catch (const Error &e)
       {

@@ -28,6 +28,10 @@ namespace intact
     /// If Steiner points are left, suppress again from the same mesh with
     /// this many seeded random orders (random_seed + 1, + 2, ...).
     unsigned int suppression_retries = 3;
+    /// Mesh the neighbourhood of each of the last locked points again
+    /// (remesh_locked_point()).  Local remeshing turns it off: a cavity
+    /// that does not recover grows instead, which is cheaper.
+    bool remesh_locked_points = true;
     /// Points inside cells that are holes, not regions (as TetGen's hole
     /// points): a hollow sphere, a solid left out of a fluid mesh.
     std::vector<Point3> holes;

@@ -90,5 +90,5 @@ namespace intact
   RelocationRounds
   relocate_suppressed(TetMesh &mesh, BoundaryConstraints &bc, const std::vector<VertexId> &points,
                       FeasibleRegionSolver &solver, const RelocationOptions &options = {},
-                      unsigned int max_rounds = 64);
+                      unsigned int max_rounds = 64, bool remesh_locked = true);
 } // namespace intact

@@ -53,15 +53,13 @@ namespace intact
           }
     }
 
-    /// One attempt on @p cavity; true if it was replaced.
-    bool
-    try_cavity(TetMesh &mesh, const BoundaryConstraints &bc, const std::vector<TetId> &cavity,
-               std::vector<VertexId> &removed)
+    /// The boundary faces of @p cavity as a surface in local ids
+    /// (@p global: local to mesh ids, @p local the other way).
+    void
+    cavity_surface(const TetMesh &mesh, const std::vector<TetId> &cavity, SurfaceMesh &surface,
+                   std::vector<VertexId> &global, std::unordered_map<VertexId, VertexId> &local)
     {
       const std::unordered_set<TetId> in(cavity.begin(), cavity.end());
-      SurfaceMesh surface;
-      std::vector<VertexId> global;
-      std::unordered_map<VertexId, VertexId> local;
       for (const TetId t : cavity)
         for (unsigned int f = 0; f < 4; ++f)
           {
@@ -85,6 +83,17 @@ namespace intact
             surface.triangles.push_back(tri);
             surface.tags.push_back(0);
           }
+    }
+
+    /// One attempt on @p cavity; true if it was replaced.
+    bool
+    try_cavity(TetMesh &mesh, const BoundaryConstraints &bc, const std::vector<TetId> &cavity,
+               std::vector<VertexId> &removed)
+    {
+      SurfaceMesh surface;
+      std::vector<VertexId> global;
+      std::unordered_map<VertexId, VertexId> local;
+      cavity_surface(mesh, cavity, surface, global, local);
       // Only Steiner points may go (v, and suppressed ones near it): an
       // input vertex strictly inside would be lost.
       std::vector<VertexId> inside;

@@ -119,6 +119,26 @@ namespace intact
       return worst;
     }
 
+    /// A few rounds of optimize_region(): each works on what the previous
+    /// one left below the threshold among @p touched (which gains the new
+    /// tets), and stops when it cannot raise the worst angle.
+    void
+    optimize_touched(remesh::RemeshState &s, std::vector<TetId> &touched, const RemeshOptions &options,
+                     RemeshReport &report)
+    {
+      for (unsigned int round = 0; round < 3; ++round)
+        {
+          std::vector<TetId> bad = remesh::bad_tets(s, live(s, touched), options.dihedral_threshold);
+          if (bad.empty())
+            break;
+          const std::vector<TetId> improved = remesh::optimize_region(s, std::move(bad), options);
+          if (improved.empty())
+            break;
+          ++report.optimized_regions;
+          touched.insert(touched.end(), improved.begin(), improved.end());
+        }
+    }
+
     /// Remeshes every part of @p cavity, growing the parts that fail;
     /// returns the parts and their meshes, or an empty list and a reason.
     std::vector<std::pair<std::vector<TetId>, remesh::CavityMesh>>
@@ -302,25 +322,10 @@ namespace intact
     // Optimise where the step left tets below the threshold: the new ones
     // and the moved neighbourhood, with the free vertices around them.
     std::vector<TetId> touched_tets = added;
-    for (const TetId t : moved_tets)
-      if (s.alive[t])
-        touched_tets.push_back(t);
-    std::sort(touched_tets.begin(), touched_tets.end());
-    touched_tets.erase(std::unique(touched_tets.begin(), touched_tets.end()), touched_tets.end());
-    // A few rounds: each works on what the previous one left below the
-    // threshold, and stops when it cannot raise the worst angle.
+    touched_tets.insert(touched_tets.end(), moved_tets.begin(), moved_tets.end());
+    touched_tets = live(s, touched_tets);
     const auto optimizing = std::chrono::steady_clock::now();
-    for (unsigned int round = 0; round < 3; ++round)
-      {
-        std::vector<TetId> bad = remesh::bad_tets(s, live(s, touched_tets), options.dihedral_threshold);
-        if (bad.empty())
-          break;
-        const std::vector<TetId> improved = remesh::optimize_region(s, std::move(bad), options);
-        if (improved.empty())
-          break;
-        ++report.optimized_regions;
-        touched_tets.insert(touched_tets.end(), improved.begin(), improved.end());
-      }
+    optimize_touched(s, touched_tets, options, report);
     report.seconds_optimize = std::chrono::duration<double>(std::chrono::steady_clock::now() - optimizing).count();
     touched_tets = live(s, touched_tets);
     // What is still below the threshold is taken up again by the next step.

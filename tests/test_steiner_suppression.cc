@@ -23,6 +23,28 @@ using namespace intact;
 
 namespace
 {
+  /// Suppresses @p order one by one (each must succeed, with one copy: one
+  /// region); returns the points of @p order locked afterwards, by id.
+  std::vector<VertexId>
+  suppress_in_order(TetMesh &mesh, BoundaryConstraints &bc, const SurfaceMesh &surface, std::vector<int> &regions,
+                    const std::vector<VertexId> &order, FeasibleRegionSolver &solver)
+  {
+    for (const VertexId s : order)
+      {
+        const Suppression r = suppress_steiner_point(mesh, bc, surface, s, regions);
+        BOOST_REQUIRE_MESSAGE(r.done, r.reason);
+        BOOST_REQUIRE_EQUAL(r.points.size(), 1u);
+      }
+    std::vector<VertexId> locked;
+    std::vector<TetId> scratch;
+    std::vector<VertexId> sorted = order;
+    std::sort(sorted.begin(), sorted.end());
+    for (const VertexId s : sorted)
+      if (is_locked(mesh, s, solver, scratch))
+        locked.push_back(s);
+    return locked;
+  }
+
   /// Tet A B C D with edge AB split by S1, S2, S3 (exactly on it): the
   /// semi-constrained mesh of Fig. 3, boundary recovered with Steiner points.
   struct EdgeWithThreeSteinerPoints
@@ -73,18 +95,7 @@ namespace
     std::vector<VertexId>
     suppress(const std::vector<VertexId> &order, FeasibleRegionSolver &solver)
     {
-      for (const VertexId s : order)
-        {
-          const Suppression r = suppress_steiner_point(mesh, bc, surface, s, regions);
-          BOOST_REQUIRE_MESSAGE(r.done, r.reason);
-          BOOST_REQUIRE_EQUAL(r.points.size(), 1u); // one region: no copies
-        }
-      std::vector<VertexId> locked;
-      std::vector<TetId> scratch;
-      for (const VertexId s : {S1, S2, S3})
-        if (is_locked(mesh, s, solver, scratch))
-          locked.push_back(s);
-      return locked;
+      return suppress_in_order(mesh, bc, surface, regions, order, solver);
     }
   };
 } // namespace
@@ -195,23 +206,11 @@ namespace
       BOOST_REQUIRE_EQUAL(r.n_regions, 1u);
     }
 
-    /// Suppresses in @p order; returns the points of @p order locked afterwards.
+    /// Suppresses in @p order; returns the points locked afterwards.
     std::vector<VertexId>
     suppress(const std::vector<VertexId> &order, FeasibleRegionSolver &solver)
     {
-      for (const VertexId s : order)
-        {
-          const Suppression r = suppress_steiner_point(mesh, bc, surface, s, regions);
-          BOOST_REQUIRE_MESSAGE(r.done, r.reason);
-        }
-      std::vector<VertexId> locked;
-      std::vector<TetId> scratch;
-      std::vector<VertexId> sorted = order;
-      std::sort(sorted.begin(), sorted.end());
-      for (const VertexId s : sorted)
-        if (is_locked(mesh, s, solver, scratch))
-          locked.push_back(s);
-      return locked;
+      return suppress_in_order(mesh, bc, surface, regions, order, solver);
     }
   };
 

@@ -150,4 +150,26 @@ namespace intact
             mesh.set_vertex_tet(mesh.vertex(t, i), t);
       }
   }
+
+  std::vector<TetId>
+  replace_cavity(TetMesh &mesh, const std::vector<TetId> &cavity, const std::vector<std::array<VertexId, 4>> &fresh,
+                 const std::vector<FaceRef> &outside, const std::vector<std::array<VertexId, 3>> &constrained_faces,
+                 const std::vector<std::array<VertexId, 2>> &constrained_edges)
+  {
+    std::vector<TetId> made;
+    for (std::size_t i = 0; i < fresh.size(); ++i)
+      if (i < cavity.size())
+        {
+          mesh.set_vertices(cavity[i], fresh[i]);
+          mesh.set_flags(cavity[i], 0);
+          made.push_back(cavity[i]);
+        }
+      else
+        made.push_back(mesh.create_tet(fresh[i][0], fresh[i][1], fresh[i][2], fresh[i][3]));
+    for (std::size_t i = fresh.size(); i < cavity.size(); ++i)
+      mesh.delete_tet(cavity[i]);
+    relink_cavity(mesh, made, outside, constrained_faces, constrained_edges);
+    return made;
+  }
 } // namespace intact
+

@@ -155,19 +155,7 @@ namespace intact
         return false;
       for (const Point3 &q : added)
         mesh.add_vertex(q);
-      std::vector<TetId> made;
-      for (std::size_t i = 0; i < fresh.size(); ++i)
-        if (i < cavity.size())
-          {
-            mesh.set_vertices(cavity[i], fresh[i]);
-            mesh.set_flags(cavity[i], 0);
-            made.push_back(cavity[i]);
-          }
-        else
-          made.push_back(mesh.create_tet(fresh[i][0], fresh[i][1], fresh[i][2], fresh[i][3]));
-      for (std::size_t i = fresh.size(); i < cavity.size(); ++i)
-        mesh.delete_tet(cavity[i]);
-      relink_cavity(mesh, made, outside, faces, edges);
+      replace_cavity(mesh, cavity, fresh, outside, faces, edges);
       // The vertices that were strictly inside (v among them) are gone.
       for (const VertexId x : inside)
         mesh.set_vertex_tet(x, invalid_tet);

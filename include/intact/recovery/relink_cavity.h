@@ -49,4 +49,15 @@ namespace intact
   record_cavity(const TetMesh &mesh, const std::vector<TetId> &tets, std::vector<FaceRef> &outside,
                 std::vector<std::array<VertexId, 3>> &constrained_faces,
                 std::vector<std::array<VertexId, 2>> &constrained_edges);
+
+  /**
+   * Replaces the tets @p cavity by tets with the vertices @p fresh: the
+   * first slots are reused (flags cleared), more are created, the rest
+   * deleted; then relink_cavity() with what record_cavity() recorded.
+   * Returns the new tets.  @pre cavity_pairs_up(mesh, fresh, outside).
+   */
+  std::vector<TetId>
+  replace_cavity(TetMesh &mesh, const std::vector<TetId> &cavity, const std::vector<std::array<VertexId, 4>> &fresh,
+                 const std::vector<FaceRef> &outside, const std::vector<std::array<VertexId, 3>> &constrained_faces,
+                 const std::vector<std::array<VertexId, 2>> &constrained_edges);
 } // namespace intact

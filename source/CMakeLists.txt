@@ -10,6 +10,7 @@ add_library(intact SHARED
   mesh/find_simplex.cc
   mesh/edge_ring.cc
   mesh/locate_in_mesh.cc
+  mesh/pinched_vertices.cc
   delaunay/spatial_sort.cc
   delaunay/locate_point.cc
   delaunay/insert_point.cc

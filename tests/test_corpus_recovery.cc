@@ -37,9 +37,9 @@ namespace
     // back with unlock_by_restarring().
     "odedstein/hammer.obj",
     "odedstein/nefertiti-lowres.obj", "cgal/rotor.off", "cgal/anchor_dense.off", "cgal/sphere.stl", "cgal/pipe.off",
-    // Its last locked point is meshed away with its neighbourhood
+    // Their last locked points are meshed away with their neighbourhood
     // (remesh_locked_point(), session 4).
-    "cgal/pinion.off"};
+    "cgal/pinion.off", "cgal/triceratops.off"};
 
   /// Worst dihedral angles (degrees) that `refine_mesh()` reaches today on
   /// some models, where TetGen -pYq1.4 gets 3.1, 6.7, 6.4 and 7.5 (doc/quality.md):

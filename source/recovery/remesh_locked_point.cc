@@ -1,6 +1,7 @@
 #include <intact/base/exceptions.h>
 #include <intact/geometry/predicates.h>
 #include <intact/geometry/quality.h>
+#include <intact/mesh/pinched_vertices.h>
 #include <intact/mesh/vertex_star.h>
 #include <intact/recovery/recover_boundary.h>
 #include <intact/recovery/relink_cavity.h>
@@ -51,6 +52,45 @@ namespace intact
             if (!mesh.is_ghost(u) && in.insert(u).second)
               cavity.push_back(u);
           }
+    }
+
+    /// Adds to @p cavity, around each vertex where its boundary is pinched,
+    /// the tets it can reach around that vertex across unconstrained faces
+    /// (its sector of the vertex's star: a constraint is never swallowed).
+    void
+    close_pinches(const TetMesh &mesh, std::vector<TetId> &cavity)
+    {
+      for (unsigned int round = 0; round < 4; ++round)
+        {
+          std::unordered_set<TetId> in(cavity.begin(), cavity.end());
+          std::vector<std::array<VertexId, 3>> faces;
+          for (const TetId t : cavity)
+            for (unsigned int f = 0; f < 4; ++f)
+              if (!in.count(tet_of(mesh.neighbor(t, f))))
+                {
+                  const auto v = mesh.tet(t);
+                  faces.push_back({v[(f + 1) % 4], v[(f + 2) % 4], v[(f + 3) % 4]});
+                }
+          const std::vector<VertexId> pinched = pinched_vertices(faces);
+          if (pinched.empty())
+            return;
+          for (const VertexId v : pinched)
+            for (std::size_t i = 0; i < cavity.size(); ++i)
+              {
+                const TetId t = cavity[i];
+                const unsigned int k = mesh.local_index(t, v);
+                if (k == 4)
+                  continue;
+                for (unsigned int f = 0; f < 4; ++f)
+                  {
+                    if (f == k || (mesh.flags(t) & (TetMesh::constrained_face_0 << f)))
+                      continue;
+                    const TetId u = tet_of(mesh.neighbor(t, f));
+                    if (!mesh.is_ghost(u) && in.insert(u).second)
+                      cavity.push_back(u);
+                  }
+              }
+        }
     }
 
     /// The boundary faces of @p cavity as a surface in local ids
@@ -175,6 +215,7 @@ namespace intact
     for (unsigned int layers = 1; layers <= max_layers; ++layers)
       {
         grow(mesh, cavity);
+        close_pinches(mesh, cavity);
         if (cavity.size() > max_cavity)
           return false;
         if (try_cavity(mesh, bc, cavity, removed))

@@ -3,6 +3,7 @@
 
 #include <intact/geometry/predicates.h>
 #include <intact/geometry/quality.h>
+#include <intact/mesh/pinched_vertices.h>
 
 #include <algorithm>
 #include <map>
@@ -97,17 +98,7 @@ namespace intact::remesh
 {
   namespace
   {
-    std::size_t
-    find_root(std::vector<std::size_t> &parent, std::size_t i)
-    {
-      while (parent[i] != i)
-        i = parent[i] = parent[parent[i]];
-      return i;
-    }
-
-    /// Vertices of @p cavity's boundary where it is not a manifold: an
-    /// edge of more than two boundary faces, or a vertex whose boundary
-    /// faces make more than one fan.
+    /// Vertices of @p cavity's boundary where it is not a manifold.
     std::vector<VertexId>
     pinched_vertices(const RemeshState &state, const std::vector<TetId> &cavity)
     {
@@ -117,56 +108,7 @@ namespace intact::remesh
         for (unsigned int f = 0; f < 4; ++f)
           if (const TetId n = state.neighbour(t, f); n == invalid_tet || !in.count(n))
             faces.push_back(state.oriented_face(t, f));
-      std::unordered_map<VertexId, std::vector<std::size_t>> at; // faces at each vertex
-      std::map<std::pair<VertexId, VertexId>, std::vector<std::size_t>> edges;
-      for (std::size_t i = 0; i < faces.size(); ++i)
-        for (unsigned int j = 0; j < 3; ++j)
-          {
-            at[faces[i][j]].push_back(i);
-            const VertexId a = faces[i][j], b = faces[i][(j + 1) % 3];
-            edges[{std::min(a, b), std::max(a, b)}].push_back(i);
-          }
-      std::vector<VertexId> pinched;
-      std::vector<std::size_t> parent(faces.size());
-      for (std::size_t i = 0; i < parent.size(); ++i)
-        parent[i] = i;
-      for (const auto &[e, list] : edges)
-        {
-          if (list.size() != 2)
-            {
-              pinched.push_back(e.first);
-              pinched.push_back(e.second);
-              continue;
-            }
-          parent[find_root(parent, list[0])] = find_root(parent, list[1]);
-        }
-      // Faces joined only through their edges at v: count v's fans.
-      for (const auto &[v, list] : at)
-        {
-          std::vector<std::size_t> local(list.size());
-          for (std::size_t i = 0; i < list.size(); ++i)
-            local[i] = i;
-          for (std::size_t i = 0; i < list.size(); ++i)
-            for (std::size_t j = i + 1; j < list.size(); ++j)
-              {
-                unsigned int shared = 0;
-                bool has_v_edge = false;
-                for (const VertexId x : faces[list[i]])
-                  if (std::find(faces[list[j]].begin(), faces[list[j]].end(), x) != faces[list[j]].end())
-                    ++shared;
-                has_v_edge = shared == 2; // both contain v, so the shared edge has v
-                if (has_v_edge)
-                  local[find_root(local, i)] = find_root(local, j);
-              }
-          std::size_t fans = 0;
-          for (std::size_t i = 0; i < list.size(); ++i)
-            fans += find_root(local, i) == i;
-          if (fans > 1)
-            pinched.push_back(v);
-        }
-      std::sort(pinched.begin(), pinched.end());
-      pinched.erase(std::unique(pinched.begin(), pinched.end()), pinched.end());
-      return pinched;
+      return intact::pinched_vertices(faces);
     }
   } // namespace
 

@@ -45,14 +45,39 @@ namespace
     return locked;
   }
 
-  /// Tet A B C D with edge AB split by S1, S2, S3 (exactly on it): the
-  /// semi-constrained mesh of Fig. 3, boundary recovered with Steiner points.
-  struct EdgeWithThreeSteinerPoints
+  /// What the harnesses share: a semi-constrained mesh after boundary
+  /// recovery with Steiner points, its exterior removed (one region).
+  struct SemiConstrained
   {
     SurfaceMesh surface;
     TetMesh mesh;
     BoundaryConstraints bc;
     std::vector<int> regions;
+
+    /// Marks @p edges constrained and removes the exterior.
+    void
+    finish(const std::vector<std::array<VertexId, 2>> &edges)
+    {
+      std::vector<TetId> scratch;
+      for (const auto &e : edges)
+        BOOST_REQUIRE(mark_edge_constrained(mesh, e[0], e[1], scratch));
+      const RegionAssignment r = remove_exterior(mesh, bc, surface, regions);
+      BOOST_REQUIRE(r.problem.empty());
+      BOOST_REQUIRE_EQUAL(r.n_regions, 1u);
+    }
+
+    /// Suppresses in @p order; returns the points locked afterwards.
+    std::vector<VertexId>
+    suppress(const std::vector<VertexId> &order, FeasibleRegionSolver &solver)
+    {
+      return suppress_in_order(mesh, bc, surface, regions, order, solver);
+    }
+  };
+
+  /// Tet A B C D with edge AB split by S1, S2, S3 (exactly on it): the
+  /// semi-constrained mesh of Fig. 3, boundary recovered with Steiner points.
+  struct EdgeWithThreeSteinerPoints : SemiConstrained
+  {
     static constexpr VertexId A = 0, B = 1, C = 2, D = 3, S1 = 4, S2 = 5, S3 = 6;
 
     EdgeWithThreeSteinerPoints()
@@ -84,18 +109,7 @@ namespace
         }
       constrain(A, C, D, 2);
       constrain(B, C, D, 3);
-      for (const auto &e : {std::array<VertexId, 2>{A, C}, {A, D}, {B, C}, {B, D}, {C, D}})
-        BOOST_REQUIRE(mark_edge_constrained(mesh, e[0], e[1], scratch));
-      const RegionAssignment r = remove_exterior(mesh, bc, surface, regions);
-      BOOST_REQUIRE(r.problem.empty());
-      BOOST_REQUIRE_EQUAL(r.n_regions, 1u);
-    }
-
-    /// Suppresses in @p order; returns the points locked afterwards.
-    std::vector<VertexId>
-    suppress(const std::vector<VertexId> &order, FeasibleRegionSolver &solver)
-    {
-      return suppress_in_order(mesh, bc, surface, regions, order, solver);
+      finish({{A, C}, {A, D}, {B, C}, {B, D}, {C, D}});
     }
   };
 } // namespace
@@ -158,12 +172,8 @@ namespace
   /// Tet A B C D whose facet ABC (z = 0) holds Steiner points S1, S2, ...
   /// (vertices 4, 5, ...) on the given subfaces, each with apex D: a
   /// semi-constrained mesh after facet recovery.
-  struct SubdividedFacet
+  struct SubdividedFacet : SemiConstrained
   {
-    SurfaceMesh surface;
-    TetMesh mesh;
-    BoundaryConstraints bc;
-    std::vector<int> regions;
     std::vector<VertexId> steiner;
     static constexpr VertexId A = 0, B = 1, C = 2, D = 3;
 
@@ -199,18 +209,7 @@ namespace
       constrain(A, B, D, 1);
       constrain(B, C, D, 2);
       constrain(C, A, D, 3);
-      for (const auto &e : {std::array<VertexId, 2>{A, B}, {B, C}, {C, A}, {A, D}, {B, D}, {C, D}})
-        BOOST_REQUIRE(mark_edge_constrained(mesh, e[0], e[1], scratch));
-      const RegionAssignment r = remove_exterior(mesh, bc, surface, regions);
-      BOOST_REQUIRE(r.problem.empty());
-      BOOST_REQUIRE_EQUAL(r.n_regions, 1u);
-    }
-
-    /// Suppresses in @p order; returns the points locked afterwards.
-    std::vector<VertexId>
-    suppress(const std::vector<VertexId> &order, FeasibleRegionSolver &solver)
-    {
-      return suppress_in_order(mesh, bc, surface, regions, order, solver);
+      finish({{A, B}, {B, C}, {C, A}, {A, D}, {B, D}, {C, D}});
     }
   };
 

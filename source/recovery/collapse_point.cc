@@ -142,12 +142,7 @@ namespace intact
           }
         if (!result.done)
           continue;
-        for (const TetId t : tets)
-          mesh.delete_tet(t);
-        std::vector<TetId> created;
-        for (const auto &v : best)
-          created.push_back(mesh.create_tet(v[0], v[1], v[2], v[3]));
-        relink_cavity(mesh, created, outside, faces, edges);
+        replace_cavity(mesh, tets, best, outside, faces, edges, false);
         mesh.set_vertex_tet(s, invalid_tet);
         return result;
       }

@@ -154,9 +154,18 @@ namespace intact
   std::vector<TetId>
   replace_cavity(TetMesh &mesh, const std::vector<TetId> &cavity, const std::vector<std::array<VertexId, 4>> &fresh,
                  const std::vector<FaceRef> &outside, const std::vector<std::array<VertexId, 3>> &constrained_faces,
-                 const std::vector<std::array<VertexId, 2>> &constrained_edges)
+                 const std::vector<std::array<VertexId, 2>> &constrained_edges, const bool reuse_slots)
   {
     std::vector<TetId> made;
+    if (!reuse_slots)
+      {
+        for (const TetId t : cavity)
+          mesh.delete_tet(t);
+        for (const auto &v : fresh)
+          made.push_back(mesh.create_tet(v[0], v[1], v[2], v[3]));
+        relink_cavity(mesh, made, outside, constrained_faces, constrained_edges);
+        return made;
+      }
     for (std::size_t i = 0; i < fresh.size(); ++i)
       if (i < cavity.size())
         {

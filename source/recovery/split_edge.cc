@@ -36,12 +36,7 @@ namespace intact
     record_cavity(mesh, ring.tets, outside, faces, edges);
     if (!cavity_pairs_up(mesh, halves, outside))
       return false;
-    for (const TetId u : ring.tets)
-      mesh.delete_tet(u);
-    std::vector<TetId> created;
-    for (const auto &v : halves)
-      created.push_back(mesh.create_tet(v[0], v[1], v[2], v[3]));
-    relink_cavity(mesh, created, outside, faces, edges);
+    replace_cavity(mesh, ring.tets, halves, outside, faces, edges, false);
     return true;
   }
 } // namespace intact

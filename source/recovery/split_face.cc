@@ -41,12 +41,6 @@ namespace intact
         for (const FaceKey k : {make_face_key(s, b, c), make_face_key(a, s, c), make_face_key(a, b, s)})
           faces.push_back(k);
       }
-    for (const TetId u : two)
-      mesh.delete_tet(u);
-    std::vector<TetId> created;
-    for (const auto &v : fresh)
-      created.push_back(mesh.create_tet(v[0], v[1], v[2], v[3]));
-    relink_cavity(mesh, created, outside, faces, edges);
-    return created;
+    return replace_cavity(mesh, two, fresh, outside, faces, edges, false);
   }
 } // namespace intact

@@ -51,13 +51,15 @@ namespace intact
                 std::vector<std::array<VertexId, 2>> &constrained_edges);
 
   /**
-   * Replaces the tets @p cavity by tets with the vertices @p fresh: the
-   * first slots are reused (flags cleared), more are created, the rest
-   * deleted; then relink_cavity() with what record_cavity() recorded.
+   * Replaces the tets @p cavity by tets with the vertices @p fresh, then
+   * relink_cavity() with what record_cavity() recorded.  With
+   * @p reuse_slots the first slots are reused (flags cleared), more are
+   * created and the rest deleted; without, all are deleted first and the
+   * new ones created (they take the freed slots in the free list's order).
    * Returns the new tets.  @pre cavity_pairs_up(mesh, fresh, outside).
    */
   std::vector<TetId>
   replace_cavity(TetMesh &mesh, const std::vector<TetId> &cavity, const std::vector<std::array<VertexId, 4>> &fresh,
                  const std::vector<FaceRef> &outside, const std::vector<std::array<VertexId, 3>> &constrained_faces,
-                 const std::vector<std::array<VertexId, 2>> &constrained_edges);
+                 const std::vector<std::array<VertexId, 2>> &constrained_edges, bool reuse_slots = true);
 } // namespace intact

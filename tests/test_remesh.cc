@@ -61,10 +61,11 @@ namespace
   }
 
   MovingMesh
-  initial_mesh(const SurfaceMesh &s)
+  initial_mesh(const SurfaceMesh &s, const bool ball_is_hole = true)
   {
     RecoveryOptions options;
-    options.holes = {{0, 0, 0}};
+    if (ball_is_hole)
+      options.holes = {{0, 0, 0}};
     BoundaryRecovery r = recover_boundary(s, options);
     BOOST_TEST_REQUIRE(r.report.success);
     MeshRefinementOptions refine;
@@ -210,4 +211,58 @@ BOOST_AUTO_TEST_CASE(the_same_moves_give_the_same_mesh)
     }
   BOOST_TEST((a.volume().points == b.volume().points));
   BOOST_TEST((a.volume().tets == b.volume().tets));
+}
+
+BOOST_AUTO_TEST_CASE(a_solid_meshed_inside_keeps_its_interface_between_two_regions)
+{
+  // The ball is a region of its own (a solid), so its triangles are an
+  // interface with a tet on each side; cavities that cross it keep them
+  // inside as constraints.
+  MovingMesh m = initial_mesh(box_with_ball(), false);
+  std::size_t crossed = 0, inside = 0;
+  for (int step = 0; step < 4; ++step)
+    {
+      const auto [ids, to] = shifted_ball(m, {step < 2 ? 0.3 : -0.3, 0.1, 0});
+      const RemeshReport r = m.move(ids, to);
+      BOOST_TEST_MESSAGE("two regions, step " << step << ": " << r.cavities << " cavities of " << r.cavity_tets
+                                              << " tets (" << r.inner_constraints << " interface triangles inside), worst dihedral "
+                                              << r.worst_dihedral << " " << r.reason);
+      BOOST_TEST_REQUIRE((r.status != RemeshStatus::failed));
+      crossed += r.cavity_tets;
+      inside += r.inner_constraints;
+      const VolumeMesh v = m.volume();
+      const SurfaceMesh &s = m.surface();
+      std::map<FaceKey, std::vector<int>> sides;
+      std::map<int, double> region_volume;
+      for (std::size_t i = 0; i < v.tets.size(); ++i)
+        {
+          const auto &t = v.tets[i];
+          BOOST_REQUIRE_EQUAL(orient3d(v.points[t[0]], v.points[t[1]], v.points[t[2]], v.points[t[3]]), 1);
+          region_volume[v.regions[i]] += signed_volume(v.points[t[0]], v.points[t[1]], v.points[t[2]], v.points[t[3]]);
+          for (unsigned int f = 0; f < 4; ++f)
+            sides[make_face_key(t[(f + 1) % 4], t[(f + 2) % 4], t[(f + 3) % 4])].push_back(v.regions[i]);
+        }
+      BOOST_TEST_REQUIRE(region_volume.size() == 2u);
+      double ball = 0;
+      for (std::size_t k = 0; k < s.triangles.size(); ++k)
+        {
+          const auto &t = s.triangles[k];
+          const auto &side = sides[make_face_key(t[0], t[1], t[2])];
+          if (s.tags[k] == 2)
+            {
+              // An interface triangle: a face of two tets of different regions.
+              BOOST_REQUIRE_EQUAL(side.size(), 2u);
+              BOOST_REQUIRE(side[0] != side[1]);
+              ball += signed_volume({0, 0, 0}, s.points[t[0]], s.points[t[1]], s.points[t[2]]);
+            }
+          else
+            BOOST_REQUIRE_EQUAL(side.size(), 1u);
+        }
+      // Each region fills exactly its own part: the ball, and the box less the ball.
+      const double solid = std::min(region_volume.begin()->second, region_volume.rbegin()->second);
+      BOOST_CHECK_CLOSE(solid, std::abs(ball), 1e-8);
+      BOOST_CHECK_CLOSE(region_volume.begin()->second + region_volume.rbegin()->second, 64.0, 1e-8);
+    }
+  BOOST_TEST(crossed > 0u);
+  BOOST_TEST(inside > 0u); // some cavity did hold interface triangles inside
 }

@@ -235,6 +235,7 @@ namespace intact
         second.cavity_tets += r->cavity_tets;
         second.new_tets += r->new_tets;
         second.new_points += r->new_points;
+        second.inner_constraints += r->inner_constraints;
         second.growth_steps += r->growth_steps;
         second.optimized_regions += r->optimized_regions;
         second.seconds += r->seconds;
@@ -312,6 +313,7 @@ namespace intact
             ++report.cavities;
             report.cavity_tets += part.size();
             report.new_points += mesh.new_points.size();
+            report.inner_constraints += mesh.inner_constraints;
             const auto n = remesh::stitch_cavity(s, part, mesh);
             added.insert(added.end(), n.begin(), n.end());
           }

@@ -207,6 +207,8 @@ namespace intact::remesh
           refinement.refinement.size = 1.1 * mean_edge_length(state, cavity);
         refine_mesh(c.surface, recovered.mesh, refinement);
       }
+    for (const auto &[key, side] : c.sides)
+      result.inner_constraints += side.negative >= 0;
     result.global = std::move(c.global);
     result.new_points.assign(recovered.mesh.points.begin() + n_points, recovered.mesh.points.end());
     result.tets = std::move(recovered.mesh.tets);

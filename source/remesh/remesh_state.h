@@ -105,6 +105,8 @@ namespace intact::remesh
     std::vector<std::array<VertexId, 4>> tets;
     std::vector<int> regions;
     double worst_dihedral = 180;
+    /// Constrained faces (interface triangles) inside the cavity, kept.
+    std::size_t inner_constraints = 0;
     /// On failure: tets outside the cavity that must join it (those behind
     /// boundary faces the moved surface crosses).
     std::vector<TetId> grow;

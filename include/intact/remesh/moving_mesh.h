@@ -78,6 +78,8 @@ namespace intact
     /// Tets below the threshold (or inverted) after the motion.
     std::size_t bad_tets = 0;
     std::size_t cavities = 0, cavity_tets = 0, new_tets = 0, new_points = 0;
+    /// Constrained faces (interface triangles) inside the cavities, kept as faces.
+    std::size_t inner_constraints = 0;
     /// Layers added beyond cavity_layers because a cavity failed first.
     std::size_t growth_steps = 0;
     /// Optimisation rounds that changed the mesh.

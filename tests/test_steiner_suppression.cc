@@ -235,6 +235,17 @@ namespace
     return SubdividedFacet({{3.8, 2.4, 0}, {2.2, 2.4, 0}, {3, 1, 0}},
                            {{S1, S2, S3}, {A, S3, S2}, {B, S1, S3}, {C, S2, S1}, {S1, B, C}, {S2, C, A}, {S3, A, B}});
   }
+
+  /// The paper's Fig. 9a (Case II): S1 inside triangle S2 S3 S4, each of
+  /// the four with 3 Steiner neighbours.
+  SubdividedFacet
+  case_two()
+  {
+    constexpr VertexId A = 0, B = 1, C = 2;
+    return SubdividedFacet({{3, 2.1, 0}, {2, 2.6, 0}, {3, 1, 0}, {4, 2.6, 0}},
+                           {{S1, S2, S3}, {S1, S3, S4}, {S1, S4, S2}, {A, S3, S2}, {B, S4, S3}, {C, S2, S4}, {S4, B, C},
+                            {S2, C, A}, {S3, A, B}});
+  }
 } // namespace
 
 BOOST_AUTO_TEST_CASE(fig7_weights_and_the_weighted_order)
@@ -343,4 +354,57 @@ BOOST_AUTO_TEST_CASE(unequal_weights_get_no_extra_point)
   std::vector<TetId> scratch;
   BOOST_TEST(add_equal_weight_point(m.mesh, m.bc, m.regions, 0, scratch) == invalid_vertex);
   BOOST_TEST(m.bc.facet_steiner[0].size() == 4u);
+}
+
+BOOST_AUTO_TEST_CASE(case_two_extra_point)
+{
+  std::vector<VertexId> order = {S1, S2, S3, S4};
+  std::map<std::size_t, unsigned int> without, with;
+  do
+    {
+      {
+        SubdividedFacet m = case_two();
+        FeasibleRegionSolver solver;
+        ++without[m.suppress(order, solver).size()];
+      }
+      SubdividedFacet m = case_two();
+      std::vector<TetId> scratch;
+      for (const VertexId s : {S1, S2, S3, S4})
+        BOOST_TEST(steiner_weight(m.mesh, m.bc, 0, s, scratch) == 3u);
+      const VertexId p = add_equal_weight_point(m.mesh, m.bc, m.regions, 0, scratch);
+      BOOST_TEST_REQUIRE(p != invalid_vertex);
+      std::vector<VertexId> with_p = order;
+      with_p.push_back(p);
+      FeasibleRegionSolver solver;
+      ++with[m.suppress(with_p, solver).size()];
+      BOOST_TEST(relocate_suppressed(m.mesh, m.bc, with_p, solver).remaining.empty());
+      BOOST_TEST(check_validity(m.mesh).valid());
+  } while (std::next_permutation(order.begin(), order.end()));
+  for (const auto &[n, count] : without)
+    BOOST_TEST_MESSAGE("without P: " << count << " of 24 orders leave " << n << " locked points");
+  for (const auto &[n, count] : with)
+    BOOST_TEST_MESSAGE("with P: " << count << " of 24 orders leave " << n << " locked points");
+  // The order recover_boundary() uses: equal weights by id, then P.
+  for (const bool extra : {false, true})
+    {
+      SubdividedFacet m = case_two();
+      std::vector<TetId> scratch;
+      std::vector<VertexId> ids = {S1, S2, S3, S4};
+      if (extra)
+        ids.push_back(add_equal_weight_point(m.mesh, m.bc, m.regions, 0, scratch));
+      FeasibleRegionSolver solver;
+      const auto locked = m.suppress(ids, solver);
+      BOOST_TEST_MESSAGE((extra ? "with" : "without") << " P, id order: " << locked.size() << " locked");
+      BOOST_TEST(locked.size() == 3u);
+    }
+  // Measured, and not the paper's gain: it has P and S4 locked (2) with P
+  // and 3 without, for its own suppression.  Ours, with P last and fans
+  // clipped towards it, leaves 2 in 8 orders and 3 in 16; without P, 1 in
+  // 2 orders, 2 in 11 and 3 in 11.  A change here is a change of the
+  // suppression.
+  BOOST_TEST(with[2] == 8u);
+  BOOST_TEST(with[3] == 16u);
+  BOOST_TEST(without[1] == 2u);
+  BOOST_TEST(without[2] == 11u);
+  BOOST_TEST(without[3] == 11u);
 }

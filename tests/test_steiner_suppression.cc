@@ -72,6 +72,23 @@ namespace
     {
       return suppress_in_order(mesh, bc, surface, regions, order, solver);
     }
+
+    /// Every input triangle is a constrained face again.
+    void
+    check_input_faces()
+    {
+      std::vector<TetId> scratch;
+      for (const auto &t : surface.triangles)
+        BOOST_TEST(is_face_constrained(mesh, find_face(mesh, t[0], t[1], t[2], scratch)));
+    }
+
+    /// Relocates @p order: every point ends inside and the mesh is valid.
+    void
+    relocate_all(const std::vector<VertexId> &order, FeasibleRegionSolver &solver)
+    {
+      BOOST_TEST(relocate_suppressed(mesh, bc, order, solver).remaining.empty());
+      BOOST_TEST(check_validity(mesh).valid());
+    }
   };
 
   /// Tet A B C D with edge AB split by S1, S2, S3 (exactly on it): the
@@ -261,11 +278,8 @@ BOOST_AUTO_TEST_CASE(fig7_weights_and_the_weighted_order)
   // points, S1 and S4.
   const auto locked = m.suppress({S2, S3, S1, S4}, solver);
   BOOST_TEST(locked == (std::vector<VertexId>{S1, S4}), boost::test_tools::per_element());
-  for (const auto &t : m.surface.triangles)
-    BOOST_TEST(is_face_constrained(m.mesh, find_face(m.mesh, t[0], t[1], t[2], scratch)));
-  const RelocationRounds r = relocate_suppressed(m.mesh, m.bc, {S2, S3, S1, S4}, solver);
-  BOOST_TEST(r.remaining.empty());
-  BOOST_TEST(check_validity(m.mesh).valid());
+  m.check_input_faces();
+  m.relocate_all({S2, S3, S1, S4}, solver);
 }
 
 BOOST_AUTO_TEST_CASE(fig7_all_24_orders)
@@ -277,9 +291,7 @@ BOOST_AUTO_TEST_CASE(fig7_all_24_orders)
       SubdividedFacet m = fig7();
       FeasibleRegionSolver solver;
       ++by_locked[m.suppress(order, solver).size()];
-      const RelocationRounds r = relocate_suppressed(m.mesh, m.bc, order, solver);
-      BOOST_TEST(r.remaining.empty());
-      BOOST_TEST(check_validity(m.mesh).valid());
+      m.relocate_all(order, solver);
   } while (std::next_permutation(order.begin(), order.end()));
   for (const auto &[n, count] : by_locked)
     BOOST_TEST_MESSAGE(count << " of 24 orders leave " << n << " locked points");
@@ -323,11 +335,8 @@ BOOST_AUTO_TEST_CASE(case_one_extra_point_leaves_one_locked_point)
   const auto locked = m.suppress({S1, S2, S3, p}, solver);
   BOOST_TEST_MESSAGE("with P: locked " << locked.size());
   BOOST_TEST(locked == (std::vector<VertexId>{p}), boost::test_tools::per_element());
-  for (const auto &t : m.surface.triangles)
-    BOOST_TEST(is_face_constrained(m.mesh, find_face(m.mesh, t[0], t[1], t[2], scratch)));
-  const RelocationRounds r = relocate_suppressed(m.mesh, m.bc, {S1, S2, S3, p}, solver);
-  BOOST_TEST(r.remaining.empty());
-  BOOST_TEST(check_validity(m.mesh).valid());
+  m.check_input_faces();
+  m.relocate_all({S1, S2, S3, p}, solver);
 }
 
 BOOST_AUTO_TEST_CASE(case_one_with_the_extra_point_every_order_locks_one)
@@ -343,8 +352,7 @@ BOOST_AUTO_TEST_CASE(case_one_with_the_extra_point_every_order_locks_one)
       with_p.push_back(p);
       FeasibleRegionSolver solver;
       BOOST_TEST(m.suppress(with_p, solver).size() == 1u);
-      BOOST_TEST(relocate_suppressed(m.mesh, m.bc, with_p, solver).remaining.empty());
-      BOOST_TEST(check_validity(m.mesh).valid());
+      m.relocate_all(with_p, solver);
   } while (std::next_permutation(order.begin(), order.end()));
 }
 
@@ -377,8 +385,7 @@ BOOST_AUTO_TEST_CASE(case_two_extra_point)
       with_p.push_back(p);
       FeasibleRegionSolver solver;
       ++with[m.suppress(with_p, solver).size()];
-      BOOST_TEST(relocate_suppressed(m.mesh, m.bc, with_p, solver).remaining.empty());
-      BOOST_TEST(check_validity(m.mesh).valid());
+      m.relocate_all(with_p, solver);
   } while (std::next_permutation(order.begin(), order.end()));
   for (const auto &[n, count] : without)
     BOOST_TEST_MESSAGE("without P: " << count << " of 24 orders leave " << n << " locked points");

@@ -8,7 +8,6 @@
 #include <intact/geometry/predicates.h>
 #include <intact/geometry/quality.h>
 #include <intact/io/find_self_intersections.h>
-#include <intact/io/validate_surface.h>
 #include <intact/recovery/recover_boundary.h>
 
 #include <algorithm>
@@ -148,15 +147,10 @@ namespace intact::remesh
         result.failure = "the moved surface crosses " + std::to_string(n_crossings) + " faces around the cavity";
         return result;
       }
-    SurfaceMesh checked = c.surface;
-    const SurfaceValidation validation = validate_surface(checked, 1);
-    if (!validation.valid() || checked.points.size() != n_points)
-      {
-        result.failure = validation.valid() ? "two vertices of the cavity coincide"
-                                            : "the cavity's boundary is not a valid surface: " +
-                                                validation.errors.front().message;
-        return result;
-      }
+    // No validate_surface() here: it would repeat the crossing test just
+    // made; close_cavity() has made the boundary a manifold, and
+    // recover_boundary() refuses coincident points and degenerate triangles
+    // itself (caught below, and the cavity grows).
     BoundaryRecovery recovered;
     try
       {

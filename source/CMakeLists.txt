@@ -42,6 +42,7 @@ add_library(intact SHARED
   recovery/equal_weight_point.cc
   recovery/remesh_locked_point.cc
   recovery/relocate_suppressed.cc
+  recovery/name_regions.cc
   recovery/recover_boundary.cc
   refinement/domain_mesh.cc
   refinement/refine_interior.cc
@@ -56,7 +57,9 @@ add_library(intact SHARED
   remesh/remesh_cavity.cc
   remesh/optimize_region.cc
   remesh/moving_mesh.cc
+  io/facet_projection.cc
   io/triangulate_polygon.cc
+  io/triangulate_facet.cc
   io/read_off.cc
   io/read_obj.cc
   io/read_stl.cc

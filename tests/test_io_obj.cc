@@ -85,8 +85,8 @@ BOOST_AUTO_TEST_CASE(smesh_nodes_facets_markers_holes)
 }
 
 // TetGen .poly through read_surface: facets as blocks of polygons with a
-// marker, a facet made of two polygons, and the refusals of facet holes
-// and of segments inside a facet.
+// marker, a facet made of two polygons, and facets that cannot be
+// triangulated (tests/test_io_tetgen.cc has the facets with holes).
 BOOST_AUTO_TEST_CASE(poly_facets_of_several_polygons)
 {
   // A unit cube: five quad facets, and the bottom given as two triangles of one facet.
@@ -118,9 +118,11 @@ BOOST_AUTO_TEST_CASE(poly_facets_of_several_polygons)
       }
     return std::string("no error");
   };
-  BOOST_TEST(error_of("holed.poly", nodes + "1 0\n1 1\n4 1 2 4 3\n1 0.5 0.5 0\n").find("facet 0 of 1 has 1 hole(s)") !=
-             std::string::npos);
-  BOOST_TEST(error_of("segment.poly", nodes + "1 0\n2\n4 1 2 4 3\n2 1 4\n").find("polygon 1 has 2 corner(s)") !=
+  // A hole point that empties the whole facet leaves its corners in no triangle.
+  BOOST_TEST(error_of("holed.poly", nodes + "1 0\n1 1\n4 1 2 4 3\n1 0.5 0.5 0\n")
+               .find("facet 0 of 1: vertex 0 is outside the facet or inside one of its holes") != std::string::npos);
+  // A segment that is not a diagonal of the facet: its corner 7 is off the plane z = 0.
+  BOOST_TEST(error_of("segment.poly", nodes + "1 0\n2\n4 1 2 4 3\n2 1 7\n").find("facet 0 of 1: the facet is not planar") !=
              std::string::npos);
   BOOST_TEST(error_of("index.poly", nodes + "1 0\n1\n3 1 2 11\n").find("names node 11, outside 1..8") !=
              std::string::npos);

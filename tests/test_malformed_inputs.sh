@@ -83,7 +83,18 @@ printf "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n4 0\n3 0 2 1\n3 0 1 3\n3 0 
 check 2 "names node 8" range.smesh
 printf "4 3 0 0\n0 0 0 0\n1 1 0 0\n" > cut.smesh;            check 2 "ends before" cut.smesh
 printf "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n1 0\n1 1\n3 0 2 1\n1 0.2 0.2 0\n0\n" > holed.poly
-check 2 "has 1 hole(s)" holed.poly
+check 2 "vertex 0 is outside the facet or inside one of its holes" holed.poly
+printf "8 3 0 0\n0 0 0 0\n1 2 0 0\n2 2 2 0\n3 0 2 0\n4 1 1 0\n5 3 1 0\n6 3 3 0\n7 1 3 0\n1 0\n2 0\n4 0 1 2 3\n4 4 5 6 7\n0\n" > crossing.poly
+check 2 "facet 0 of 1: edge 4-5 crosses another edge of the facet" crossing.poly
+tet_smesh='4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n4 0\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n0\n'
+printf "${tet_smesh}1\n0 0.1 0.1 0.1 0\n" > region_zero.smesh
+check 2 "region 0: expected its region id, a whole number from 1" region_zero.smesh
+printf "${tet_smesh}1\n0 0.2 0 0.2 5\n" > region_on_face.smesh
+check 2 "region point 0 at (0.20000000000000001, 0, 0.20000000000000001) lies on input triangle 1" region_on_face.smesh
+printf "${tet_smesh}2\n0 0.1 0.1 0.1 5\n1 2 2 2 6\n" > region_outside.smesh
+check 2 "region point 1 at (2, 2, 2) lies outside the meshed domain" region_outside.smesh
+printf "${tet_smesh}2\n0 0.1 0.1 0.1 5\n1 0.2 0.1 0.1 6\n" > region_twice.smesh
+check 2 "gives id 6 to the region that region point 0 gave id 5" region_twice.smesh
 
 # MEDIT .mesh.
 printf "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n${tet//\\n/ 0\\n}Triangles\n1\n1 2 5 0\nEnd\n" > range.mesh

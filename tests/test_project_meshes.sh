@@ -1,6 +1,6 @@
 #!/bin/bash
 # The project's own inputs (meshes/): the hard cases from hard_cases.py and
-# the Gmsh .geo models, each meshed by intact-mesh (also refined) and
+# the Gmsh .geo models and the TetGen .poly, each meshed by intact-mesh (also refined) and
 # passed by intact-check; the sphere in the box has two regions.
 # usage: test_project_meshes.sh INTACT_MESH INTACT_CHECK MESHES_DIR WORK_DIR
 set -u
@@ -26,6 +26,11 @@ for geo in "$meshes"/*.geo; do
   if grep -q "^Error" "$name.gmsh.log"; then echo "FAIL: gmsh reported errors on $geo"; grep "^Error" "$name.gmsh.log"; fail=1; fi
   run "$name.surface.msh" "$name"
 done
+# A TetGen .poly with facet holes, a facet segment and point, region points.
+run "$meshes/slotted_block.poly" slotted_block
+run "$meshes/slotted_block.poly" slotted_block_refined --refine
+grep -q '"regions": 2' slotted_block.json || { echo "FAIL: slotted_block should have 2 regions"; fail=1; }
+grep -q '^3 2 "region_2"' slotted_block_refined.msh || { echo "FAIL: slotted_block's inclusion is not region 2"; fail=1; }
 grep -q '"regions": 2' sphere_in_box.json || { echo "FAIL: sphere_in_box should have 2 regions"; fail=1; }
 [ $fail -eq 0 ] && echo "all project meshes meshed and checked"
 exit $fail

@@ -154,3 +154,66 @@ BOOST_AUTO_TEST_CASE(nested_shells_regions_and_holes)
   BOOST_TEST(bad.mesh.tets.empty());
   BOOST_TEST(bad.report.failures.front().find("hole point 0") != std::string::npos);
 }
+
+// Region points (TetGen's region list, --region): the region holding each
+// gets its id; regions nobody names follow the largest id; points that
+// name no single region are refused by index.
+BOOST_AUTO_TEST_CASE(region_markers_name_regions)
+{
+  SurfaceMesh s = unit_cube();
+  for (const Point3 &p : unit_cube().points)
+    s.points.push_back({0.3 + 0.4 * p[0], 0.3 + 0.4 * p[1], 0.3 + 0.4 * p[2]});
+  for (const auto &t : unit_cube().triangles)
+    s.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+  auto volume_of = [](const VolumeMesh &m, const int region) {
+    double v = 0;
+    for (std::size_t i = 0; i < m.tets.size(); ++i)
+      if (m.regions[i] == region)
+        {
+          const auto &t = m.tets[i];
+          v += signed_volume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]);
+        }
+    return v;
+  };
+  const auto tolerance = boost::test_tools::tolerance(1e-12);
+  RecoveryOptions named;
+  named.regions = {{{0.5, 0.5, 0.5}, 7}, {{0.1, 0.1, 0.1}, 3}};
+  const BoundaryRecovery both = recover_boundary(s, named);
+  BOOST_TEST_REQUIRE(both.report.success);
+  testing::check_recovered_mesh(s, both.mesh, false); // nested shells: the volume is checked per region
+  BOOST_TEST(volume_of(both.mesh, 7) == 0.064, tolerance);
+  BOOST_TEST(volume_of(both.mesh, 3) == 1 - 0.064, tolerance);
+  BOOST_TEST(volume_of(both.mesh, 7) + volume_of(both.mesh, 3) == testing::mesh_volume(both.mesh), tolerance);
+
+  // Only the inner cube named: the outer one follows with id 6.
+  RecoveryOptions inner;
+  inner.regions = {{{0.5, 0.5, 0.5}, 5}};
+  const BoundaryRecovery one = recover_boundary(s, inner);
+  BOOST_TEST_REQUIRE(one.report.success);
+  BOOST_TEST(volume_of(one.mesh, 5) == 0.064, tolerance);
+  BOOST_TEST(volume_of(one.mesh, 6) == 1 - 0.064, tolerance);
+
+  // Refusals, each naming the point by index.
+  auto refused = [&](const std::vector<RegionMarker> &markers, const std::vector<Point3> &holes, std::size_t index,
+                     const std::string &what) {
+    RecoveryOptions o;
+    o.regions = markers;
+    o.holes = holes;
+    try
+      {
+        recover_boundary(s, o);
+        BOOST_ERROR("no error for " << what);
+      }
+    catch (const RegionMarkerError &e)
+      {
+        BOOST_TEST(e.index == index);
+        BOOST_TEST_INFO(e.what());
+        BOOST_TEST(std::string(e.what()).find(what) != std::string::npos);
+      }
+  };
+  refused({{{0.3, 0.5, 0.5}, 2}}, {}, 0, "lies on input triangle");
+  refused({{{0.5, 0.5, 0.5}, 2}, {{2, 2, 2}, 4}}, {}, 1, "lies outside the meshed domain");
+  refused({{{0.5, 0.5, 0.5}, 2}}, {{0.5, 0.5, 0.5}}, 0, "lies outside the meshed domain (or in a hole)");
+  refused({{{0.1, 0.1, 0.1}, 2}, {{0.9, 0.9, 0.9}, 4}}, {}, 1, "gives id 4 to the region that region point 0 gave id 2");
+  refused({{{0.1, 0.1, 0.1}, 0}}, {}, 0, "region ids start at 1");
+}

@@ -35,7 +35,8 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
   INPUT                 surface mesh: .off (OFF, COFF, NOFF), .obj, .stl, .ply,
                         .mesh (MEDIT: triangle references become tags),
                         .msh (Gmsh 2.2 or 4.1: physical surfaces become tags),
-                        .smesh and .poly (TetGen; its hole points are used)
+                        .smesh and .poly (TetGen: facets with holes,
+                        segments and points; hole and region points used)
   -o, --output FILE     volume mesh: .msh (Gmsh 4.1), .mesh (MEDIT) or
                         .vtu (VTK, with region and quality per cell);
                         written only on success, atomically
@@ -45,6 +46,9 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
                         Steiner points leave the boundary
   --seed N              seed of the random order (default 1)
   --hole X,Y,Z          a point inside a cell to leave empty (repeatable)
+  --region X,Y,Z,ID     the region holding the point gets id ID (>= 1) as its
+                        physical volume / material id; regions not named
+                        follow the largest ID (repeatable)
   --retries N           if Steiner points are left, suppress again with N
                         seeded random orders (default 3; 0 = never)
   --refine              add interior points (Delaunay refinement) and
@@ -125,6 +129,17 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                 if (!(in >> p[0] >> c1 >> p[1] >> c2 >> p[2]) || c1 != ',' || c2 != ',' || !in.eof())
                   throw std::invalid_argument("--hole takes X,Y,Z, not '" + v + "'");
                 a.options.holes.push_back(p);
+              }
+            else if (arg == "--region")
+              {
+                const std::string v = value();
+                intact::RegionMarker r;
+                char c1 = 0, c2 = 0, c3 = 0;
+                std::istringstream in(v);
+                if (!(in >> r.point[0] >> c1 >> r.point[1] >> c2 >> r.point[2] >> c3 >> r.id) || c1 != ',' ||
+                    c2 != ',' || c3 != ',' || !in.eof() || r.id < 1)
+                  throw std::invalid_argument("--region takes X,Y,Z,ID with a whole ID from 1, not '" + v + "'");
+                a.options.regions.push_back(r);
               }
             else if (arg == "--retries")
               a.options.suppression_retries = static_cast<unsigned int>(std::stoul(value()));
@@ -228,6 +243,7 @@ main(int argc, char **argv)
       return 1;
     }
   args.options.holes.insert(args.options.holes.end(), surface.holes.begin(), surface.holes.end());
+  args.options.regions.insert(args.options.regions.begin(), surface.regions.begin(), surface.regions.end());
   const intact::SurfaceValidation validation = intact::validate_surface(surface);
   if (!args.quiet)
     for (const auto &w : validation.warnings)

@@ -18,6 +18,12 @@ namespace intact
     , point(point)
   {}
 
+  RegionMarkerError::RegionMarkerError(const std::size_t index, const Point3 &point, const std::string &why)
+    : Error("region point " + std::to_string(index) + " at " + to_string(point) + " " + why)
+    , index(index)
+    , point(point)
+  {}
+
   namespace
   {
     std::string

@@ -1,4 +1,5 @@
 #include <intact/io/read_smesh.h>
+#include <intact/io/triangulate_facet.h>
 #include <intact/io/triangulate_polygon.h>
 
 #include "io/line_reader.h"
@@ -88,22 +89,42 @@ namespace intact
         }
     }
 
-    /// The optional hole list at the end (regions are not needed).
+    /// The optional hole list at the end, then the optional region list
+    /// ("index x y z id [volume]"; the id names the region, name_regions.h).
     void
-    read_holes(internal::LineReader &reader, SurfaceMesh &s)
+    read_holes_and_regions(internal::LineReader &reader, SurfaceMesh &s)
     {
       std::string line;
-      if (!reader.next(line))
-        return;
-      std::istringstream hh(line);
-      long long n_holes = 0;
-      if (!internal::parse(hh, n_holes) || n_holes < 0)
-        reader.fail("expected the hole count");
-      for (long long i = 0; i < n_holes; ++i)
+      for (const std::string what : {"hole", "region"})
         {
-          reader.require(line, "hole " + std::to_string(i));
-          long long index = 0;
-          s.holes.push_back(indexed_point(reader, line, "hole " + std::to_string(i), index));
+          if (!reader.next(line))
+            return;
+          std::istringstream head(line);
+          long long n = 0;
+          if (!internal::parse(head, n) || n < 0)
+            reader.fail("expected the " + what + " count");
+          for (long long i = 0; i < n; ++i)
+            {
+              const std::string name = what + " " + std::to_string(i);
+              reader.require(line, name);
+              long long index = 0;
+              const Point3 p = indexed_point(reader, line, name, index);
+              if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+                reader.fail(name + " has a non-finite coordinate " + to_string(p));
+              if (what == "hole")
+                {
+                  s.holes.push_back(p);
+                  continue;
+                }
+              std::istringstream in(line);
+              std::string skip;
+              for (int k = 0; k < 4; ++k)
+                in >> skip;
+              double id = 0;
+              if (!internal::parse(in, id) || !(id >= 1 && id <= 1e9) || id != std::floor(id))
+                reader.fail(name + ": expected its region id, a whole number from 1 (TetGen's region attribute)");
+              s.regions.push_back({p, static_cast<int>(id)});
+            }
         }
     }
 
@@ -134,7 +155,7 @@ namespace intact
       const long long n_facets = facet_count(reader, markers);
       for (long long f = 0; f < n_facets; ++f)
         read_facet(reader, s, f, n_facets, first, markers != 0);
-      read_holes(reader, s);
+      read_holes_and_regions(reader, s);
       if (s.triangles.empty())
         reader.fail("no facets");
       return s;
@@ -176,10 +197,10 @@ namespace intact
       internal::parse(head, n_holes);
       if (markers)
         internal::parse(head, tag);
-      if (n_holes != 0)
-        reader.fail(what + " has " + std::to_string(n_holes) +
-                    " hole(s): intact needs facets without holes (give the holed facet as polygons)");
+      if (n_holes < 0)
+        reader.fail(what + ": expected its hole count");
       const auto n = static_cast<long long>(s.points.size());
+      std::vector<std::vector<VertexId>> polygons;
       for (long long p = 0; p < n_polygons; ++p)
         {
           reader.require(line, what + ", polygon " + std::to_string(p));
@@ -187,10 +208,33 @@ namespace intact
           long long k = 0;
           if (!internal::parse(in, k) || k < 1)
             reader.fail(what + ", polygon " + std::to_string(p) + ": expected its corner count");
-          if (k < 3)
-            reader.fail(what + ", polygon " + std::to_string(p) + " has " + std::to_string(k) +
-                        " corner(s): segments and points inside facets are not supported");
-          add_polygon(reader, s, internal::read_polygon(reader, in, f, k, first, n, "node"), f, tag);
+          polygons.push_back(internal::read_polygon(reader, in, f, k, first, n, "node"));
+        }
+      std::vector<Point3> holes;
+      for (long long h = 0; h < n_holes; ++h)
+        {
+          const std::string name = what + ", hole " + std::to_string(h);
+          reader.require(line, name);
+          long long index = 0;
+          holes.push_back(indexed_point(reader, line, name, index));
+        }
+      // One closed polygon is the common case, and ear clipping keeps its
+      // triangulation as OFF and .smesh make it; anything else is a facet
+      // of several pieces (TetGen's semantics, triangulate_facet()).
+      if (polygons.size() == 1 && holes.empty() && polygons[0].size() >= 3)
+        {
+          add_polygon(reader, s, polygons[0], f, tag);
+          return;
+        }
+      std::string why;
+      const auto triangles = triangulate_facet(s.points, polygons, holes, why);
+      if (!triangles)
+        reader.fail(what + ": " + why);
+      for (const auto &t : *triangles)
+        {
+          s.triangles.push_back(t);
+          s.tags.push_back(static_cast<int>(tag));
+          s.polygon_of.push_back(static_cast<std::uint32_t>(f));
         }
     });
   }

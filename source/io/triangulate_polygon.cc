@@ -2,6 +2,8 @@
 #include <intact/geometry/projection.h>
 #include <intact/io/triangulate_polygon.h>
 
+#include "io/facet_projection.h"
+
 #include <cmath>
 
 namespace intact
@@ -18,44 +20,9 @@ namespace intact
     if (n == 3)
       return std::vector<std::array<VertexId, 3>>{{polygon[0], polygon[1], polygon[2]}};
     auto p = [&](std::size_t i) -> const Point3 & { return points[polygon[i]]; };
-    // Files store rounded decimals, so the corners of a planar facet are
-    // rarely exactly coplanar: a facet counts as planar when every corner
-    // lies within planarity_tolerance (relative to its diameter) of the
-    // plane through its centroid with Newell's normal.  This only decides
-    // whether to accept the facet; the triangulation's signs are exact.
-    double nx = 0, ny = 0, nz = 0, diameter = 0;
-    Point3 centre{0, 0, 0};
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        const Point3 &q = p(i), &r = p((i + 1) % n);
-        nx += (q[1] - r[1]) * (q[2] + r[2]);
-        ny += (q[2] - r[2]) * (q[0] + r[0]);
-        nz += (q[0] - r[0]) * (q[1] + r[1]);
-        for (int k = 0; k < 3; ++k)
-          centre[k] += q[k] / double(n);
-        for (std::size_t j = 0; j < i; ++j)
-          diameter = std::max(diameter, std::hypot(q[0] - p(j)[0], q[1] - p(j)[1], q[2] - p(j)[2]));
-      }
-    const double length = std::sqrt(nx * nx + ny * ny + nz * nz);
-    if (!(length > 0))
-      {
-        why_not = "the facet has no area";
-        return std::nullopt;
-      }
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        const Point3 &q = p(i);
-        const double off = std::abs((q[0] - centre[0]) * nx + (q[1] - centre[1]) * ny + (q[2] - centre[2]) * nz) / length;
-        if (off > planarity_tolerance * diameter)
-          {
-            why_not = "the facet is not planar (vertex " + std::to_string(polygon[i]) + " is " + std::to_string(off / diameter) +
-                      " of the facet's size off its plane)";
-            return std::nullopt;
-          }
-      }
-    // Project along the dominant axis of the normal (floating point only
-    // picks the axis; the signs below are exact).
-    const int drop = std::abs(nx) >= std::abs(ny) && std::abs(nx) >= std::abs(nz) ? 0 : std::abs(ny) >= std::abs(nz) ? 1 : 2;
+    const int drop = internal::facet_projection(points, {polygon}, polygon, why_not);
+    if (drop < 0)
+      return std::nullopt;
     auto flat = [&](std::size_t i) {
       const Point3 &q = p(i);
       return drop_coordinate(q, static_cast<unsigned int>(drop));

@@ -4,6 +4,7 @@
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/find_simplex.h>
 #include <intact/recovery/find_missing_constraints.h>
+#include <intact/recovery/name_regions.h>
 #include <intact/recovery/recover_boundary.h>
 #include <intact/recovery/recover_edge_by_flips.h>
 #include <intact/recovery/recover_edge_in_plane.h>
@@ -401,6 +402,7 @@ namespace intact
       return result;
     number_regions(run.mesh, run.bc, surface, run.tet_region);
     result.mesh = extract(run);
+    name_regions(result.mesh, surface, options.regions);
     report.tets = result.mesh.tets.size();
     report.points = result.mesh.points.size();
     report.interior_points = report.points - surface.points.size();

@@ -11,7 +11,7 @@ shift || true
 extensions=${*:-off obj stl ply mesh smesh poly}
 out=$here/build-fuzz
 mkdir -p "$out"
-sources="base/exceptions.cc geometry/predicates.cc io/triangulate_polygon.cc io/read_off.cc io/read_obj.cc
+sources="base/exceptions.cc geometry/predicates.cc io/facet_projection.cc io/triangulate_polygon.cc io/triangulate_facet.cc io/read_off.cc io/read_obj.cc
          io/read_stl.cc io/read_smesh.cc io/read_ply.cc io/read_medit.cc io/find_self_intersections.cc
          io/surface_checks.cc io/validate_surface.cc"
 for ext in $extensions; do

@@ -71,6 +71,17 @@ namespace intact
     std::size_t n_distinct;
   };
 
+  /// A region point that names no region or contradicts another one
+  /// (recovery/name_regions.h).
+  class RegionMarkerError : public Error
+  {
+  public:
+    RegionMarkerError(std::size_t index, const Point3 &point, const std::string &why);
+    /// Index of the region point in RecoveryOptions::regions.
+    std::size_t index;
+    Point3 point;
+  };
+
   /// Writes a point as "(x, y, z)" with full precision, for messages.
   std::string to_string(const Point3 &p);
 } // namespace intact

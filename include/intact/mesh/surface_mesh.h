@@ -12,6 +12,14 @@
 
 namespace intact
 {
+  /// A point inside a region and the id that region is to carry (TetGen's
+  /// region list; recovery/name_regions.h).
+  struct RegionMarker
+  {
+    Point3 point;
+    int id = 1;
+  };
+
   /// Points, triangles over them, and one tag per triangle (for example the
   /// physical surface it belongs to).  Orientation is not trusted.
   struct SurfaceMesh
@@ -25,5 +33,8 @@ namespace intact
     /// Points inside cells the input itself marks as holes (TetGen's hole
     /// list); the tools add them to RecoveryOptions::holes.
     std::vector<Point3> holes;
+    /// Region points of the input (TetGen's region list); the tools add
+    /// them to RecoveryOptions::regions.
+    std::vector<RegionMarker> regions;
   };
 } // namespace intact

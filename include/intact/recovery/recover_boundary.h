@@ -7,6 +7,7 @@
  */
 #pragma once
 
+#include <intact/mesh/surface_mesh.h>
 #include <intact/mesh/volume_mesh.h>
 #include <intact/recovery/suppression_order.h>
 #include <intact/relocation/relocate_point.h>
@@ -35,6 +36,9 @@ namespace intact
     /// Points inside cells that are holes, not regions (as TetGen's hole
     /// points): a hollow sphere, a solid left out of a fluid mesh.
     std::vector<Point3> holes;
+    /// Points naming the id of the region they lie in (name_regions());
+    /// without them regions are numbered 1, 2, ... (remove_exterior.h).
+    std::vector<RegionMarker> regions;
     /// Called at each phase with (phase, done, total); never required.
     std::function<void(const std::string &, std::size_t, std::size_t)> progress;
   };
@@ -83,7 +87,8 @@ namespace intact
    * Runs Algorithm 1 on @p surface (closed, possibly several nested or
    * touching shells; orientation not used).  Throws intact::Error for input
    * that is not a surface it can mesh (index out of range, degenerate
-   * triangle, duplicate points); returns report.success == false, with the
+   * triangle, duplicate points) and RegionMarkerError for a region point
+   * that names no region (after the recovery, which locates it); returns report.success == false, with the
    * reasons, when the recovery itself cannot finish.
    */
   BoundaryRecovery

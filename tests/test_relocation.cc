@@ -118,8 +118,11 @@ BOOST_AUTO_TEST_CASE(fig10_concave_pentagon_region_and_barycentre)
 BOOST_AUTO_TEST_CASE(fig11_twisted_schonhardt_star_opens_the_flat_tet)
 {
   const StarBoundary star = schonhardt_star(30);
-  // P on the bottom face ABC: the tet ABCP is flat.
+  // P on the bottom face ABC: of its 8 tets, ABCP is flat.  (At this
+  // twist the kernel lies above ABC: relocation must lift P off it.)
   const Point3 p{0.1, 0.05, 0.0};
+  BOOST_TEST(star.faces.size() == 8u);
+  BOOST_TEST(orient3d(star.faces[0][0], star.faces[0][1], star.faces[0][2], p) == 0);
   BOOST_TEST(!is_valid_position(star, p));
   FeasibleRegionSolver solver;
   for (const RegionPoint choice : {RegionPoint::chebyshev_centre, RegionPoint::barycentre, RegionPoint::best_quality})
@@ -130,6 +133,42 @@ BOOST_AUTO_TEST_CASE(fig11_twisted_schonhardt_star_opens_the_flat_tet)
       require_moved_and_valid(star, relocate_point(star, p, solver, options));
     }
   require_moved_and_valid(star, relocate_point(star, p, solver));
+}
+
+// Fig. 12 as the paper draws it: six tets PCBA, PECA, PBDA, PDEA, CBEP
+// and EBDP around P, the last two flat.  P sits on the edge BE of a ridge
+// (the bottom CBE, EBD folds into the polyhedron), so the polyhedron
+// ABCDE is concave; the Laplacian moves P to the vertex centroid, below
+// the ridge and outside; the LP finds a point Q inside.
+BOOST_AUTO_TEST_CASE(fig12_the_papers_six_tets_with_two_flat)
+{
+  const Point3 A{0, 0, 1.5}, B{0, -1, 0}, C{-1, 0, -1}, D{1, 0, -1}, E{0, 1, 0}, P{0, 0, 0};
+  const Point3 inside{0, 0, 0.5};
+  StarBoundary star;
+  for (const auto &f : {std::array<Point3, 3>{C, B, A}, {E, C, A}, {B, D, A}, {D, E, A}, {C, B, E}, {E, B, D}})
+    add_face(star, f[0], f[1], f[2], inside);
+  BOOST_TEST_REQUIRE(is_valid_position(star, inside));
+  // The paper's tets at P: four positive, CBEP and EBDP flat.
+  int positive = 0, flat = 0;
+  for (const Triangle3 &f : star.faces)
+    {
+      const int s = orient3d(f[0], f[1], f[2], P);
+      positive += s > 0;
+      flat += s == 0;
+    }
+  BOOST_TEST(positive == 4);
+  BOOST_TEST(flat == 2);
+  // Laplacian: the centroid of A..E, (0, 0, -0.1), is below the ridge.
+  const Point3 centroid = star_vertex_centroid(star);
+  BOOST_TEST(std::abs(centroid[2] + 0.1) < 1e-12);
+  BOOST_TEST(!is_valid_position(star, centroid));
+  BOOST_TEST(!smart_laplacian(star, P).has_value());
+  // The LP: Q well inside, above the ridge z = |x|.
+  FeasibleRegionSolver solver;
+  const Relocation r = relocate_point(star, P, solver);
+  require_moved_and_valid(star, r);
+  BOOST_TEST((r.method == Relocation::Method::linear_programming));
+  BOOST_TEST(r.position[2] > std::abs(r.position[0]));
 }
 
 BOOST_AUTO_TEST_CASE(fig12_laplacian_leaves_the_kernel_but_the_lp_does_not)

@@ -8,7 +8,9 @@ function(intact_test name)
   set_tests_properties(${name} PROPERTIES LABELS "unit")
 endfunction()
 
-intact_test(test_predicates)
+intact_test(test_predicates CGAL::CGAL)
+# The box filters are private to the library (source/geometry/exact_predicates.h).
+target_include_directories(test_predicates PRIVATE ${PROJECT_SOURCE_DIR}/source)
 intact_test(test_tet_mesh)
 intact_test(test_delaunay)
 intact_test(test_delaunay_vs_cgal CGAL::CGAL)

@@ -6,9 +6,12 @@
 #define BOOST_TEST_MODULE predicates
 #include <intact/geometry/predicates.h>
 
+#include "geometry/exact_predicates.h"
+
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 using namespace intact;
@@ -260,4 +263,62 @@ BOOST_AUTO_TEST_CASE(insphere_exact_at_small_dyadic_scales)
           s[i] = {q[i][0] * scale + 1.0 * scale * 4096, q[i][1] * scale, q[i][2] * scale};
         BOOST_REQUIRE_EQUAL(insphere(s[0], s[1], s[2], s[3], s[4]), expected);
       }
+}
+
+// The static box filters of the batch Delaunay build (geometry/
+// exact_predicates.h): whenever they decide, they agree with the exact
+// sign; on exact zeros they never decide.  Integer grids give exact
+// references (and many zeros); near-cospherical doubles in a unit box are
+// compared with the Epick predicates.
+BOOST_AUTO_TEST_CASE(box_filters_decide_only_what_is_certain)
+{
+  std::mt19937 g(11);
+  for (const int n : {4, 1024})
+    {
+      const double insphere_bound = exact::insphere_box_bound({0, 0, 0}, {n - 1.0, n - 1.0, n - 1.0});
+      const double orient_bound = exact::orient_box_bound({0, 0, 0}, {n - 1.0, n - 1.0, n - 1.0});
+      BOOST_TEST_REQUIRE(insphere_bound > 0);
+      BOOST_TEST_REQUIRE(orient_bound > 0);
+      int decided = 0, zeros = 0;
+      for (int trial = 0; trial < 100000; ++trial)
+        {
+          const Point3 a = random_grid_point(g, n), b = random_grid_point(g, n), c = random_grid_point(g, n),
+                       d = random_grid_point(g, n), e = random_grid_point(g, n);
+          const int expected = insphere_reference(a, b, c, d, e, false);
+          const int s = exact::insphere_filtered(insphere_bound, a, b, c, d, e);
+          if (s != 2)
+            BOOST_REQUIRE_EQUAL(s, expected);
+          decided += s != 2;
+          zeros += expected == 0;
+          const int o = exact::orient3d_filtered(orient_bound, a, b, c, d);
+          if (o != 2)
+            BOOST_REQUIRE_EQUAL(o, sign(orient_exact(a, b, c, d)));
+          if (orient_exact(a, b, c, d) == 0)
+            BOOST_REQUIRE_EQUAL(o, 2);
+          if (expected == 0)
+            BOOST_REQUIRE_EQUAL(s, 2);
+        }
+      if (n == 4)
+        BOOST_TEST(zeros > 100); // exact cospherical cases, all left to the exact predicate
+      BOOST_TEST(decided > 50000); // the filter is worth having
+    }
+  // Points within 1e-15 of the unit sphere around (0.5, 0.5, 0.5), in the box [0, 1]^3.
+  const double insphere_bound = exact::insphere_box_bound({0, 0, 0}, {1, 1, 1});
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> jitter(-1e-15, 1e-15);
+  auto on_sphere = [&]() {
+    double x = normal(g), y = normal(g), z = normal(g);
+    const double r = std::sqrt(x * x + y * y + z * z) / 0.5;
+    return Point3{0.5 + x / r + jitter(g), 0.5 + y / r + jitter(g), 0.5 + z / r + jitter(g)};
+  };
+  int undecided = 0;
+  for (int trial = 0; trial < 20000; ++trial)
+    {
+      const Point3 a = on_sphere(), b = on_sphere(), c = on_sphere(), d = on_sphere(), e = on_sphere();
+      const int s = exact::insphere_filtered(insphere_bound, a, b, c, d, e);
+      if (s != 2)
+        BOOST_REQUIRE_EQUAL(s, insphere(a, b, c, d, e));
+      undecided += s == 2;
+    }
+  BOOST_TEST(undecided > 1000); // these are the cases the exact predicate is for
 }

@@ -5,6 +5,8 @@
 #include <intact/mesh/renumber_vertices.h>
 #include <intact/mesh/vertex_star.h>
 
+#include "geometry/exact_predicates.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -145,6 +147,15 @@ namespace intact
 
     InsertWorkspace workspace;
     workspace.maintain_vertex_tets = false; // recomputed by renumber_vertices()
+    Point3 lower = points[order[first[0]]], upper = lower;
+    for (const Point3 &p : points)
+      for (int k = 0; k < 3; ++k)
+        {
+          lower[k] = std::min(lower[k], p[k]);
+          upper[k] = std::max(upper[k], p[k]);
+        }
+    workspace.insphere_bound = exact::insphere_box_bound(lower, upper);
+    workspace.orient_bound = exact::orient_box_bound(lower, upper);
     const std::size_t n = order.size();
     for (std::size_t i = 0; i < n; ++i)
       {

@@ -27,7 +27,7 @@ namespace intact
 
     /// Does the circumsphere (for a ghost: the outer half-space) of @p t contain @p p?
     bool
-    in_conflict(const TetMesh &mesh, const TetId t, const Point3 &p)
+    in_conflict(const TetMesh &mesh, const TetId t, const Point3 &p, const double bound)
     {
       const VertexId *v = mesh.vertices(t);
       unsigned int k = 4;
@@ -35,8 +35,8 @@ namespace intact
         if (v[i] == infinite_vertex)
           k = i;
       if (k == 4)
-        return exact::insphere_perturbed(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]),
-                                         p) > 0;
+        return exact::insphere_perturbed(bound, mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]),
+                                         mesh.point(v[3]), p) > 0;
       const int o = internal::orient_replacing(mesh, t, k, p);
       if (o != 0)
         return o > 0;
@@ -77,6 +77,15 @@ namespace intact
       for (std::size_t i = 0; i < ws.cavity.size(); ++i)
         {
           const TetId t = ws.cavity[i];
+          // The apex of each neighbour across a face is the one point its
+          // insphere test needs that t does not have: fetch the four at once.
+          for (unsigned int f = 0; f < 4; ++f)
+            {
+              const FaceRef r = mesh.neighbor(t, f);
+              const VertexId apex = mesh.vertex(tet_of(r), face_of(r));
+              if (apex != infinite_vertex)
+                __builtin_prefetch(&mesh.point(apex));
+            }
           for (unsigned int f = 0; f < 4; ++f)
             {
               const FaceRef r = mesh.neighbor(t, f);
@@ -88,7 +97,7 @@ namespace intact
                 continue;
               if (!(fl & known_outside))
                 {
-                  if (in_conflict(mesh, u, p))
+                  if (in_conflict(mesh, u, p, ws.insphere_bound))
                     {
                       mesh.set_flags(u, fl | in_cavity);
                       ws.cavity.push_back(u);
@@ -315,7 +324,7 @@ namespace intact
   insert_point(TetMesh &mesh, const VertexId v, const TetId hint, InsertWorkspace &ws)
   {
     const Point3 &p = mesh.point(v);
-    const LocateResult where = locate_point(mesh, p, hint, ws.random_state);
+    const LocateResult where = locate_point(mesh, p, hint, ws.random_state, ws.orient_bound);
     if (where.kind == LocateResult::Kind::on_vertex)
       return {InsertResult::Status::duplicate, where.vertex, where.tet, 0, 0, where.steps};
     find_cavity(mesh, v, where.tet, ws);

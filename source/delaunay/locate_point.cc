@@ -69,7 +69,8 @@ namespace intact
   } // namespace
 
   LocateResult
-  locate_point(const TetMesh &mesh, const Point3 &p, const TetId start, std::uint32_t &random_state)
+  locate_point(const TetMesh &mesh, const Point3 &p, const TetId start, std::uint32_t &random_state,
+               const double orient_bound)
   {
     Assert(start < mesh.n_tet_slots() && !mesh.is_deleted(start), dealii::ExcMessage("dead start tet"));
     const std::uint32_t max_steps = 64 + 4 * static_cast<std::uint32_t>(mesh.n_tet_slots());
@@ -86,7 +87,7 @@ namespace intact
             const unsigned int f = (first + i) & 3u;
             if (make_face(t, f) == entered)
               continue; // p is on the inner side of the face we came through
-            if (orient_replacing(mesh, t, f, p) < 0)
+            if (orient_replacing(mesh, t, f, p, orient_bound) < 0)
               {
                 entered = mesh.neighbor(t, f);
                 t = tet_of(entered);

@@ -11,6 +11,10 @@
 #include <intact/geometry/predicates.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/determinant.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace intact::exact
 {
@@ -52,5 +56,82 @@ namespace intact::exact
   {
     const int s = insphere(a, b, c, d, e);
     return s != 0 ? s : insphere_tie_break(a, b, c, d, e);
+  }
+
+  /**
+   * A static filter for insphere when every point lies in a box known in
+   * advance (a batch Delaunay build): CGAL's semi-static filter for
+   * Side_of_oriented_sphere_3 bounds the rounding error of its determinant
+   * by 1.2466136531027298e-13 * mx * my * mz * m^2, where mx, my, mz are the
+   * largest coordinate differences of the call and m the largest of them.
+   * The box's extents bound every call's differences, so the same formula
+   * evaluated once bounds them all; the determinant below is computed
+   * exactly as CGAL's filter computes it.  Returns 0 (no filter) when the
+   * extents leave the range in which that bound holds.
+   */
+  inline double
+  insphere_box_bound(const Point3 &lower, const Point3 &upper)
+  {
+    const double dx = upper[0] - lower[0], dy = upper[1] - lower[1], dz = upper[2] - lower[2];
+    const double lo = std::min({dx, dy, dz}), hi = std::max({dx, dy, dz});
+    if (!(lo >= 1e-58) || !(hi < 1e61))
+      return 0;
+    // Rounded up twice over: the extents themselves are rounded differences.
+    const double up = 1 + 1e-12;
+    return 1.2466136531027298e-13 * (dx * up) * (dy * up) * (dz * up) * (hi * up) * (hi * up) * up;
+  }
+
+  /// The same for orient3d: CGAL's semi-static bound for Orientation_3 is
+  /// 5.1107127829973299e-15 * mx * my * mz.
+  inline double
+  orient_box_bound(const Point3 &lower, const Point3 &upper)
+  {
+    const double dx = upper[0] - lower[0], dy = upper[1] - lower[1], dz = upper[2] - lower[2];
+    const double lo = std::min({dx, dy, dz}), hi = std::max({dx, dy, dz});
+    if (!(lo >= 1e-97) || !(hi < 1e102))
+      return 0;
+    const double up = 1 + 1e-12;
+    return 5.1107127829973299e-15 * (dx * up) * (dy * up) * (dz * up) * up;
+  }
+
+  /// The sign of CGAL's orientation(a, b, c, d) for points in the box of
+  /// @p bound (orient_box_bound(), > 0), computed as CGAL's filter does,
+  /// or 2 when the filter cannot decide.
+  [[gnu::flatten]] inline int
+  orient3d_filtered(const double bound, const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
+  {
+    const double det = CGAL::determinant(b[0] - a[0], b[1] - a[1], b[2] - a[2], c[0] - a[0], c[1] - a[1], c[2] - a[2],
+                                         d[0] - a[0], d[1] - a[1], d[2] - a[2]);
+    return det > bound ? 1 : det < -bound ? -1 : 2;
+  }
+
+  /// The sign of CGAL's side_of_oriented_sphere(a, b, c, d, e) for points in
+  /// the box of @p bound (insphere_box_bound()), or 2 when the filter
+  /// cannot decide and the exact predicate must.  Flattened: the
+  /// determinant is inlined into the cavity search (a call costs 10%).
+  [[gnu::flatten]] inline int
+  insphere_filtered(const double bound, const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d,
+                    const Point3 &e)
+  {
+    const double ax = a[0] - e[0], ay = a[1] - e[1], az = a[2] - e[2];
+    const double bx = b[0] - e[0], by = b[1] - e[1], bz = b[2] - e[2];
+    const double cx = c[0] - e[0], cy = c[1] - e[1], cz = c[2] - e[2];
+    const double dx = d[0] - e[0], dy = d[1] - e[1], dz = d[2] - e[2];
+    const double a2 = ax * ax + ay * ay + az * az, b2 = bx * bx + by * by + bz * bz;
+    const double c2 = cx * cx + cy * cy + cz * cz, d2 = dx * dx + dy * dy + dz * dz;
+    // Rows a, c, b, d: the order of CGAL's filter, whose sign is the predicate's.
+    const double det = CGAL::determinant(ax, ay, az, a2, cx, cy, cz, c2, bx, by, bz, b2, dx, dy, dz, d2);
+    return det > bound ? 1 : det < -bound ? -1 : 2;
+  }
+
+  /// insphere_perturbed(), first through the box filter when @p bound > 0.
+  inline int
+  insphere_perturbed(const double bound, const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d,
+                     const Point3 &e)
+  {
+    if (bound > 0)
+      if (const int s = insphere_filtered(bound, a, b, c, d, e); s != 2)
+        return s;
+    return insphere_perturbed(a, b, c, d, e);
   }
 } // namespace intact::exact

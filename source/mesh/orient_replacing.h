@@ -26,4 +26,19 @@ namespace intact::internal
       q[i] = i == f ? &p : &mesh.point(v[i]);
     return exact::orient3d(*q[0], *q[1], *q[2], *q[3]);
   }
+
+  /// The same, first through the static box filter when @p bound > 0
+  /// (exact::orient_box_bound(); every point must lie in that box).
+  inline int
+  orient_replacing(const TetMesh &mesh, const TetId t, const unsigned int f, const Point3 &p, const double bound)
+  {
+    const VertexId *v = mesh.vertices(t);
+    const Point3 *q[4];
+    for (unsigned int i = 0; i < 4; ++i)
+      q[i] = i == f ? &p : &mesh.point(v[i]);
+    if (bound > 0)
+      if (const int s = exact::orient3d_filtered(bound, *q[0], *q[1], *q[2], *q[3]); s != 2)
+        return s;
+    return exact::orient3d(*q[0], *q[1], *q[2], *q[3]);
+  }
 } // namespace intact::internal

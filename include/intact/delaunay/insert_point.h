@@ -37,6 +37,17 @@ namespace intact
      * constraints.
      */
     bool respect_constraints = false;
+    /**
+     * When every point of the mesh lies in a box known in advance: the
+     * error bound of a static insphere filter for that box (see
+     * geometry/exact_predicates.h), so that most insphere tests are one
+     * determinant and a comparison; the exact predicate decides the rest.
+     * 0, the default, always asks the exact predicate (whose own filter is
+     * semi-static).  delaunay_tetrahedralize() sets it for its input.
+     */
+    double insphere_bound = 0;
+    /// The same for the orient3d tests of the walk (exact::orient_box_bound()).
+    double orient_bound = 0;
 
     /**
      * A face of the cavity boundary, recorded as the new tet it will carry:

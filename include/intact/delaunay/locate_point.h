@@ -44,7 +44,12 @@ namespace intact
    * @pre start is a live tet of a mesh whose ghosts close a convex hull.
    * @throws Error, naming the point, when the scan finds no tet either
    * (a mesh that breaks the precondition).
+   *
+   * @p orient_bound > 0 is the error bound of a static orient3d filter for
+   * a box holding every point of the mesh and @p p (see
+   * InsertWorkspace::orient_bound); 0 asks the exact predicate every time.
    */
   LocateResult
-  locate_point(const TetMesh &mesh, const Point3 &p, TetId start, std::uint32_t &random_state);
+  locate_point(const TetMesh &mesh, const Point3 &p, TetId start, std::uint32_t &random_state,
+               double orient_bound = 0);
 } // namespace intact

@@ -30,13 +30,14 @@ namespace intact
     in_conflict(const TetMesh &mesh, const TetId t, const Point3 &p, const double bound)
     {
       const VertexId *v = mesh.vertices(t);
-      unsigned int k = 4;
-      for (unsigned int i = 0; i < 4; ++i)
-        if (v[i] == infinite_vertex)
-          k = i;
-      if (k == 4)
+      // One well-predicted branch for the common, real tet.
+      if ((v[0] != infinite_vertex) & (v[1] != infinite_vertex) & (v[2] != infinite_vertex) &
+          (v[3] != infinite_vertex))
         return exact::insphere_perturbed(bound, mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]),
                                          mesh.point(v[3]), p) > 0;
+      unsigned int k = 0;
+      while (v[k] != infinite_vertex)
+        ++k;
       const int o = internal::orient_replacing(mesh, t, k, p);
       if (o != 0)
         return o > 0;

@@ -5,7 +5,7 @@
 #include "geometry/exact_predicates.h"
 #include "mesh/orient_replacing.h"
 
-#include <deal.II/base/exceptions.h>
+#include "base/assert.h"
 
 #include <algorithm>
 

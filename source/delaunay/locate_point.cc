@@ -3,7 +3,7 @@
 
 #include "mesh/orient_replacing.h"
 
-#include <deal.II/base/exceptions.h>
+#include "base/assert.h"
 
 namespace intact
 {

@@ -2,7 +2,7 @@
 
 #include "geometry/exact_predicates.h"
 
-#include <deal.II/base/exceptions.h>
+#include "base/assert.h"
 
 #include <algorithm>
 

@@ -1,7 +1,7 @@
 #include <intact/geometry/predicates.h>
 #include <intact/mesh/build_from_tets.h>
 
-#include <deal.II/base/exceptions.h>
+#include "base/assert.h"
 
 #include <algorithm>
 #include <utility>

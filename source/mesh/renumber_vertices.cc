@@ -1,6 +1,6 @@
 #include <intact/mesh/renumber_vertices.h>
 
-#include <deal.II/base/exceptions.h>
+#include "base/assert.h"
 
 namespace intact
 {

@@ -1,7 +1,7 @@
 #include <intact/base/exceptions.h>
 #include <intact/mesh/tet_mesh.h>
 
-#include <deal.II/base/exceptions.h>
+#include "base/assert.h"
 
 namespace intact
 {

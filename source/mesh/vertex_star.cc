@@ -1,6 +1,6 @@
 #include <intact/mesh/vertex_star.h>
 
-#include <deal.II/base/exceptions.h>
+#include "base/assert.h"
 
 namespace intact
 {

@@ -1,7 +1,7 @@
 #include <intact/mesh/constraints.h>
 #include <intact/recovery/relink_cavity.h>
 
-#include <deal.II/base/exceptions.h>
+#include "base/assert.h"
 
 #include <algorithm>
 

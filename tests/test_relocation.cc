@@ -84,6 +84,21 @@ namespace
     BOOST_REQUIRE(is_valid_position(star, r.position));
     BOOST_TEST(r.min_quality > 0);
   }
+
+  /// Fig. 12's point: the vertex centroid is outside, the smart Laplacian
+  /// refuses, and the LP (after it) moves @p p to a valid position.
+  Relocation
+  require_only_the_lp_rescues(const StarBoundary &star, const Point3 &p)
+  {
+    BOOST_TEST(!is_valid_position(star, star_vertex_centroid(star)));
+    BOOST_TEST(!is_valid_position(star, p));
+    BOOST_TEST(!smart_laplacian(star, p).has_value());
+    FeasibleRegionSolver solver;
+    const Relocation r = relocate_point(star, p, solver);
+    require_moved_and_valid(star, r);
+    BOOST_TEST((r.method == Relocation::Method::linear_programming));
+    return r;
+  }
 } // namespace
 
 BOOST_AUTO_TEST_CASE(fig10_concave_pentagon_region_and_barycentre)
@@ -158,16 +173,10 @@ BOOST_AUTO_TEST_CASE(fig12_the_papers_six_tets_with_two_flat)
     }
   BOOST_TEST(positive == 4);
   BOOST_TEST(flat == 2);
-  // Laplacian: the centroid of A..E, (0, 0, -0.1), is below the ridge.
-  const Point3 centroid = star_vertex_centroid(star);
-  BOOST_TEST(std::abs(centroid[2] + 0.1) < 1e-12);
-  BOOST_TEST(!is_valid_position(star, centroid));
-  BOOST_TEST(!smart_laplacian(star, P).has_value());
-  // The LP: Q well inside, above the ridge z = |x|.
-  FeasibleRegionSolver solver;
-  const Relocation r = relocate_point(star, P, solver);
-  require_moved_and_valid(star, r);
-  BOOST_TEST((r.method == Relocation::Method::linear_programming));
+  // Laplacian: the centroid of A..E, (0, 0, -0.1), is below the ridge;
+  // the LP finds Q well inside, above the ridge z = |x|.
+  BOOST_TEST(std::abs(star_vertex_centroid(star)[2] + 0.1) < 1e-12);
+  const Relocation r = require_only_the_lp_rescues(star, P);
   BOOST_TEST(r.position[2] > std::abs(r.position[0]));
 }
 
@@ -177,18 +186,11 @@ BOOST_AUTO_TEST_CASE(fig12_laplacian_leaves_the_kernel_but_the_lp_does_not)
   // spike, outside the kernel.
   auto spike = [](const std::array<double, 3> &d) { return d[0] > 0.9 ? 40.0 : 1.0; };
   const StarBoundary star = radial_star(2, spike);
-  const Point3 centroid = star_vertex_centroid(star);
-  BOOST_TEST(!is_valid_position(star, centroid));
   // P on the plane of a face: flat.
   const Triangle3 &f = star.faces[5];
   const Point3 p{(f[0][0] + f[1][0] + f[2][0]) / 3, (f[0][1] + f[1][1] + f[2][1]) / 3,
                  (f[0][2] + f[1][2] + f[2][2]) / 3};
-  BOOST_TEST(!is_valid_position(star, p));
-  BOOST_TEST(!smart_laplacian(star, p).has_value());
-  FeasibleRegionSolver solver;
-  const Relocation r = relocate_point(star, p, solver);
-  require_moved_and_valid(star, r);
-  BOOST_TEST((r.method == Relocation::Method::linear_programming));
+  require_only_the_lp_rescues(star, p);
 }
 
 BOOST_AUTO_TEST_CASE(locked_and_degenerate_stars_are_values)

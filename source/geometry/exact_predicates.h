@@ -69,16 +69,28 @@ namespace intact::exact
    * exactly as CGAL's filter computes it.  Returns 0 (no filter) when the
    * extents leave the range in which that bound holds.
    */
+  /// The extents of a box, each rounded up (they are themselves rounded
+  /// differences), and the smallest and largest of them.
+  struct BoxExtents
+  {
+    double x, y, z, smallest, largest;
+  };
+
+  inline BoxExtents
+  box_extents(const Point3 &lower, const Point3 &upper)
+  {
+    const double up = 1 + 1e-12;
+    const double dx = (upper[0] - lower[0]) * up, dy = (upper[1] - lower[1]) * up, dz = (upper[2] - lower[2]) * up;
+    return {dx, dy, dz, std::min({dx, dy, dz}), std::max({dx, dy, dz})};
+  }
+
   inline double
   insphere_box_bound(const Point3 &lower, const Point3 &upper)
   {
-    const double dx = upper[0] - lower[0], dy = upper[1] - lower[1], dz = upper[2] - lower[2];
-    const double lo = std::min({dx, dy, dz}), hi = std::max({dx, dy, dz});
-    if (!(lo >= 1e-58) || !(hi < 1e61))
+    const BoxExtents e = box_extents(lower, upper);
+    if (!(e.smallest >= 1e-58) || !(e.largest < 1e61))
       return 0;
-    // Rounded up twice over: the extents themselves are rounded differences.
-    const double up = 1 + 1e-12;
-    return 1.2466136531027298e-13 * (dx * up) * (dy * up) * (dz * up) * (hi * up) * (hi * up) * up;
+    return 1.2466136531027298e-13 * e.x * e.y * e.z * e.largest * e.largest * (1 + 1e-12);
   }
 
   /// The same for orient3d: CGAL's semi-static bound for Orientation_3 is
@@ -86,12 +98,10 @@ namespace intact::exact
   inline double
   orient_box_bound(const Point3 &lower, const Point3 &upper)
   {
-    const double dx = upper[0] - lower[0], dy = upper[1] - lower[1], dz = upper[2] - lower[2];
-    const double lo = std::min({dx, dy, dz}), hi = std::max({dx, dy, dz});
-    if (!(lo >= 1e-97) || !(hi < 1e102))
+    const BoxExtents e = box_extents(lower, upper);
+    if (!(e.smallest >= 1e-97) || !(e.largest < 1e102))
       return 0;
-    const double up = 1 + 1e-12;
-    return 5.1107127829973299e-15 * (dx * up) * (dy * up) * (dz * up) * up;
+    return 5.1107127829973299e-15 * e.x * e.y * e.z * (1 + 1e-12);
   }
 
   /// The sign of CGAL's orientation(a, b, c, d) for points in the box of

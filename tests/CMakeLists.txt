@@ -12,7 +12,8 @@ intact_test(test_predicates CGAL::CGAL)
 # The box filters are private to the library (source/geometry/exact_predicates.h).
 target_include_directories(test_predicates PRIVATE ${PROJECT_SOURCE_DIR}/source)
 intact_test(test_tet_mesh)
-intact_test(test_delaunay)
+intact_test(test_delaunay CGAL::CGAL)
+target_include_directories(test_delaunay PRIVATE ${PROJECT_SOURCE_DIR}/source)
 intact_test(test_delaunay_vs_cgal CGAL::CGAL)
 
 # The installed CMake package works for a project outside this tree.

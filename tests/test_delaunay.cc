@@ -11,6 +11,8 @@
 #include <intact/geometry/predicates.h>
 #include <intact/mesh/check_validity.h>
 
+#include "geometry/exact_predicates.h"
+
 #include <boost/test/unit_test.hpp>
 
 #include "test_support.h"
@@ -288,6 +290,34 @@ BOOST_AUTO_TEST_CASE(incremental_insertion_keeps_incident_tets)
   BOOST_TEST((r.status == InsertResult::Status::duplicate));
   BOOST_TEST(r.existing_vertex == 150u);
   BOOST_TEST(d.mesh.vertex_tet(dup) == invalid_tet);
+}
+
+// The static box filters (geometry/exact_predicates.h) hold for points in
+// their box only: insert_point() turns them off for good before it inserts
+// a point outside, and the mesh stays Delaunay either way.
+BOOST_AUTO_TEST_CASE(box_filters_turn_off_outside_their_box)
+{
+  auto points = random_points(300, 31);
+  DelaunayResult d = delaunay_tetrahedralize(std::vector<Point3>(points.begin(), points.begin() + 100));
+  InsertWorkspace ws;
+  ws.filter_box = {Point3{0, 0, 0}, Point3{1, 1, 1}};
+  ws.insphere_bound = exact::insphere_box_bound(ws.filter_box[0], ws.filter_box[1]);
+  ws.orient_bound = exact::orient_box_bound(ws.filter_box[0], ws.filter_box[1]);
+  BOOST_TEST_REQUIRE(ws.insphere_bound > 0);
+  TetId hint = 0;
+  while (d.mesh.is_deleted(hint))
+    ++hint;
+  for (std::size_t i = 100; i < points.size(); ++i)
+    {
+      if (i == 200)
+        points[i] = {3, -2, 0.5}; // outside the box (and the hull)
+      const InsertResult r = insert_point(d.mesh, d.mesh.add_vertex(points[i]), hint, ws);
+      BOOST_REQUIRE(r.status == InsertResult::Status::inserted);
+      hint = r.new_tet;
+      BOOST_TEST_REQUIRE((ws.insphere_bound > 0) == (i < 200));
+      BOOST_TEST_REQUIRE((ws.orient_bound > 0) == (i < 200));
+    }
+  require_delaunay(d.mesh);
 }
 
 BOOST_AUTO_TEST_CASE(same_input_same_output)

@@ -156,6 +156,7 @@ namespace intact
         }
     workspace.insphere_bound = exact::insphere_box_bound(lower, upper);
     workspace.orient_bound = exact::orient_box_bound(lower, upper);
+    workspace.filter_box = {lower, upper};
     const std::size_t n = order.size();
     for (std::size_t i = 0; i < n; ++i)
       {

@@ -325,6 +325,11 @@ namespace intact
   insert_point(TetMesh &mesh, const VertexId v, const TetId hint, InsertWorkspace &ws)
   {
     const Point3 &p = mesh.point(v);
+    const auto &[lower, upper] = ws.filter_box;
+    if ((ws.insphere_bound > 0 || ws.orient_bound > 0) &&
+        !(p[0] >= lower[0] && p[1] >= lower[1] && p[2] >= lower[2] && p[0] <= upper[0] && p[1] <= upper[1] &&
+          p[2] <= upper[2]))
+      ws.insphere_bound = ws.orient_bound = 0; // the filters' bounds hold inside the box only
     const LocateResult where = locate_point(mesh, p, hint, ws.random_state, ws.orient_bound);
     if (where.kind == LocateResult::Kind::on_vertex)
       return {InsertResult::Status::duplicate, where.vertex, where.tet, 0, 0, where.steps};

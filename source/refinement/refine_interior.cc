@@ -55,6 +55,21 @@ namespace intact
         , options_(options)
       {
         workspace_.respect_constraints = true;
+        // Refinement points lie inside the domain, so inside the box of the
+        // mesh's points (insert_point() checks each): the box filters hold.
+        if (mesh_.n_vertices() > 0)
+          {
+            Point3 lower = mesh_.point(0), upper = lower;
+            for (VertexId v = 0; v < mesh_.n_vertices(); ++v)
+              for (int k = 0; k < 3; ++k)
+                {
+                  lower[k] = std::min(lower[k], mesh_.point(v)[k]);
+                  upper[k] = std::max(upper[k], mesh_.point(v)[k]);
+                }
+            workspace_.insphere_bound = exact::insphere_box_bound(lower, upper);
+            workspace_.orient_bound = exact::orient_box_bound(lower, upper);
+            workspace_.filter_box = {lower, upper};
+          }
       }
 
       RefinementReport

@@ -48,6 +48,9 @@ namespace intact
     double insphere_bound = 0;
     /// The same for the orient3d tests of the walk (exact::orient_box_bound()).
     double orient_bound = 0;
+    /// The box the two bounds hold for: insert_point() turns both off for
+    /// good before it inserts a point outside it.
+    std::array<Point3, 2> filter_box{};
 
     /**
      * A face of the cavity boundary, recorded as the new tet it will carry:

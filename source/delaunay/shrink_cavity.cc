@@ -24,13 +24,13 @@ namespace intact::internal
 
     /// Would the tet made on face f of t (vertex f replaced by p) be flat or inverted?
     bool
-    bad_new_tet(const TetMesh &mesh, const TetId t, const unsigned int f, const Point3 &p)
+    bad_new_tet(const TetMesh &mesh, const TetId t, const unsigned int f, const Point3 &p, const double bound)
     {
       const VertexId *v = mesh.vertices(t);
       for (unsigned int i = 0; i < 4; ++i)
         if (i != f && v[i] == infinite_vertex)
           return false; // the new tet is a ghost: nothing to check
-      return orient_replacing(mesh, t, f, p) <= 0;
+      return orient_replacing(mesh, t, f, p, bound) <= 0;
     }
 
     /// Does the cavity swallow a constrained edge of t (every tet around it marked)?
@@ -58,12 +58,12 @@ namespace intact::internal
      * edge.  They must all stay in the cavity, or a new tet would be flat.
      */
     std::vector<TetId>
-    tets_holding(const TetMesh &mesh, const TetId seed, const Point3 &p)
+    tets_holding(const TetMesh &mesh, const TetId seed, const Point3 &p, const double bound)
     {
       std::vector<TetId> holding = {seed};
       std::vector<unsigned int> zero;
       for (unsigned int f = 0; f < 4 && !mesh.is_ghost(seed); ++f)
-        if (orient_replacing(mesh, seed, f, p) == 0)
+        if (orient_replacing(mesh, seed, f, p, bound) == 0)
           zero.push_back(f);
       if (zero.size() == 1)
         holding.push_back(tet_of(mesh.neighbor(seed, zero[0])));
@@ -85,13 +85,13 @@ namespace intact::internal
     /// a swallowed constrained edge, is the other tets' problem: one of them
     /// leaves instead.
     bool
-    must_leave(const TetMesh &mesh, const TetId t, const Point3 &p, const bool holds_point)
+    must_leave(const TetMesh &mesh, const TetId t, const Point3 &p, const bool holds_point, const double bound)
     {
       for (unsigned int f = 0; f < 4; ++f)
         {
           const TetId u = tet_of(mesh.neighbor(t, f));
           if (marked(mesh, u) ? !holds_point && is_face_constrained(mesh, make_face(t, f))
-                              : bad_new_tet(mesh, t, f, p))
+                              : bad_new_tet(mesh, t, f, p, bound))
             return true;
         }
       return !holds_point && (mesh.flags(t) & TetMesh::constrained_edges) != 0 && swallows_constrained_edge(mesh, t);
@@ -128,7 +128,8 @@ namespace intact::internal
   shrink_cavity_to_constraints(TetMesh &mesh, const VertexId v, const TetId seed, InsertWorkspace &ws)
   {
     const Point3 &p = mesh.point(v);
-    const std::vector<TetId> holding = tets_holding(mesh, seed, p);
+    // The orientations are exact; the box filter (InsertWorkspace::orient_bound) only saves time.
+    const std::vector<TetId> holding = tets_holding(mesh, seed, p, ws.orient_bound);
     auto holds = [&](TetId t) { return std::find(holding.begin(), holding.end(), t) != holding.end(); };
     // Tets tested outside lose their mark now: the survivor search below
     // borrows it.
@@ -154,7 +155,7 @@ namespace intact::internal
           {
             changed = false;
             for (const TetId t : ws.cavity)
-              if (marked(mesh, t) && must_leave(mesh, t, p, holds(t)))
+              if (marked(mesh, t) && must_leave(mesh, t, p, holds(t), ws.orient_bound))
                 {
                   if (holds(t))
                     return give_up();

@@ -25,16 +25,12 @@ namespace intact
       {{1, 2}, {0, 2}, {0, 1}, {0, 0}},
     };
 
-    /// Does the circumsphere (for a ghost: the outer half-space) of @p t contain @p p?
-    bool
-    in_conflict(const TetMesh &mesh, const TetId t, const Point3 &p, const double bound)
+    /// in_conflict() for a ghost: is @p p beyond its hull face?  Out of
+    /// line, so that the cavity search keeps only the real-tet test inline.
+    [[gnu::noinline]] bool
+    ghost_in_conflict(const TetMesh &mesh, const TetId t, const Point3 &p)
     {
       const VertexId *v = mesh.vertices(t);
-      // One well-predicted branch for the common, real tet.
-      if ((v[0] != infinite_vertex) & (v[1] != infinite_vertex) & (v[2] != infinite_vertex) &
-          (v[3] != infinite_vertex))
-        return exact::insphere_perturbed(bound, mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]),
-                                         mesh.point(v[3]), p) > 0;
       unsigned int k = 0;
       while (v[k] != infinite_vertex)
         ++k;
@@ -47,6 +43,19 @@ namespace intact
       const VertexId *w = mesh.vertices(tet_of(mesh.neighbor(t, k)));
       return exact::insphere_perturbed(mesh.point(w[0]), mesh.point(w[1]), mesh.point(w[2]), mesh.point(w[3]), p) >
              0;
+    }
+
+    /// Does the circumsphere (for a ghost: the outer half-space) of @p t contain @p p?
+    inline bool
+    in_conflict(const TetMesh &mesh, const TetId t, const Point3 &p, const double bound)
+    {
+      const VertexId *v = mesh.vertices(t);
+      // One well-predicted branch for the common, real tet.
+      if ((v[0] != infinite_vertex) & (v[1] != infinite_vertex) & (v[2] != infinite_vertex) &
+          (v[3] != infinite_vertex))
+        return exact::insphere_perturbed(bound, mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]),
+                                         mesh.point(v[3]), p) > 0;
+      return ghost_in_conflict(mesh, t, p);
     }
 
     /// Prefetches the records of the neighbours of @p t: the cavity search

@@ -135,13 +135,15 @@ namespace intact::exact
   }
 
   /// insphere_perturbed(), first through the box filter when @p bound > 0.
+  /// The fallback is the out-of-line intact::insphere_perturbed(): inlining
+  /// CGAL's whole filtered predicate into the cavity search only bloats it.
   inline int
   insphere_perturbed(const double bound, const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d,
                      const Point3 &e)
   {
     if (bound > 0)
-      if (const int s = insphere_filtered(bound, a, b, c, d, e); s != 2)
+      if (const int s = insphere_filtered(bound, a, b, c, d, e); __builtin_expect(s != 2, 1))
         return s;
-    return insphere_perturbed(a, b, c, d, e);
+    return intact::insphere_perturbed(a, b, c, d, e);
   }
 } // namespace intact::exact

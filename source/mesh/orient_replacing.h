@@ -37,8 +37,11 @@ namespace intact::internal
     for (unsigned int i = 0; i < 4; ++i)
       q[i] = i == f ? &p : &mesh.point(v[i]);
     if (bound > 0)
-      if (const int s = exact::orient3d_filtered(bound, *q[0], *q[1], *q[2], *q[3]); s != 2)
-        return s;
+      {
+        if (const int s = exact::orient3d_filtered(bound, *q[0], *q[1], *q[2], *q[3]); __builtin_expect(s != 2, 1))
+          return s;
+        return intact::orient3d(*q[0], *q[1], *q[2], *q[3]); // out of line: rare here
+      }
     return exact::orient3d(*q[0], *q[1], *q[2], *q[3]);
   }
 } // namespace intact::internal

@@ -8,6 +8,11 @@
 #include <intact/delaunay/insert_point.h>
 #include <intact/mesh/tet_mesh.h>
 
+#include "geometry/exact_predicates.h"
+
+#include <algorithm>
+#include <vector>
+
 namespace intact::internal
 {
   inline constexpr std::uint16_t in_cavity = TetMesh::mark_a;
@@ -27,6 +32,29 @@ namespace intact::internal
     b.outside = mesh.neighbor(t, f);
     b.face = f;
     b.flags = mesh.flags(t) & inherited_mask[f];
+  }
+
+  /**
+   * Turns on the box filters of @p ws (InsertWorkspace::insphere_bound,
+   * orient_bound, filter_box) for the bounding box of @p points, which
+   * must hold every point of the mesh; insert_point() turns them off if a
+   * point outside that box comes.  Nothing happens for no points.
+   */
+  inline void
+  use_box_filters(InsertWorkspace &ws, const std::vector<Point3> &points)
+  {
+    if (points.empty())
+      return;
+    Point3 lower = points.front(), upper = lower;
+    for (const Point3 &p : points)
+      for (int k = 0; k < 3; ++k)
+        {
+          lower[k] = std::min(lower[k], p[k]);
+          upper[k] = std::max(upper[k], p[k]);
+        }
+    ws.insphere_bound = exact::insphere_box_bound(lower, upper);
+    ws.orient_bound = exact::orient_box_bound(lower, upper);
+    ws.filter_box = {lower, upper};
   }
 
   /**

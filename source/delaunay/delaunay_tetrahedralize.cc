@@ -5,7 +5,7 @@
 #include <intact/mesh/renumber_vertices.h>
 #include <intact/mesh/vertex_star.h>
 
-#include "geometry/exact_predicates.h"
+#include "delaunay/cavity.h"
 
 #include <algorithm>
 #include <cmath>
@@ -147,16 +147,7 @@ namespace intact
 
     InsertWorkspace workspace;
     workspace.maintain_vertex_tets = false; // recomputed by renumber_vertices()
-    Point3 lower = points[order[first[0]]], upper = lower;
-    for (const Point3 &p : points)
-      for (int k = 0; k < 3; ++k)
-        {
-          lower[k] = std::min(lower[k], p[k]);
-          upper[k] = std::max(upper[k], p[k]);
-        }
-    workspace.insphere_bound = exact::insphere_box_bound(lower, upper);
-    workspace.orient_bound = exact::orient_box_bound(lower, upper);
-    workspace.filter_box = {lower, upper};
+    internal::use_box_filters(workspace, points);
     const std::size_t n = order.size();
     for (std::size_t i = 0; i < n; ++i)
       {

@@ -58,17 +58,6 @@ namespace intact::exact
     return s != 0 ? s : insphere_tie_break(a, b, c, d, e);
   }
 
-  /**
-   * A static filter for insphere when every point lies in a box known in
-   * advance (a batch Delaunay build): CGAL's semi-static filter for
-   * Side_of_oriented_sphere_3 bounds the rounding error of its determinant
-   * by 1.2466136531027298e-13 * mx * my * mz * m^2, where mx, my, mz are the
-   * largest coordinate differences of the call and m the largest of them.
-   * The box's extents bound every call's differences, so the same formula
-   * evaluated once bounds them all; the determinant below is computed
-   * exactly as CGAL's filter computes it.  Returns 0 (no filter) when the
-   * extents leave the range in which that bound holds.
-   */
   /// The extents of a box, each rounded up (they are themselves rounded
   /// differences), and the smallest and largest of them.
   struct BoxExtents
@@ -84,6 +73,17 @@ namespace intact::exact
     return {dx, dy, dz, std::min({dx, dy, dz}), std::max({dx, dy, dz})};
   }
 
+  /**
+   * A static filter for insphere when every point lies in a box known in
+   * advance (a batch Delaunay build): CGAL's semi-static filter for
+   * Side_of_oriented_sphere_3 bounds the rounding error of its determinant
+   * by 1.2466136531027298e-13 * mx * my * mz * m^2, where mx, my, mz are the
+   * largest coordinate differences of the call and m the largest of them.
+   * The box's extents bound every call's differences, so the same formula
+   * evaluated once bounds them all; the determinant below is computed
+   * exactly as CGAL's filter computes it.  Returns 0 (no filter) when the
+   * extents leave the range in which that bound holds.
+   */
   inline double
   insphere_box_bound(const Point3 &lower, const Point3 &upper)
   {

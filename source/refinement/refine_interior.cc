@@ -3,6 +3,7 @@
 #include <intact/mesh/constraints.h>
 #include <intact/refinement/refine_interior.h>
 
+#include "delaunay/cavity.h"
 #include "mesh/orient_replacing.h"
 
 #include <algorithm>
@@ -57,19 +58,7 @@ namespace intact
         workspace_.respect_constraints = true;
         // Refinement points lie inside the domain, so inside the box of the
         // mesh's points (insert_point() checks each): the box filters hold.
-        if (mesh_.n_vertices() > 0)
-          {
-            Point3 lower = mesh_.point(0), upper = lower;
-            for (VertexId v = 0; v < mesh_.n_vertices(); ++v)
-              for (int k = 0; k < 3; ++k)
-                {
-                  lower[k] = std::min(lower[k], mesh_.point(v)[k]);
-                  upper[k] = std::max(upper[k], mesh_.point(v)[k]);
-                }
-            workspace_.insphere_bound = exact::insphere_box_bound(lower, upper);
-            workspace_.orient_bound = exact::orient_box_bound(lower, upper);
-            workspace_.filter_box = {lower, upper};
-          }
+        internal::use_box_filters(workspace_, mesh_.points());
       }
 
       RefinementReport

@@ -1,6 +1,7 @@
 #include <intact/base/exceptions.h>
 
 #include "io/surface_checks.h"
+#include "base/union_find.h"
 
 #include <algorithm>
 #include <cmath>
@@ -38,14 +39,6 @@ namespace intact::internal
       std::sort(h.begin(), h.end());
       return h;
     }
-
-    std::size_t
-    find(std::vector<std::size_t> &parent, std::size_t x)
-    {
-      while (parent[x] != x)
-        x = parent[x] = parent[parent[x]];
-      return x;
-    }
   } // namespace
 
   std::vector<std::string>
@@ -71,12 +64,13 @@ namespace intact::internal
           interface_vertex[h[i].low] = interface_vertex[h[i].high] = 1;
         else
           for (const VertexId v : {h[i].low, h[i].high})
-            parent[find(parent, corner(h[i].triangle, v))] = find(parent, corner(h[i + 1].triangle, v));
+            parent[internal::find_root(parent, corner(h[i].triangle, v))] =
+              internal::find_root(parent, corner(h[i + 1].triangle, v));
         i = j;
       }
     std::vector<std::size_t> fans(s.points.size(), 0);
     for (std::size_t c = 0; c < parent.size(); ++c)
-      if (find(parent, c) == c)
+      if (internal::find_root(parent, c) == c)
         ++fans[s.triangles[c / 3][c % 3]];
     std::vector<std::string> messages;
     for (VertexId v = 0; v < s.points.size(); ++v)

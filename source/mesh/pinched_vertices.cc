@@ -1,21 +1,14 @@
 #include <intact/mesh/pinched_vertices.h>
 
+#include "base/union_find.h"
+
 #include <algorithm>
 #include <map>
 #include <unordered_map>
 
 namespace intact
 {
-  namespace
-  {
-    std::size_t
-    find_root(std::vector<std::size_t> &parent, std::size_t i)
-    {
-      while (parent[i] != i)
-        i = parent[i] = parent[parent[i]];
-      return i;
-    }
-  } // namespace
+  using internal::find_root;
 
   std::vector<VertexId>
   pinched_vertices(const std::vector<std::array<VertexId, 3>> &faces)

@@ -36,6 +36,8 @@ add_library(intact SHARED
   recovery/split_face.cc
   recovery/collapse_point.cc
   recovery/recover_facet.cc
+  recovery/recover_patch_by_cavity.cc
+  recovery/facet_pieces.cc
   recovery/remove_exterior.cc
   recovery/suppress_steiner_point.cc
   recovery/suppression_order.cc

@@ -39,7 +39,10 @@ namespace
     "odedstein/nefertiti-lowres.obj", "cgal/rotor.off", "cgal/anchor_dense.off", "cgal/sphere.stl", "cgal/pipe.off",
     // Their last locked points are meshed away with their neighbourhood
     // (remesh_locked_point(), session 4).
-    "cgal/pinion.off", "cgal/triceratops.off"};
+    "cgal/pinion.off", "cgal/triceratops.off",
+    // CAD models whose planar faces are recovered by re-meshing the
+    // cavities that cross them (recover_patch_by_cavity(), session 6).
+    "cgal/part.off", "cgal/handle.off"};
 
   /// Worst dihedral angles (degrees) that `refine_mesh()` reaches today on
   /// some models, where TetGen -pYq1.4 gets 3.1, 6.7, 6.4 and 7.5 (doc/quality.md):

@@ -10,7 +10,9 @@
 #include <intact/recovery/recover_edge_in_plane.h>
 #include <intact/recovery/recover_face_by_flips.h>
 #include <intact/recovery/equal_weight_point.h>
+#include <intact/recovery/facet_pieces.h>
 #include <intact/recovery/recover_facet.h>
+#include <intact/recovery/recover_patch_by_cavity.h>
 #include <intact/recovery/recover_segment.h>
 #include <intact/recovery/relocate_suppressed.h>
 #include <intact/recovery/remove_exterior.h>
@@ -131,15 +133,12 @@ namespace intact
       run.phase_done("flips");
     }
 
-    /// Step 4: Steiner points on the edges, then on the triangles still missing.
-    bool
-    insert_steiner_points(Run &run)
+    /// Step 4 for edges: each of @p missing (input edge indices) made a
+    /// chain of constrained subsegments through Steiner points.
+    void
+    recover_edges(Run &run, const std::vector<std::uint32_t> &missing)
     {
       auto &bc = run.bc;
-      bc = BoundaryConstraints::from_surface(run.surface);
-      std::vector<std::uint32_t> missing;
-      for (const auto &e : run.after_flips.missing_edges)
-        missing.push_back(bc.edge_index(e[0], e[1]));
       for (std::size_t i = 0; i < missing.size(); ++i)
         {
           run.progress("edge recovery", i, missing.size());
@@ -159,6 +158,112 @@ namespace intact
             bc.add_steiner(r.chain[j], SteinerKind::edge, e);
           run.report.max_steiner_per_edge = std::max(run.report.max_steiner_per_edge, r.chain.size() - 2);
         }
+    }
+
+    /// Is input edge @p e inside a plane: are its two triangles coplanar?
+    bool
+    is_planar_edge(const Run &run, const std::uint32_t e)
+    {
+      const auto &facets = run.bc.edge_facets[e];
+      if (facets.size() != 2)
+        return false;
+      const auto &p = run.surface.points;
+      const auto &t = run.surface.triangles[facets[0]], &u = run.surface.triangles[facets[1]];
+      const VertexId apex = u[0] + u[1] + u[2] - run.bc.edges[e][0] - run.bc.edges[e][1];
+      return orient3d(p[t[0]], p[t[1]], p[t[2]], p[apex]) == 0;
+    }
+
+    /// Is the patch part of a planar region of the surface: more than one
+    /// triangle, or one with a coplanar neighbour?  Elsewhere (scans,
+    /// organic shapes) recover_facet() does better.
+    bool
+    in_planar_region(const Run &run, const std::vector<std::size_t> &patch)
+    {
+      if (patch.size() > 1)
+        return true;
+      for (const std::uint32_t e : run.bc.facet_edges[patch.front()])
+        if (is_planar_edge(run, e))
+          return true;
+      return false;
+    }
+
+    /**
+     * Step 4 for planar patches (beyond the paper): the missing triangles
+     * of one plane, joined across their missing edges, are recovered by
+     * re-meshing the tets that cross them (recover_patch_by_cavity()),
+     * with no Steiner point in the plane.  Their outlines are chains by
+     * now; a triangle whose edges are split is given as the triangulation
+     * of its polygon.
+     */
+    void
+    recover_planar_patches(Run &run)
+    {
+      std::vector<std::size_t> missing;
+      for (const std::size_t k : run.after_flips.missing_triangles)
+        {
+          const auto &t = run.surface.triangles[k];
+          if (find_face(run.mesh, t[0], t[1], t[2], run.scratch) == invalid_face)
+            missing.push_back(k);
+        }
+      if (missing.empty())
+        return;
+      FeasibleRegionSolver solver;
+      const auto patches = coplanar_patches(run.mesh, run.surface, missing);
+      for (std::size_t i = 0; i < patches.size(); ++i)
+        {
+          if (!in_planar_region(run, patches[i]))
+            continue;
+          run.progress("patch recovery", i, patches.size());
+          PatchInput input;
+          const auto &first = run.surface.triangles[patches[i].front()];
+          for (int j = 0; j < 3; ++j)
+            input.plane[j] = run.surface.points[first[j]];
+          for (const std::size_t k : patches[i])
+            {
+              const auto pieces = facet_pieces(run.bc, run.surface, static_cast<std::uint32_t>(k), run.mesh.points());
+              if (pieces.empty())
+                input.triangles.clear();
+              if (pieces.empty())
+                break;
+              input.triangles.insert(input.triangles.end(), pieces.begin(), pieces.end());
+              const auto points = run.bc.facet_points(run.surface, static_cast<std::uint32_t>(k));
+              input.in_plane.insert(input.in_plane.end(), points.begin() + 3, points.end());
+            }
+          if (input.triangles.empty())
+            continue;
+          const PatchRecovery r = recover_patch_by_cavity(run.mesh, input, solver);
+          if (r.status == PatchRecovery::Status::recovered)
+            {
+              run.report.faces_recovered_by_cavity += patches[i].size();
+              run.report.cavity_points += r.new_points;
+            }
+        }
+    }
+
+    /// Step 4: Steiner points on the edges, then on the triangles still missing.
+    bool
+    insert_steiner_points(Run &run)
+    {
+      auto &bc = run.bc;
+      bc = BoundaryConstraints::from_surface(run.surface);
+      // Edges inside a plane wait for their patch's cavity.
+      std::vector<std::uint32_t> now, later;
+      for (const auto &e : run.after_flips.missing_edges)
+        {
+          const std::uint32_t k = bc.edge_index(e[0], e[1]);
+          (is_planar_edge(run, k) ? later : now).push_back(k);
+        }
+      recover_edges(run, now);
+      if (!run.report.failures.empty())
+        return false;
+      recover_planar_patches(run);
+      std::vector<std::uint32_t> left;
+      for (const std::uint32_t k : later)
+        if (find_edge_tet(run.mesh, bc.edges[k][0], bc.edges[k][1], run.scratch) == invalid_tet)
+          left.push_back(k);
+        else
+          mark_edge_constrained(run.mesh, bc.edges[k][0], bc.edges[k][1], run.scratch);
+      recover_edges(run, left);
       run.report.steiner_points_on_edges = bc.steiner.size();
       if (!run.report.failures.empty())
         return false;
@@ -434,6 +539,8 @@ namespace intact
       {"collapsed_points", collapsed_points},
       {"remeshed_points", remeshed_points},
       {"equal_weight_points", equal_weight_points},
+      {"faces_recovered_by_cavity", faces_recovered_by_cavity},
+      {"cavity_points", cavity_points},
       {"suppression_attempts", suppression_attempts},
       {"boundary_steiner_points_remaining", boundary_steiner_points_remaining},
       {"interior_points", interior_points},

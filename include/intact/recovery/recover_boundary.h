@@ -62,6 +62,10 @@ namespace intact
     std::size_t face_swaps = 0, collapsed_points = 0;
     /// Locked points whose neighbourhood was meshed again (remesh_locked_point()).
     std::size_t remeshed_points = 0;
+    /// Input triangles missing after the flips that re-meshing the cavity
+    /// of their planar patch recovered, and the interior points it added
+    /// (recover_patch_by_cavity()).
+    std::size_t faces_recovered_by_cavity = 0, cavity_points = 0;
     /// Extra points of the equal-weight Cases I and II (§3.2.2).
     std::size_t equal_weight_points = 0;
     /// 1 if the first order finished; more if retries were needed.

@@ -1,0 +1,679 @@
+#include <intact/base/exceptions.h>
+#include <intact/geometry/predicates.h>
+#include <intact/geometry/quality.h>
+#include <intact/mesh/constraints.h>
+#include <intact/mesh/find_simplex.h>
+#include <intact/mesh/vertex_star.h>
+#include <intact/recovery/recover_boundary.h>
+#include <intact/recovery/recover_patch_by_cavity.h>
+#include <intact/recovery/relink_cavity.h>
+#include <intact/relocation/relocate_point.h>
+
+#include "base/assert.h"
+#include "base/union_find.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+namespace intact
+{
+  namespace
+  {
+    using Tri = std::array<VertexId, 3>;
+    using Edge = std::array<VertexId, 2>;
+
+    Edge
+    edge_key(VertexId a, VertexId b)
+    {
+      return {std::min(a, b), std::max(a, b)};
+    }
+
+    /// Largest cavity (tets) tried; a patch needing more is left to Steiner points.
+    constexpr std::size_t max_cavity_tets = 20000;
+    /// Times a side may grow towards its best apex.
+    constexpr unsigned int max_growth = 10;
+
+    /**
+     * The patch, its plane, and which side of the plane each vertex is on
+     * (+1 above, -1 below, 0 in it; exact, remembered).
+     */
+    struct Patch
+    {
+      TetMesh &mesh;
+      std::vector<Tri> triangles;
+      std::array<Point3, 3> plane;
+      std::unordered_map<VertexId, int> sides;
+
+      int
+      side(const VertexId v)
+      {
+        const auto it = sides.find(v);
+        if (it != sides.end())
+          return it->second;
+        const int s = v == infinite_vertex ? 2 : orient3d(plane[0], plane[1], plane[2], mesh.point(v));
+        sides.emplace(v, s);
+        return s;
+      }
+      const Point3 &
+      p(const VertexId v) const
+      {
+        return mesh.point(v);
+      }
+
+      /// Does the segment from @p a (above or below) to @p b (the other side)
+      /// meet a patch triangle?  Its crossing point never lies on the outline.
+      bool
+      crossing_hits(const VertexId a, const VertexId b) const
+      {
+        for (const Tri &t : triangles)
+          {
+            const int s0 = orient3d(p(a), p(b), p(t[0]), p(t[1]));
+            const int s1 = orient3d(p(a), p(b), p(t[1]), p(t[2]));
+            const int s2 = orient3d(p(a), p(b), p(t[2]), p(t[0]));
+            if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0))
+              return true;
+          }
+        return false;
+      }
+
+      /// Do the interiors of two triangles of the plane overlap?  Separating
+      /// edges, with 2D orientations read as orient3d against @p off, a
+      /// point off the plane.
+      bool
+      interiors_overlap(const Tri &g, const Tri &f, const VertexId off) const
+      {
+        const Tri *pair[2] = {&g, &f};
+        for (int k = 0; k < 2; ++k)
+          {
+            const Tri &s = *pair[k], &o = *pair[1 - k];
+            for (int i = 0; i < 3; ++i)
+              {
+                const Point3 &x = p(s[i]), &y = p(s[(i + 1) % 3]);
+                const int inside = orient3d(x, y, p(s[(i + 2) % 3]), p(off));
+                bool separated = true;
+                for (const VertexId q : o)
+                  separated = separated && orient3d(x, y, p(q), p(off)) * inside <= 0;
+                if (separated)
+                  return false;
+              }
+          }
+        return true;
+      }
+
+      /// Does the real tet @p t meet the interior of the patch with positive area?
+      bool
+      overlaps(const TetId t)
+      {
+        const VertexId *v = mesh.vertices(t);
+        int s[4], n_zero = 0, n_pos = 0, n_neg = 0;
+        for (int i = 0; i < 4; ++i)
+          {
+            s[i] = side(v[i]);
+            n_zero += s[i] == 0, n_pos += s[i] > 0, n_neg += s[i] < 0;
+          }
+        if (n_pos > 0 && n_neg > 0)
+          {
+            for (int i = 0; i < 4; ++i)
+              for (int j = 0; j < 4; ++j)
+                if (s[i] > 0 && s[j] < 0 && crossing_hits(v[i], v[j]))
+                  return true;
+            return false;
+          }
+        if (n_zero != 3)
+          return false;
+        Tri g{};
+        VertexId off = invalid_vertex;
+        for (int i = 0, k = 0; i < 4; ++i)
+          if (s[i] == 0)
+            g[k++] = v[i];
+          else
+            off = v[i];
+        for (const Tri &f : triangles)
+          if (interiors_overlap(g, f, off))
+            return true;
+        return false;
+      }
+    };
+
+    /// The tets whose interiors meet the patch: seeds in the stars of its
+    /// vertices, then a flood across faces.  Empty if a ghost meets it or it
+    /// grows too large.
+    std::vector<TetId>
+    crossing_tets(Patch &patch, std::vector<TetId> &scratch)
+    {
+      TetMesh &mesh = patch.mesh;
+      std::vector<TetId> cavity, seen;
+      std::vector<VertexId> corners;
+      for (const Tri &t : patch.triangles)
+        corners.insert(corners.end(), t.begin(), t.end());
+      std::sort(corners.begin(), corners.end());
+      corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+      auto visit = [&](const TetId t) {
+        if (mesh.flags(t) & TetMesh::mark_b)
+          return;
+        mesh.set_flags(t, mesh.flags(t) | TetMesh::mark_b);
+        seen.push_back(t);
+        if (!mesh.is_ghost(t) && patch.overlaps(t))
+          cavity.push_back(t);
+      };
+      for (const VertexId c : corners)
+        {
+          scratch.clear(); // collect_vertex_star() appends, and marks with mark_a
+          collect_vertex_star(mesh, c, scratch);
+          for (const TetId t : scratch)
+            visit(t);
+        }
+      for (std::size_t i = 0; i < cavity.size() && cavity.size() <= max_cavity_tets; ++i)
+        for (unsigned int f = 0; f < 4; ++f)
+          visit(tet_of(mesh.neighbor(cavity[i], f)));
+      for (const TetId t : seen)
+        mesh.set_flags(t, mesh.flags(t) & ~TetMesh::mark_b);
+      if (cavity.size() > max_cavity_tets)
+        cavity.clear();
+      std::sort(cavity.begin(), cavity.end());
+      return cavity;
+    }
+
+    /// One side of the plane: the faces of the cavity on that side, then
+    /// the patch triangles, each oriented with the inside positive.
+    struct Side
+    {
+      int sign = 1;
+      std::vector<Tri> faces;
+      /// The cavity faces among `faces`, as seen from inside.
+      std::vector<FaceRef> refs;
+    };
+
+    /// Splits the boundary of @p cavity (sorted) into the two sides; false if
+    /// a boundary face crosses the plane or a constrained face would be
+    /// removed.  A boundary face in the plane belongs to its tet's side.
+    bool
+    split_sides(Patch &patch, const std::vector<TetId> &cavity, Side &up, Side &down)
+    {
+      TetMesh &mesh = patch.mesh;
+      up = Side{+1, {}, {}}, down = Side{-1, {}, {}};
+      for (const TetId t : cavity)
+        for (unsigned int f = 0; f < 4; ++f)
+          {
+            const FaceRef r = make_face(t, f);
+            if (std::binary_search(cavity.begin(), cavity.end(), tet_of(mesh.opposite(r))))
+              {
+                if (is_face_constrained(mesh, r))
+                  return false;
+                continue;
+              }
+            const auto &fv = tet_numbering::face_vertex[f];
+            const Tri tri{mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2])};
+            int lo = 1, hi = -1;
+            for (const VertexId v : tri)
+              lo = std::min(lo, patch.side(v)), hi = std::max(hi, patch.side(v));
+            if (lo < 0 && hi > 0)
+              return false;
+            const int sign = hi > 0 ? 1 : lo < 0 ? -1 : patch.side(mesh.vertex(t, f));
+            Side &s = sign > 0 ? up : down;
+            s.faces.push_back(tri);
+            s.refs.push_back(r);
+          }
+      return true;
+    }
+
+    /// Adds the patch triangles to a side's faces, oriented towards it.
+    bool
+    add_patch_faces(Patch &patch, Side &s)
+    {
+      VertexId ref = invalid_vertex;
+      for (const Tri &f : s.faces)
+        for (const VertexId v : f)
+          if (patch.side(v) == s.sign)
+            ref = v;
+      if (ref == invalid_vertex)
+        return false;
+      for (const Tri &t : patch.triangles)
+        {
+          Tri o = t;
+          if (orient3d(patch.p(o[0]), patch.p(o[1]), patch.p(o[2]), patch.p(ref)) < 0)
+            std::swap(o[1], o[2]);
+          s.faces.push_back(o);
+        }
+      return true;
+    }
+
+    /// Every vertex and every constrained edge of the cavity is on a face of
+    /// one of its sides: nothing is lost when the cavity is re-made.
+    bool
+    nothing_lost(const TetMesh &mesh, const std::vector<TetId> &cavity, const Side &up, const Side &down)
+    {
+      std::vector<VertexId> kept_vertices;
+      std::vector<Edge> kept_edges;
+      for (const Side *s : {&up, &down})
+        for (const Tri &f : s->faces)
+          for (int i = 0; i < 3; ++i)
+            {
+              kept_vertices.push_back(f[i]);
+              kept_edges.push_back(edge_key(f[i], f[(i + 1) % 3]));
+            }
+      std::sort(kept_vertices.begin(), kept_vertices.end());
+      std::sort(kept_edges.begin(), kept_edges.end());
+      for (const TetId t : cavity)
+        {
+          for (unsigned int i = 0; i < 4; ++i)
+            if (!std::binary_search(kept_vertices.begin(), kept_vertices.end(), mesh.vertex(t, i)))
+              return false;
+          for (unsigned int e = 0; e < 6; ++e)
+            if (is_edge_constrained(mesh, t, e) &&
+                !std::binary_search(kept_edges.begin(), kept_edges.end(),
+                                    edge_key(mesh.vertex(t, tet_numbering::edge_vertex[e][0]),
+                                             mesh.vertex(t, tet_numbering::edge_vertex[e][1]))))
+              return false;
+        }
+      return true;
+    }
+
+    /// The worst gamma of the cone from @p apex over the faces of @p faces
+    /// that do not contain it; -1 if one of those tets is not positive, and
+    /// then @p violated (if given) lists the faces that see it from outside.
+    double
+    cone_quality(const TetMesh &mesh, const std::vector<Tri> &faces, const Point3 &apex, const VertexId apex_id,
+                 std::vector<std::size_t> *violated = nullptr)
+    {
+      double worst = 1;
+      for (std::size_t i = 0; i < faces.size(); ++i)
+        {
+          const Tri &f = faces[i];
+          if (f[0] == apex_id || f[1] == apex_id || f[2] == apex_id)
+            continue;
+          const Point3 &a = mesh.point(f[0]), &b = mesh.point(f[1]), &c = mesh.point(f[2]);
+          if (orient3d(a, b, c, apex) <= 0)
+            {
+              worst = -1;
+              if (!violated)
+                return -1;
+              violated->push_back(i);
+            }
+          else if (worst >= 0)
+            worst = std::min(worst, gamma_quality(a, b, c, apex));
+        }
+      return worst;
+    }
+
+    /**
+     * Where a side should grow towards when no apex sees it: above the
+     * area centroid of the patch, at a quarter of the patch's size.  A
+     * notch above an inner edge of the patch (two faces rising from it,
+     * each seen from inside only from beyond the other) blocks every
+     * apex; growing across the faces this point sees from outside fills
+     * such notches.
+     */
+    Point3
+    target_point(Patch &patch, const Side &s)
+    {
+      Point3 c{0, 0, 0};
+      double total = 0;
+      for (const Tri &t : patch.triangles)
+        {
+          const Point3 &a = patch.p(t[0]), &b = patch.p(t[1]), &d = patch.p(t[2]);
+          const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+          const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+          const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+          for (int k = 0; k < 3; ++k)
+            c[k] += area * (a[k] + b[k] + d[k]) / 3;
+          total += area;
+        }
+      const Point3 &a = patch.plane[0], &b = patch.plane[1], &d = patch.plane[2];
+      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+      double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      // orient3d(a, b, d, x) > 0 on the side (b - a) x (d - a) points to.
+      const double h = s.sign * 0.25 * std::sqrt(total) / len;
+      for (int k = 0; k < 3; ++k)
+        c[k] = c[k] / total + h * n[k];
+      return c;
+    }
+
+    /// Where a side is coned from: a vertex of its own, or a new point.
+    struct Apex
+    {
+      VertexId vertex = invalid_vertex;
+      Point3 point{0, 0, 0};
+      double gamma = -1;
+      bool is_new = false;
+      /// Without an apex: the faces (indices into the side's faces) that
+      /// target_point() sees from outside, and those that the vertex with
+      /// the fewest such faces sees from outside.
+      std::vector<std::size_t> blocking, blocking_vertex;
+    };
+
+    /// The best apex of a side whose cone has gamma >= @p min_gamma: its own
+    /// vertices strictly on its side first, else the Chebyshev centre of its kernel.
+    Apex
+    find_apex(Patch &patch, const Side &s, FeasibleRegionSolver &solver, const double min_gamma)
+    {
+      TetMesh &mesh = patch.mesh;
+      Apex best;
+      std::vector<VertexId> candidates;
+      for (const Tri &f : s.faces)
+        for (const VertexId v : f)
+          if (patch.side(v) == s.sign)
+            candidates.push_back(v);
+      std::sort(candidates.begin(), candidates.end());
+      candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+      std::size_t fewest = s.faces.size() + 1;
+      for (const VertexId v : candidates)
+        {
+          std::vector<std::size_t> violated;
+          const double g = cone_quality(mesh, s.faces, mesh.point(v), v, &violated);
+          if (g >= min_gamma && g > best.gamma)
+            best = Apex{v, mesh.point(v), g, false, {}, {}};
+          if (!violated.empty() && violated.size() < fewest)
+            fewest = violated.size(), best.blocking_vertex = std::move(violated);
+        }
+      if (best.gamma >= 0)
+        return best;
+      cone_quality(mesh, s.faces, target_point(patch, s), invalid_vertex, &best.blocking);
+      StarBoundary star;
+      Point3 centroid{0, 0, 0};
+      for (const Tri &f : s.faces)
+        {
+          star.faces.push_back({mesh.point(f[0]), mesh.point(f[1]), mesh.point(f[2])});
+          for (int k = 0; k < 3; ++k)
+            centroid[k] += mesh.point(f[0])[k] / double(s.faces.size());
+        }
+      const Relocation r = relocate_point(star, centroid, solver, {false, RegionPoint::chebyshev_centre});
+      if (r.status != Relocation::Status::moved)
+        return best;
+      const double g = cone_quality(mesh, s.faces, r.position, invalid_vertex);
+      if (g >= min_gamma)
+        best = Apex{invalid_vertex, r.position, g, true, {}, {}};
+      return best;
+    }
+
+    /// New tets for one side; new points take the ids first_new, first_new + 1, ...
+    struct Fill
+    {
+      bool ok = false;
+      std::vector<std::array<VertexId, 4>> tets;
+      std::vector<Point3> points;
+      /// If not ok: the faces that block an apex (Apex::blocking, blocking_vertex).
+      std::vector<std::size_t> blocking, blocking_vertex;
+    };
+
+    /// Nesting depth of the recovery inside fill_by_recovery() in this thread.
+    thread_local unsigned int nested = 0;
+
+    /**
+     * Fills a side that no single apex sees by the recovery engine itself:
+     * recover_boundary() on the side's faces (one level deep; the same step
+     * as remesh_locked_point()).  Accepted only if it adds no point to
+     * those faces, every tet has gamma >= @p min_gamma, and the volume is
+     * the side's.
+     */
+    Fill
+    fill_by_recovery(const TetMesh &mesh, const Side &s, const VertexId first_new, const double min_gamma)
+    {
+      Fill fill;
+      if (nested > 0)
+        return fill;
+      SurfaceMesh surface;
+      std::vector<VertexId> global;
+      std::unordered_map<VertexId, VertexId> local;
+      double volume = 0;
+      const Point3 &o = mesh.point(s.faces.front()[0]);
+      for (const Tri &f : s.faces)
+        {
+          Tri t{};
+          for (int i = 0; i < 3; ++i)
+            {
+              const auto [it, fresh] = local.emplace(f[i], static_cast<VertexId>(global.size()));
+              if (fresh)
+                {
+                  global.push_back(f[i]);
+                  surface.points.push_back(mesh.point(f[i]));
+                }
+              t[i] = it->second;
+            }
+          surface.triangles.push_back(t);
+          surface.tags.push_back(0);
+          volume += signed_volume(mesh.point(f[0]), mesh.point(f[1]), mesh.point(f[2]), o);
+        }
+      RecoveryOptions options;
+      options.remesh_locked_points = false;
+      options.suppression_retries = 0;
+      BoundaryRecovery r;
+      ++nested;
+      try
+        {
+          r = recover_boundary(surface, options);
+        }
+      catch (const Error &)
+        {
+          r.report.success = false;
+        }
+      --nested;
+      if (!r.report.success || r.report.regions != 1)
+        return fill;
+      const auto &p = r.mesh.points;
+      double filled = 0;
+      for (const auto &t : r.mesh.tets)
+        {
+          if (gamma_quality(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) < min_gamma)
+            return fill;
+          filled += signed_volume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
+        }
+      // The faces are oriented inwards, so their cone from o has minus the volume.
+      if (std::abs(filled + volume) > 1e-9 * std::abs(volume))
+        return fill;
+      std::vector<VertexId> id = global;
+      for (std::size_t i = global.size(); i < p.size(); ++i)
+        {
+          id.push_back(first_new + static_cast<VertexId>(i - global.size()));
+          fill.points.push_back(p[i]);
+        }
+      for (const auto &t : r.mesh.tets)
+        fill.tets.push_back({id[t[0]], id[t[1]], id[t[2]], id[t[3]]});
+      fill.ok = true;
+      return fill;
+    }
+
+    /// Fills a side with the cone from its best apex.
+    Fill
+    cone_fill(Patch &patch, const Side &s, FeasibleRegionSolver &solver, const VertexId first_new,
+              const double min_gamma)
+    {
+      Apex apex = find_apex(patch, s, solver, min_gamma);
+      Fill fill;
+      if (apex.gamma < 0)
+        {
+          fill.blocking = std::move(apex.blocking);
+          fill.blocking_vertex = std::move(apex.blocking_vertex);
+          return fill;
+        }
+      fill.ok = true;
+      const VertexId a = apex.is_new ? first_new : apex.vertex;
+      if (apex.is_new)
+        fill.points.push_back(apex.point);
+      for (const Tri &f : s.faces)
+        if (f[0] != a && f[1] != a && f[2] != a)
+          fill.tets.push_back({f[0], f[1], f[2], a});
+      return fill;
+    }
+
+    /**
+     * Adds to @p cavity (sorted) the tets behind the faces of side @p s that
+     * block its best apex, so that their other faces replace them: the
+     * side grows towards a shape its apex sees whole.  False if a blocking
+     * face is a patch triangle or constrained, or nothing could be added.
+     */
+    bool
+    grow_towards_apex(Patch &patch, const Side &s, const std::vector<std::size_t> &blocking,
+                      std::vector<TetId> &cavity)
+    {
+      TetMesh &mesh = patch.mesh;
+      std::vector<TetId> added;
+      for (const std::size_t i : blocking)
+        {
+          if (i >= s.refs.size())
+            return false; // a patch triangle: no growth can unblock it
+          const FaceRef r = s.refs[i];
+          const TetId u = tet_of(mesh.opposite(r));
+          if (is_face_constrained(mesh, r) || mesh.is_ghost(u))
+            return false;
+          for (unsigned int k = 0; k < 4; ++k)
+            if (patch.side(mesh.vertex(u, k)) * s.sign < 0)
+              return false;
+          for (unsigned int g = 0; g < 4; ++g)
+            if (is_face_constrained(mesh, make_face(u, g)) &&
+                std::binary_search(cavity.begin(), cavity.end(), tet_of(mesh.neighbor(u, g))))
+              return false;
+          added.push_back(u);
+        }
+      std::sort(added.begin(), added.end());
+      added.erase(std::unique(added.begin(), added.end()), added.end());
+      if (added.empty() || cavity.size() + added.size() > max_cavity_tets)
+        return false;
+      cavity.insert(cavity.end(), added.begin(), added.end());
+      std::sort(cavity.begin(), cavity.end());
+      return true;
+    }
+
+    /// Marks the patch triangles and their edges constrained.
+    void
+    mark_patch(TetMesh &mesh, const std::vector<Tri> &triangles, std::vector<TetId> &scratch)
+    {
+      for (const Tri &t : triangles)
+        {
+          const FaceRef r = find_face(mesh, t[0], t[1], t[2], scratch);
+          Assert(r != invalid_face, dealii::ExcMessage("a re-made patch triangle is not a face"));
+          set_face_constrained(mesh, r);
+          for (int i = 0; i < 3; ++i)
+            mark_edge_constrained(mesh, t[i], t[(i + 1) % 3], scratch);
+        }
+    }
+  } // namespace
+
+  PatchRecovery
+  recover_patch_by_cavity(TetMesh &mesh, const PatchInput &input, FeasibleRegionSolver &solver,
+                          const double min_gamma)
+  {
+    PatchRecovery result;
+    Patch patch{mesh, input.triangles, input.plane, {}};
+    if (patch.triangles.empty())
+      return result.reason = "empty patch", result;
+    for (const VertexId v : input.in_plane)
+      patch.sides[v] = 0;
+    std::vector<TetId> scratch;
+    // The outline must be made of mesh edges: then no tet crosses it.
+    {
+      std::map<Edge, int> uses;
+      for (const Tri &t : patch.triangles)
+        for (int i = 0; i < 3; ++i)
+          ++uses[edge_key(t[i], t[(i + 1) % 3])];
+      for (const auto &[e, n] : uses)
+        if (n == 1 && find_edge_tet(mesh, e[0], e[1], scratch) == invalid_tet)
+          return result.reason = "outline edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]) + " is missing",
+                 result;
+    }
+    std::vector<TetId> cavity = crossing_tets(patch, scratch);
+    if (cavity.empty())
+      return result.reason = "no crossing tets, or too many", result;
+    Side up, down;
+    Fill fill_up, fill_down;
+    const VertexId first_new = static_cast<VertexId>(mesh.n_vertices());
+    for (unsigned int growth = 0;; ++growth)
+      {
+        if (!split_sides(patch, cavity, up, down))
+          return result.reason = "a constrained face would be removed", result;
+        if (!add_patch_faces(patch, up) || !add_patch_faces(patch, down))
+          return result.reason = "the cavity is on one side of the plane", result;
+        if (!nothing_lost(mesh, cavity, up, down))
+          return result.reason = "the cavity would lose a constrained edge or a vertex", result;
+        fill_up = cone_fill(patch, up, solver, first_new, min_gamma);
+        fill_down = cone_fill(patch, down, solver, first_new + static_cast<VertexId>(fill_up.points.size()), min_gamma);
+        if (fill_up.ok && fill_down.ok)
+          break;
+        // Grow towards the target point, else towards the best vertex.
+        bool grown = false;
+        for (int towards = 0; towards < 2 && !grown && growth < max_growth; ++towards)
+          {
+            std::vector<TetId> more = cavity;
+            const auto &b_up = towards == 0 ? fill_up.blocking : fill_up.blocking_vertex;
+            const auto &b_down = towards == 0 ? fill_down.blocking : fill_down.blocking_vertex;
+            if ((fill_up.ok || grow_towards_apex(patch, up, b_up, more)) &&
+                (fill_down.ok || grow_towards_apex(patch, down, b_down, more)))
+              cavity = std::move(more), grown = true;
+          }
+        if (grown)
+          continue;
+        // Last resort: the recovery engine on each side no apex sees.
+        if (!fill_up.ok)
+          {
+            fill_up = fill_by_recovery(mesh, up, first_new, min_gamma);
+            if (fill_up.ok)
+              fill_down =
+                cone_fill(patch, down, solver, first_new + static_cast<VertexId>(fill_up.points.size()), min_gamma);
+          }
+        if (fill_up.ok && !fill_down.ok)
+          fill_down =
+            fill_by_recovery(mesh, down, first_new + static_cast<VertexId>(fill_up.points.size()), min_gamma);
+        if (fill_up.ok && fill_down.ok)
+          break;
+        return result.reason = "no apex sees the cavity, and its recovery fails", result;
+      }
+    // Check that the two fills make one mesh of the cavity, then commit.
+    std::vector<std::array<VertexId, 4>> fresh = fill_up.tets;
+    fresh.insert(fresh.end(), fill_down.tets.begin(), fill_down.tets.end());
+    std::vector<FaceRef> outside;
+    std::vector<std::array<VertexId, 3>> faces;
+    std::vector<std::array<VertexId, 2>> edges;
+    record_cavity(mesh, cavity, outside, faces, edges);
+    if (!cavity_pairs_up(mesh, fresh, outside))
+      return result.reason = "the fills do not mesh the cavity", result;
+    for (const Fill *f : {&fill_up, &fill_down})
+      for (const Point3 &q : f->points)
+        mesh.add_vertex(q);
+    replace_cavity(mesh, cavity, fresh, outside, faces, edges);
+    mark_patch(mesh, patch.triangles, scratch);
+    result.status = PatchRecovery::Status::recovered;
+    result.new_points = fill_up.points.size() + fill_down.points.size();
+    result.cavity_tets = cavity.size();
+    return result;
+  }
+
+  std::vector<std::vector<std::size_t>>
+  coplanar_patches(TetMesh &mesh, const SurfaceMesh &surface, const std::vector<std::size_t> &missing)
+  {
+    std::vector<std::size_t> sorted = missing;
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<std::size_t> parent(sorted.size());
+    for (std::size_t i = 0; i < parent.size(); ++i)
+      parent[i] = i;
+    std::map<Edge, std::size_t> first_use;
+    std::vector<TetId> scratch;
+    for (std::size_t i = 0; i < sorted.size(); ++i)
+      {
+        const Tri &t = surface.triangles[sorted[i]];
+        for (int j = 0; j < 3; ++j)
+          {
+            const Edge e = edge_key(t[j], t[(j + 1) % 3]);
+            const auto [it, fresh] = first_use.emplace(e, i);
+            if (fresh)
+              continue;
+            const Tri &o = surface.triangles[sorted[it->second]];
+            const VertexId apex = o[0] + o[1] + o[2] - e[0] - e[1];
+            const auto &p = surface.points;
+            if (orient3d(p[t[0]], p[t[1]], p[t[2]], p[apex]) == 0 &&
+                find_edge_tet(mesh, e[0], e[1], scratch) == invalid_tet)
+              parent[internal::find_root(parent, i)] = internal::find_root(parent, it->second);
+          }
+      }
+    std::map<std::size_t, std::vector<std::size_t>> groups;
+    for (std::size_t i = 0; i < sorted.size(); ++i)
+      groups[internal::find_root(parent, i)].push_back(sorted[i]);
+    std::vector<std::vector<std::size_t>> patches;
+    for (auto &[root, g] : groups)
+      patches.push_back(std::move(g));
+    std::sort(patches.begin(), patches.end());
+    return patches;
+  }
+} // namespace intact

@@ -22,6 +22,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <sstream>
 
 namespace intact
@@ -209,6 +210,8 @@ namespace intact
         return;
       FeasibleRegionSolver solver;
       const auto patches = coplanar_patches(run.mesh, run.surface, missing);
+      // The interior points patches add; a later cavity may swallow them.
+      std::vector<VertexId> disposable;
       for (std::size_t i = 0; i < patches.size(); ++i)
         {
           if (!in_planar_region(run, patches[i]))
@@ -231,11 +234,20 @@ namespace intact
             }
           if (input.triangles.empty())
             continue;
+          input.disposable = disposable;
+          const std::size_t first_new = run.mesh.n_vertices();
           const PatchRecovery r = recover_patch_by_cavity(run.mesh, input, solver);
           if (r.status == PatchRecovery::Status::recovered)
             {
               run.report.faces_recovered_by_cavity += patches[i].size();
               run.report.cavity_points += r.new_points;
+              run.report.cavity_points -= r.removed.size();
+              for (VertexId v = static_cast<VertexId>(first_new); v < run.mesh.n_vertices(); ++v)
+                disposable.push_back(v);
+              std::vector<VertexId> kept;
+              std::set_difference(disposable.begin(), disposable.end(), r.removed.begin(), r.removed.end(),
+                                  std::back_inserter(kept));
+              disposable = std::move(kept);
             }
         }
     }

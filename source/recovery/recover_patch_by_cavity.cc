@@ -1,10 +1,8 @@
-#include <intact/base/exceptions.h>
 #include <intact/geometry/predicates.h>
 #include <intact/geometry/quality.h>
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/find_simplex.h>
 #include <intact/mesh/vertex_star.h>
-#include <intact/recovery/recover_boundary.h>
 #include <intact/recovery/recover_patch_by_cavity.h>
 #include <intact/recovery/relink_cavity.h>
 #include <intact/relocation/relocate_point.h>
@@ -33,7 +31,7 @@ namespace intact
     /// Largest cavity (tets) tried; a patch needing more is left to Steiner points.
     constexpr std::size_t max_cavity_tets = 20000;
     /// Times a side may grow towards its best apex.
-    constexpr unsigned int max_growth = 10;
+    constexpr unsigned int max_growth = 40;
 
     /**
      * The patch, its plane, and which side of the plane each vertex is on
@@ -243,8 +241,10 @@ namespace intact
     /// Every vertex and every constrained edge of the cavity is on a face of
     /// one of its sides: nothing is lost when the cavity is re-made.
     bool
-    nothing_lost(const TetMesh &mesh, const std::vector<TetId> &cavity, const Side &up, const Side &down)
+    nothing_lost(const TetMesh &mesh, const std::vector<TetId> &cavity, const Side &up, const Side &down,
+                 const std::vector<VertexId> &disposable, std::vector<VertexId> &swallowed)
     {
+      swallowed.clear();
       std::vector<VertexId> kept_vertices;
       std::vector<Edge> kept_edges;
       for (const Side *s : {&up, &down})
@@ -260,7 +260,11 @@ namespace intact
         {
           for (unsigned int i = 0; i < 4; ++i)
             if (!std::binary_search(kept_vertices.begin(), kept_vertices.end(), mesh.vertex(t, i)))
-              return false;
+              {
+                if (!std::binary_search(disposable.begin(), disposable.end(), mesh.vertex(t, i)))
+                  return false;
+                swallowed.push_back(mesh.vertex(t, i));
+              }
           for (unsigned int e = 0; e < 6; ++e)
             if (is_edge_constrained(mesh, t, e) &&
                 !std::binary_search(kept_edges.begin(), kept_edges.end(),
@@ -299,12 +303,10 @@ namespace intact
     }
 
     /**
-     * Where a side should grow towards when no apex sees it: above the
-     * area centroid of the patch, at a quarter of the patch's size.  A
-     * notch above an inner edge of the patch (two faces rising from it,
-     * each seen from inside only from beyond the other) blocks every
-     * apex; growing across the faces this point sees from outside fills
-     * such notches.
+     * Another point to grow towards: above the area centroid of the
+     * patch, at a quarter of the patch's size.  It leads where the centre
+     * of blocking_faces() does not (a cap of an elliptic cylinder whose
+     * other cap is recovered: that centre is deep inside).
      */
     Point3
     target_point(Patch &patch, const Side &s)
@@ -332,6 +334,58 @@ namespace intact
       return c;
     }
 
+    /// Can the side grow across its face @p i: is it a face of the cavity,
+    /// unconstrained, with a real tet behind it that stays on the side?
+    bool
+    can_grow_across(Patch &patch, const Side &s, const std::size_t i)
+    {
+      if (i >= s.refs.size())
+        return false; // a patch triangle
+      TetMesh &mesh = patch.mesh;
+      const FaceRef r = s.refs[i];
+      const TetId u = tet_of(mesh.opposite(r));
+      if (is_face_constrained(mesh, r) || mesh.is_ghost(u))
+        return false;
+      for (unsigned int k = 0; k < 4; ++k)
+        if (patch.side(mesh.vertex(u, k)) * s.sign < 0)
+          return false;
+      return true;
+    }
+
+    /**
+     * The faces to grow across when no apex sees the side: those that the
+     * centre of the region seen by every face the side cannot grow across
+     * (patch triangles, constrained faces, faces with the other side
+     * behind) sees from outside.  A notch above an inner edge of the patch
+     * (two faces rising from it, each seen from inside only from beyond
+     * the other) blocks every apex, and growing across such faces fills
+     * it.  If that region is empty or flat, growing is hopeless, and the
+     * answer is empty.
+     */
+    std::vector<std::size_t>
+    blocking_faces(Patch &patch, const Side &s, FeasibleRegionSolver &solver)
+    {
+      TetMesh &mesh = patch.mesh;
+      StarBoundary hard;
+      std::vector<std::size_t> soft;
+      for (std::size_t i = 0; i < s.faces.size(); ++i)
+        if (can_grow_across(patch, s, i))
+          soft.push_back(i);
+        else
+          hard.faces.push_back({mesh.point(s.faces[i][0]), mesh.point(s.faces[i][1]), mesh.point(s.faces[i][2])});
+      const FeasibleRegion region = solver.solve(hard, false);
+      if (region.status != FeasibleRegion::Status::interior)
+        return {};
+      std::vector<std::size_t> blocking;
+      for (const std::size_t i : soft)
+        {
+          const Tri &f = s.faces[i];
+          if (orient3d(mesh.point(f[0]), mesh.point(f[1]), mesh.point(f[2]), region.chebyshev_centre) <= 0)
+            blocking.push_back(i);
+        }
+      return blocking;
+    }
+
     /// Where a side is coned from: a vertex of its own, or a new point.
     struct Apex
     {
@@ -340,9 +394,10 @@ namespace intact
       double gamma = -1;
       bool is_new = false;
       /// Without an apex: the faces (indices into the side's faces) that
-      /// target_point() sees from outside, and those that the vertex with
+      /// blocking_faces() names, those target_point() sees from outside,
+      /// and those that the vertex with
       /// the fewest such faces sees from outside.
-      std::vector<std::size_t> blocking, blocking_vertex;
+      std::vector<std::size_t> blocking, blocking_target, blocking_vertex;
     };
 
     /// The best apex of a side whose cone has gamma >= @p min_gamma: its own
@@ -365,13 +420,14 @@ namespace intact
           std::vector<std::size_t> violated;
           const double g = cone_quality(mesh, s.faces, mesh.point(v), v, &violated);
           if (g >= min_gamma && g > best.gamma)
-            best = Apex{v, mesh.point(v), g, false, {}, {}};
+            best = Apex{v, mesh.point(v), g, false, {}, {}, {}};
           if (!violated.empty() && violated.size() < fewest)
             fewest = violated.size(), best.blocking_vertex = std::move(violated);
         }
       if (best.gamma >= 0)
         return best;
-      cone_quality(mesh, s.faces, target_point(patch, s), invalid_vertex, &best.blocking);
+      best.blocking = blocking_faces(patch, s, solver);
+      cone_quality(mesh, s.faces, target_point(patch, s), invalid_vertex, &best.blocking_target);
       StarBoundary star;
       Point3 centroid{0, 0, 0};
       for (const Tri &f : s.faces)
@@ -385,7 +441,7 @@ namespace intact
         return best;
       const double g = cone_quality(mesh, s.faces, r.position, invalid_vertex);
       if (g >= min_gamma)
-        best = Apex{invalid_vertex, r.position, g, true, {}, {}};
+        best = Apex{invalid_vertex, r.position, g, true, {}, {}, {}};
       return best;
     }
 
@@ -395,86 +451,9 @@ namespace intact
       bool ok = false;
       std::vector<std::array<VertexId, 4>> tets;
       std::vector<Point3> points;
-      /// If not ok: the faces that block an apex (Apex::blocking, blocking_vertex).
-      std::vector<std::size_t> blocking, blocking_vertex;
+      /// If not ok: the faces that block an apex (as in Apex, in that order).
+      std::array<std::vector<std::size_t>, 3> blocking;
     };
-
-    /// Nesting depth of the recovery inside fill_by_recovery() in this thread.
-    thread_local unsigned int nested = 0;
-
-    /**
-     * Fills a side that no single apex sees by the recovery engine itself:
-     * recover_boundary() on the side's faces (one level deep; the same step
-     * as remesh_locked_point()).  Accepted only if it adds no point to
-     * those faces, every tet has gamma >= @p min_gamma, and the volume is
-     * the side's.
-     */
-    Fill
-    fill_by_recovery(const TetMesh &mesh, const Side &s, const VertexId first_new, const double min_gamma)
-    {
-      Fill fill;
-      if (nested > 0)
-        return fill;
-      SurfaceMesh surface;
-      std::vector<VertexId> global;
-      std::unordered_map<VertexId, VertexId> local;
-      double volume = 0;
-      const Point3 &o = mesh.point(s.faces.front()[0]);
-      for (const Tri &f : s.faces)
-        {
-          Tri t{};
-          for (int i = 0; i < 3; ++i)
-            {
-              const auto [it, fresh] = local.emplace(f[i], static_cast<VertexId>(global.size()));
-              if (fresh)
-                {
-                  global.push_back(f[i]);
-                  surface.points.push_back(mesh.point(f[i]));
-                }
-              t[i] = it->second;
-            }
-          surface.triangles.push_back(t);
-          surface.tags.push_back(0);
-          volume += signed_volume(mesh.point(f[0]), mesh.point(f[1]), mesh.point(f[2]), o);
-        }
-      RecoveryOptions options;
-      options.remesh_locked_points = false;
-      options.suppression_retries = 0;
-      BoundaryRecovery r;
-      ++nested;
-      try
-        {
-          r = recover_boundary(surface, options);
-        }
-      catch (const Error &)
-        {
-          r.report.success = false;
-        }
-      --nested;
-      if (!r.report.success || r.report.regions != 1)
-        return fill;
-      const auto &p = r.mesh.points;
-      double filled = 0;
-      for (const auto &t : r.mesh.tets)
-        {
-          if (gamma_quality(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) < min_gamma)
-            return fill;
-          filled += signed_volume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
-        }
-      // The faces are oriented inwards, so their cone from o has minus the volume.
-      if (std::abs(filled + volume) > 1e-9 * std::abs(volume))
-        return fill;
-      std::vector<VertexId> id = global;
-      for (std::size_t i = global.size(); i < p.size(); ++i)
-        {
-          id.push_back(first_new + static_cast<VertexId>(i - global.size()));
-          fill.points.push_back(p[i]);
-        }
-      for (const auto &t : r.mesh.tets)
-        fill.tets.push_back({id[t[0]], id[t[1]], id[t[2]], id[t[3]]});
-      fill.ok = true;
-      return fill;
-    }
 
     /// Fills a side with the cone from its best apex.
     Fill
@@ -485,8 +464,7 @@ namespace intact
       Fill fill;
       if (apex.gamma < 0)
         {
-          fill.blocking = std::move(apex.blocking);
-          fill.blocking_vertex = std::move(apex.blocking_vertex);
+          fill.blocking = {std::move(apex.blocking_target), std::move(apex.blocking), std::move(apex.blocking_vertex)};
           return fill;
         }
       fill.ok = true;
@@ -502,8 +480,9 @@ namespace intact
     /**
      * Adds to @p cavity (sorted) the tets behind the faces of side @p s that
      * block its best apex, so that their other faces replace them: the
-     * side grows towards a shape its apex sees whole.  False if a blocking
-     * face is a patch triangle or constrained, or nothing could be added.
+     * side grows towards a shape its apex sees whole.  Faces it cannot
+     * grow across (can_grow_across()), and tets that would wrap a
+     * constrained face, are skipped.  False if nothing could be added.
      */
     bool
     grow_towards_apex(Patch &patch, const Side &s, const std::vector<std::size_t> &blocking,
@@ -513,20 +492,19 @@ namespace intact
       std::vector<TetId> added;
       for (const std::size_t i : blocking)
         {
-          if (i >= s.refs.size())
-            return false; // a patch triangle: no growth can unblock it
-          const FaceRef r = s.refs[i];
-          const TetId u = tet_of(mesh.opposite(r));
-          if (is_face_constrained(mesh, r) || mesh.is_ghost(u))
-            return false;
-          for (unsigned int k = 0; k < 4; ++k)
-            if (patch.side(mesh.vertex(u, k)) * s.sign < 0)
-              return false;
+          if (!can_grow_across(patch, s, i))
+            continue;
+          const TetId u = tet_of(mesh.opposite(s.refs[i]));
+          bool wraps = false;
           for (unsigned int g = 0; g < 4; ++g)
-            if (is_face_constrained(mesh, make_face(u, g)) &&
-                std::binary_search(cavity.begin(), cavity.end(), tet_of(mesh.neighbor(u, g))))
-              return false;
-          added.push_back(u);
+            if (is_face_constrained(mesh, make_face(u, g)))
+              {
+                const TetId w = tet_of(mesh.neighbor(u, g));
+                wraps = wraps || std::binary_search(cavity.begin(), cavity.end(), w) ||
+                        std::find(added.begin(), added.end(), w) != added.end();
+              }
+          if (!wraps)
+            added.push_back(u);
         }
       std::sort(added.begin(), added.end());
       added.erase(std::unique(added.begin(), added.end()), added.end());
@@ -552,6 +530,86 @@ namespace intact
     }
   } // namespace
 
+  namespace
+  {
+    /// A cavity split into its two sides, checked to lose nothing.
+    struct Shape
+    {
+      std::vector<TetId> cavity;
+      Side up, down;
+      std::vector<VertexId> swallowed;
+    };
+
+    /// Splits @p cavity into a Shape; an empty string, or why it cannot be re-made.
+    std::string
+    shape_cavity(Patch &patch, const PatchInput &input, std::vector<TetId> cavity, Shape &shape)
+    {
+      shape.cavity = std::move(cavity);
+      if (!split_sides(patch, shape.cavity, shape.up, shape.down))
+        return "a constrained face would be removed";
+      if (!add_patch_faces(patch, shape.up) || !add_patch_faces(patch, shape.down))
+        return "the cavity is on one side of the plane";
+      if (!nothing_lost(patch.mesh, shape.cavity, shape.up, shape.down, input.disposable, shape.swallowed))
+        return "the cavity would lose a constrained edge or a vertex";
+      return {};
+    }
+
+    /// Grows @p shape across the faces that block its sides' apexes, towards
+    /// the centre of what they cannot grow across first, else towards
+    /// target_point(), else towards the best vertex.  False, and @p shape unchanged, if no growth gives a
+    /// cavity that loses nothing.
+    bool
+    grow_shape(Patch &patch, const PatchInput &input, Shape &shape, const Fill &up, const Fill &down)
+    {
+      for (int towards = 0; towards < 3; ++towards)
+        {
+          std::vector<TetId> more = shape.cavity;
+          if ((!up.ok && !grow_towards_apex(patch, shape.up, up.blocking[towards], more)) ||
+              (!down.ok && !grow_towards_apex(patch, shape.down, down.blocking[towards], more)))
+            continue;
+          Shape grown;
+          if (shape_cavity(patch, input, std::move(more), grown).empty())
+            {
+              shape = std::move(grown);
+              return true;
+            }
+        }
+      return false;
+    }
+
+    /// Both sides filled by cones, growing while that helps.  False if
+    /// growth runs out first.
+    bool
+    fill_both(Patch &patch, const PatchInput &input, Shape &shape, FeasibleRegionSolver &solver,
+              const double min_gamma, Fill &up, Fill &down)
+    {
+      const VertexId first_new = static_cast<VertexId>(patch.mesh.n_vertices());
+      for (unsigned int growth = 0;; ++growth)
+        {
+          up = cone_fill(patch, shape.up, solver, first_new, min_gamma);
+          down = cone_fill(patch, shape.down, solver, first_new + static_cast<VertexId>(up.points.size()), min_gamma);
+          if (up.ok && down.ok)
+            return true;
+          if (growth == max_growth || !grow_shape(patch, input, shape, up, down))
+            return false;
+        }
+    }
+
+    /// The first outline edge of @p patch that is not a mesh edge, as text; empty if none.
+    std::string
+    missing_outline_edge(TetMesh &mesh, const std::vector<Tri> &triangles, std::vector<TetId> &scratch)
+    {
+      std::map<Edge, int> uses;
+      for (const Tri &t : triangles)
+        for (int i = 0; i < 3; ++i)
+          ++uses[edge_key(t[i], t[(i + 1) % 3])];
+      for (const auto &[e, n] : uses)
+        if (n == 1 && find_edge_tet(mesh, e[0], e[1], scratch) == invalid_tet)
+          return std::to_string(e[0]) + "-" + std::to_string(e[1]);
+      return {};
+    }
+  } // namespace
+
   PatchRecovery
   recover_patch_by_cavity(TetMesh &mesh, const PatchInput &input, FeasibleRegionSolver &solver,
                           const double min_gamma)
@@ -564,79 +622,42 @@ namespace intact
       patch.sides[v] = 0;
     std::vector<TetId> scratch;
     // The outline must be made of mesh edges: then no tet crosses it.
-    {
-      std::map<Edge, int> uses;
-      for (const Tri &t : patch.triangles)
-        for (int i = 0; i < 3; ++i)
-          ++uses[edge_key(t[i], t[(i + 1) % 3])];
-      for (const auto &[e, n] : uses)
-        if (n == 1 && find_edge_tet(mesh, e[0], e[1], scratch) == invalid_tet)
-          return result.reason = "outline edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]) + " is missing",
-                 result;
-    }
-    std::vector<TetId> cavity = crossing_tets(patch, scratch);
-    if (cavity.empty())
+    const std::string missing = missing_outline_edge(mesh, patch.triangles, scratch);
+    if (!missing.empty())
+      return result.reason = "outline edge " + missing + " is missing", result;
+    std::vector<TetId> crossing = crossing_tets(patch, scratch);
+    if (crossing.empty())
       return result.reason = "no crossing tets, or too many", result;
-    Side up, down;
-    Fill fill_up, fill_down;
-    const VertexId first_new = static_cast<VertexId>(mesh.n_vertices());
-    for (unsigned int growth = 0;; ++growth)
-      {
-        if (!split_sides(patch, cavity, up, down))
-          return result.reason = "a constrained face would be removed", result;
-        if (!add_patch_faces(patch, up) || !add_patch_faces(patch, down))
-          return result.reason = "the cavity is on one side of the plane", result;
-        if (!nothing_lost(mesh, cavity, up, down))
-          return result.reason = "the cavity would lose a constrained edge or a vertex", result;
-        fill_up = cone_fill(patch, up, solver, first_new, min_gamma);
-        fill_down = cone_fill(patch, down, solver, first_new + static_cast<VertexId>(fill_up.points.size()), min_gamma);
-        if (fill_up.ok && fill_down.ok)
-          break;
-        // Grow towards the target point, else towards the best vertex.
-        bool grown = false;
-        for (int towards = 0; towards < 2 && !grown && growth < max_growth; ++towards)
-          {
-            std::vector<TetId> more = cavity;
-            const auto &b_up = towards == 0 ? fill_up.blocking : fill_up.blocking_vertex;
-            const auto &b_down = towards == 0 ? fill_down.blocking : fill_down.blocking_vertex;
-            if ((fill_up.ok || grow_towards_apex(patch, up, b_up, more)) &&
-                (fill_down.ok || grow_towards_apex(patch, down, b_down, more)))
-              cavity = std::move(more), grown = true;
-          }
-        if (grown)
-          continue;
-        // Last resort: the recovery engine on each side no apex sees.
-        if (!fill_up.ok)
-          {
-            fill_up = fill_by_recovery(mesh, up, first_new, min_gamma);
-            if (fill_up.ok)
-              fill_down =
-                cone_fill(patch, down, solver, first_new + static_cast<VertexId>(fill_up.points.size()), min_gamma);
-          }
-        if (fill_up.ok && !fill_down.ok)
-          fill_down =
-            fill_by_recovery(mesh, down, first_new + static_cast<VertexId>(fill_up.points.size()), min_gamma);
-        if (fill_up.ok && fill_down.ok)
-          break;
-        return result.reason = "no apex sees the cavity, and its recovery fails", result;
-      }
+    Shape shape;
+    result.reason = shape_cavity(patch, input, std::move(crossing), shape);
+    if (!result.reason.empty())
+      return result;
+    Fill up, down;
+    if (!fill_both(patch, input, shape, solver, min_gamma, up, down))
+      return result.reason = "no apex sees a side of the cavity, however it grows", result;
     // Check that the two fills make one mesh of the cavity, then commit.
-    std::vector<std::array<VertexId, 4>> fresh = fill_up.tets;
-    fresh.insert(fresh.end(), fill_down.tets.begin(), fill_down.tets.end());
+    std::vector<std::array<VertexId, 4>> fresh = up.tets;
+    fresh.insert(fresh.end(), down.tets.begin(), down.tets.end());
     std::vector<FaceRef> outside;
     std::vector<std::array<VertexId, 3>> faces;
     std::vector<std::array<VertexId, 2>> edges;
-    record_cavity(mesh, cavity, outside, faces, edges);
+    record_cavity(mesh, shape.cavity, outside, faces, edges);
     if (!cavity_pairs_up(mesh, fresh, outside))
       return result.reason = "the fills do not mesh the cavity", result;
-    for (const Fill *f : {&fill_up, &fill_down})
+    for (const Fill *f : {&up, &down})
       for (const Point3 &q : f->points)
         mesh.add_vertex(q);
-    replace_cavity(mesh, cavity, fresh, outside, faces, edges);
+    replace_cavity(mesh, shape.cavity, fresh, outside, faces, edges);
+    std::sort(shape.swallowed.begin(), shape.swallowed.end());
+    shape.swallowed.erase(std::unique(shape.swallowed.begin(), shape.swallowed.end()), shape.swallowed.end());
+    for (const VertexId x : shape.swallowed)
+      mesh.set_vertex_tet(x, invalid_tet);
     mark_patch(mesh, patch.triangles, scratch);
     result.status = PatchRecovery::Status::recovered;
-    result.new_points = fill_up.points.size() + fill_down.points.size();
-    result.cavity_tets = cavity.size();
+    result.removed = std::move(shape.swallowed);
+    result.new_points = up.points.size() + down.points.size();
+    result.cavity_tets = shape.cavity.size();
+    result.reason.clear();
     return result;
   }
 

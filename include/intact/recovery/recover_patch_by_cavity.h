@@ -19,11 +19,16 @@
  * and by W's triangles.  Each is re-made as a cone: from one of its own
  * vertices if one sees every other face strictly from inside, else from
  * one new interior point at the centre of the largest ball in its kernel
- * (one LP, relocation module).  If neither exists, the polyhedron is grown
- * by layers of tets on its side across unconstrained faces.  The new point
- * is strictly inside, so it is an interior Steiner point, which the
- * issue's rules allow; TetGen's -Y recovers such facets by re-meshing the
- * same cavity.
+ * (one LP, relocation module).  If neither exists, the side grows across
+ * the faces that hide a chosen target point, one tet behind each, and
+ * tries again (a notch above an inner edge of W hides every apex; growing
+ * fills it).  The new point is strictly inside, so it is an interior
+ * Steiner point, which the issue's rules allow; TetGen's -Y also recovers
+ * facets by re-meshing the cavity of the tets that cross them.
+ *
+ * Tried and left out: meshing a side that no apex sees with the recovery
+ * engine itself (as remesh_locked_point() does).  On the corpus it
+ * recovered no patch that growth did not, and doubled the time.
  */
 #pragma once
 
@@ -50,8 +55,10 @@ namespace intact
     };
     Status status = Status::not_recovered;
     std::string reason;
-    /// Interior points added (0, 1 or 2: one per side at most).
+    /// Interior points added: 0, 1 or 2 (one per side at most).
     std::size_t new_points = 0;
+    /// Disposable points the cavity swallowed: they are no longer used.
+    std::vector<VertexId> removed;
     /// Tets replaced.
     std::size_t cavity_tets = 0;
   };
@@ -70,6 +77,9 @@ namespace intact
      * Whatever that misjudges shows in the exact checks of the new tets.
      */
     std::vector<VertexId> in_plane;
+    /// Interior points that may leave the mesh if the cavity swallows them
+    /// (those earlier patches added), sorted.
+    std::vector<VertexId> disposable;
   };
 
   /**

@@ -209,10 +209,43 @@ BOOST_AUTO_TEST_CASE(an_elliptic_cylinder_with_fan_caps_is_recovered)
       s.triangles.push_back({k, top + k1, top + k});
     }
   s.tags.assign(s.triangles.size(), 0);
+  // The paper's route alone leaves Steiner points in the caps: it fails, honestly.
+  RecoveryOptions never;
+  never.planar_patches = PlanarPatches::never;
+  const BoundaryRecovery without = recover_boundary(s, never);
+  BOOST_TEST(!without.report.success);
+  BOOST_TEST(!without.report.failures.empty());
+  BOOST_TEST(without.mesh.tets.empty());
+  BOOST_TEST(without.report.planar_patches == 0u);
+  // By default the recovery runs again with planar patches, and finishes.
   const BoundaryRecovery r = recover_boundary(s);
   BOOST_TEST_REQUIRE(r.report.success, r.report.to_json());
+  BOOST_TEST(r.report.planar_patches == 1u);
   BOOST_TEST(r.report.missing_faces_after_flips > 0u);
   BOOST_TEST(r.report.faces_recovered_by_cavity > 0u);
   BOOST_TEST(r.report.boundary_steiner_points_remaining == 0u);
   check_recovered_mesh(s, r.mesh);
+}
+
+BOOST_AUTO_TEST_CASE(a_cube_keeps_the_papers_route_unless_asked)
+{
+  // CGAL's cube.off, whose face diagonals Delaunay and flips partly miss.
+  SurfaceMesh s;
+  s.points = {{-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}, {1, -1, -1}, {-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}, {1, -1, 1}};
+  s.triangles = {{0, 1, 3}, {3, 1, 2}, {0, 4, 1}, {1, 4, 5}, {3, 2, 7}, {7, 2, 6},
+                 {4, 0, 3}, {7, 4, 3}, {6, 4, 7}, {6, 5, 4}, {1, 5, 6}, {2, 1, 6}};
+  s.tags.assign(s.triangles.size(), 0);
+  const BoundaryRecovery paper = recover_boundary(s);
+  BOOST_TEST_REQUIRE(paper.report.success, paper.report.to_json());
+  BOOST_TEST(paper.report.planar_patches == 0u);
+  BOOST_TEST(paper.report.faces_recovered_by_cavity == 0u);
+  check_recovered_mesh(s, paper.mesh);
+  RecoveryOptions always;
+  always.planar_patches = PlanarPatches::always;
+  const BoundaryRecovery patches = recover_boundary(s, always);
+  BOOST_TEST_REQUIRE(patches.report.success, patches.report.to_json());
+  BOOST_TEST(patches.report.planar_patches == 1u);
+  BOOST_TEST_REQUIRE(patches.report.missing_faces_after_flips > 0u); // else "always" tested nothing
+  BOOST_TEST(patches.report.faces_recovered_by_cavity == patches.report.missing_faces_after_flips);
+  check_recovered_mesh(s, patches.mesh);
 }

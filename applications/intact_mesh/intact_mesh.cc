@@ -45,6 +45,11 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
   --steiner-order ORDER paper (default) or random: the order in which
                         Steiner points leave the boundary
   --seed N              seed of the random order (default 1)
+  --planar-patches WHEN when-needed (default), always or never: recover
+                        missing triangles of a plane by re-meshing the tets
+                        that cross them instead of Steiner points in the
+                        plane; when-needed runs again with them only if
+                        the recovery without them cannot finish
   --hole X,Y,Z          a point inside a cell to leave empty (repeatable)
   --region X,Y,Z,ID     the region holding the point gets id ID (>= 1) as its
                         physical volume / material id; regions not named
@@ -119,6 +124,15 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                 if (v != "paper" && v != "random")
                   throw std::invalid_argument("--steiner-order takes paper or random, not '" + v + "'");
                 a.options.steiner_order = v == "paper" ? intact::SteinerOrder::paper : intact::SteinerOrder::random;
+              }
+            else if (arg == "--planar-patches")
+              {
+                const std::string v = value();
+                if (v != "when-needed" && v != "always" && v != "never")
+                  throw std::invalid_argument("--planar-patches takes when-needed, always or never, not '" + v + "'");
+                a.options.planar_patches = v == "always"  ? intact::PlanarPatches::always
+                                           : v == "never" ? intact::PlanarPatches::never
+                                                          : intact::PlanarPatches::when_needed;
               }
             else if (arg == "--hole")
               {

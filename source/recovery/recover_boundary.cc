@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <cstdio>
 #include <iterator>
@@ -43,6 +44,11 @@ namespace intact
       std::vector<TetId> scratch;
       /// What flips left missing (Step 3), for Step 4.
       MissingConstraints after_flips;
+      /// Whether Step 4 recovers planar patches (RecoveryOptions::planar_patches).
+      bool planar_patches = false;
+      /// Triangles missing after flips that lie in a planar region: a run
+      /// without patches that fails is worth repeating with them only then.
+      std::size_t planar_missing = 0;
       /// The suppression order of this attempt.
       SteinerOrder order = SteinerOrder::paper;
       std::uint32_t seed = 1;
@@ -263,12 +269,15 @@ namespace intact
       for (const auto &e : run.after_flips.missing_edges)
         {
           const std::uint32_t k = bc.edge_index(e[0], e[1]);
-          (is_planar_edge(run, k) ? later : now).push_back(k);
+          (run.planar_patches && is_planar_edge(run, k) ? later : now).push_back(k);
         }
+      for (const std::size_t k : run.after_flips.missing_triangles)
+        run.planar_missing += in_planar_region(run, {k}) ? 1 : 0;
       recover_edges(run, now);
       if (!run.report.failures.empty())
         return false;
-      recover_planar_patches(run);
+      if (run.planar_patches)
+        recover_planar_patches(run);
       std::vector<std::uint32_t> left;
       for (const std::uint32_t k : later)
         if (find_edge_tet(run.mesh, bc.edges[k][0], bc.edges[k][1], run.scratch) == invalid_tet)
@@ -487,6 +496,33 @@ namespace intact
     }
   } // namespace
 
+  namespace
+  {
+    /// Steps 1-9 on a fresh run; the outcome is in run.report.
+    void
+    run_pipeline(Run &run)
+    {
+      const SurfaceMesh &surface = run.surface;
+      RecoveryReport &report = run.report;
+      delaunay_and_flips(run);
+      if (!insert_steiner_points(run))
+        return;
+      const RegionAssignment regions = remove_exterior(run.mesh, run.bc, surface, run.tet_region, run.options.holes);
+      report.regions = regions.n_regions;
+      if (!regions.problem.empty())
+        report.failures.push_back(regions.problem);
+      // Every input vertex is on the boundary, so on a domain tet: if the
+      // exterior flood reached one, the recovered boundary leaks.
+      for (VertexId v = 0; v < surface.points.size() && report.failures.empty(); ++v)
+        if (run.mesh.vertex_tet(v) == invalid_tet)
+          report.failures.push_back("the recovered boundary is not closed: input vertex " + std::to_string(v) +
+                                    " at " + to_string(surface.points[v]) + " ended in the exterior");
+      run.phase_done("exterior removal");
+      if (report.failures.empty())
+        suppress_with_retries(run);
+    }
+  } // namespace
+
   BoundaryRecovery
   recover_boundary(const SurfaceMesh &surface, const RecoveryOptions &options)
   {
@@ -496,29 +532,27 @@ namespace intact
     report.input_vertices = surface.points.size();
     report.input_triangles = surface.triangles.size();
     const auto start = Clock::now();
-    Run run{surface, options, report, {}, {}, {}, {}, {}, {}};
-    delaunay_and_flips(run);
-    if (insert_steiner_points(run))
+    auto run = std::make_unique<Run>(Run{surface, options, report, {}, {}, {}, {}, {}, {}});
+    run->planar_patches = options.planar_patches == PlanarPatches::always;
+    run_pipeline(*run);
+    if (!report.success && options.planar_patches == PlanarPatches::when_needed && run->planar_missing > 0)
       {
-        const RegionAssignment regions = remove_exterior(run.mesh, run.bc, surface, run.tet_region, options.holes);
-        report.regions = regions.n_regions;
-        if (!regions.problem.empty())
-          report.failures.push_back(regions.problem);
-        // Every input vertex is on the boundary, so on a domain tet: if the
-        // exterior flood reached one, the recovered boundary leaks.
-        for (VertexId v = 0; v < surface.points.size() && report.failures.empty(); ++v)
-          if (run.mesh.vertex_tet(v) == invalid_tet)
-            report.failures.push_back("the recovered boundary is not closed: input vertex " + std::to_string(v) +
-                                      " at " + to_string(surface.points[v]) + " ended in the exterior");
-        run.phase_done("exterior removal");
-        if (report.failures.empty())
-          suppress_with_retries(run);
+        // Again from scratch, with planar patches; the phase times add up.
+        const auto seconds = report.seconds;
+        report = RecoveryReport{};
+        report.input_vertices = surface.points.size();
+        report.input_triangles = surface.triangles.size();
+        report.seconds = seconds;
+        run = std::make_unique<Run>(Run{surface, options, report, {}, {}, {}, {}, {}, {}});
+        run->planar_patches = true;
+        run_pipeline(*run);
       }
+    report.planar_patches = run->planar_patches ? 1 : 0;
     report.seconds["total"] = std::chrono::duration<double>(Clock::now() - start).count();
     if (!report.success)
       return result;
-    number_regions(run.mesh, run.bc, surface, run.tet_region);
-    result.mesh = extract(run);
+    number_regions(run->mesh, run->bc, surface, run->tet_region);
+    result.mesh = extract(*run);
     name_regions(result.mesh, surface, options.regions);
     report.tets = result.mesh.tets.size();
     report.points = result.mesh.points.size();
@@ -553,6 +587,7 @@ namespace intact
       {"equal_weight_points", equal_weight_points},
       {"faces_recovered_by_cavity", faces_recovered_by_cavity},
       {"cavity_points", cavity_points},
+      {"planar_patches", planar_patches},
       {"suppression_attempts", suppression_attempts},
       {"boundary_steiner_points_remaining", boundary_steiner_points_remaining},
       {"interior_points", interior_points},

@@ -19,8 +19,24 @@
 
 namespace intact
 {
+  /// When Step 4 recovers planar patches by re-meshing their cavity
+  /// (recover_patch_by_cavity()) instead of Steiner points in their plane.
+  enum class PlanarPatches
+  {
+    /// Never: the paper's route only.
+    never,
+    /// Only if the paper's route cannot finish: the whole recovery is run
+    /// again with patches.  Where both finish, the paper's route meshes
+    /// boxes and cubes better (one interior point at the centre, not one
+    /// per patch).
+    when_needed,
+    /// Always.
+    always,
+  };
+
   struct RecoveryOptions
   {
+    PlanarPatches planar_patches = PlanarPatches::when_needed;
     SteinerOrder steiner_order = SteinerOrder::paper;
     std::uint32_t random_seed = 1;
     RelocationOptions relocation;
@@ -66,6 +82,8 @@ namespace intact
     /// of their planar patch recovered, and the interior points it added
     /// (recover_patch_by_cavity()).
     std::size_t faces_recovered_by_cavity = 0, cavity_points = 0;
+    /// 1 if the run that produced this report recovered planar patches.
+    std::size_t planar_patches = 0;
     /// Extra points of the equal-weight Cases I and II (§3.2.2).
     std::size_t equal_weight_points = 0;
     /// 1 if the first order finished; more if retries were needed.

@@ -8,6 +8,16 @@
   needle            a triangular prism 1000 times longer than wide.
   stretched_sphere  an icosphere (642 vertices) stretched 1:50.
   thin_slab         a 1 x 1 x 0.001 box with its faces subdivided.
+  fan_cylinder      an elliptic cylinder (10 x 1 x 3) whose caps are fans of 10
+                    long thin triangles, as CAD exporters write flat faces: the
+                    case for planar patches (recovery/recover_patch_by_cavity.h).
+
+Known failures, written to OUTPUT_DIR/known_failures/ (intact must refuse them
+honestly, exit code 3 and no output, until they are fixed):
+
+  fan_cylinders_nested  an elliptic fan cylinder (10 x 2 x 3, 16-gon caps)
+                    around a smaller one (6 x 1 x 1): the outer caps' cavities
+                    wrap the inner solid, and no single apex sees them.
 
 usage: hard_cases.py OUTPUT_DIR   (writes OUTPUT_DIR/<name>.off for each)
 """
@@ -117,8 +127,32 @@ def thin_slab():
     return grid_box((1.0, 1.0, 0.001), 6)
 
 
+def elliptic_fan_cylinder(n, a, b, z0, z1, first=0):
+    """Cylinder over an ellipse of n vertices; each cap a fan from vertex 0."""
+    points = [(a * math.cos(2 * math.pi * k / n), b * math.sin(2 * math.pi * k / n), z)
+              for z in (z0, z1) for k in range(n)]
+    faces = []
+    for k in range(1, n - 1):
+        faces += [(0, k + 1, k), (n, n + k, n + k + 1)]
+    for k in range(n):
+        k1 = (k + 1) % n
+        faces += [(k, k1, n + k1), (k, n + k1, n + k)]
+    return points, [tuple(v + first for v in f) for f in faces]
+
+
+def fan_cylinder():
+    return elliptic_fan_cylinder(12, 10, 1, 0, 3)
+
+
+def fan_cylinders_nested():
+    outer_points, outer = elliptic_fan_cylinder(16, 10, 2, 0, 3)
+    inner_points, inner = elliptic_fan_cylinder(12, 6, 1, 1, 2, len(outer_points))
+    return outer_points + inner_points, outer + inner
+
+
 CASES = {"schonhardt_tiny": schonhardt_tiny, "wedge": wedge, "needle": needle,
-         "stretched_sphere": stretched_sphere, "thin_slab": thin_slab}
+         "stretched_sphere": stretched_sphere, "thin_slab": thin_slab, "fan_cylinder": fan_cylinder}
+KNOWN_FAILURES = {"fan_cylinders_nested": fan_cylinders_nested}
 
 
 def main():
@@ -129,6 +163,10 @@ def main():
     for name, make in CASES.items():
         points, faces = make()
         write_off(os.path.join(sys.argv[1], name + ".off"), points, faces)
+    os.makedirs(os.path.join(sys.argv[1], "known_failures"), exist_ok=True)
+    for name, make in KNOWN_FAILURES.items():
+        points, faces = make()
+        write_off(os.path.join(sys.argv[1], "known_failures", name + ".off"), points, faces)
     return 0
 
 

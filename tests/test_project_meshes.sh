@@ -20,6 +20,14 @@ for off in hard/*.off; do
   run "$off" "$name"
   run "$off" "${name}_refined" --refine
 done
+# Known failures must fail honestly: exit code 3, a reason, no output file.
+for off in hard/known_failures/*.off; do
+  name=$(basename "$off" .off)
+  "$mesh" "$off" -o "$name.msh" -q 2> "$name.err"; rc=$?
+  if [ $rc -ne 3 ]; then echo "FAIL: $name exited $rc, not 3 (if it is fixed, move it to CASES)"; fail=1; fi
+  if [ -e "$name.msh" ]; then echo "FAIL: $name left an output file"; fail=1; fi
+  grep -q "no output written" "$name.err" || { echo "FAIL: $name gave no reason"; cat "$name.err"; fail=1; }
+done
 for geo in "$meshes"/*.geo; do
   name=$(basename "$geo" .geo)
   gmsh -2 "$geo" -o "$name.surface.msh" -format msh41 > "$name.gmsh.log" 2>&1 || { echo "FAIL: gmsh $geo"; fail=1; continue; }

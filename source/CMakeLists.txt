@@ -38,6 +38,7 @@ add_library(intact SHARED
   recovery/recover_facet.cc
   recovery/recover_patch_by_cavity.cc
   recovery/facet_pieces.cc
+  recovery/coplanar_patches.cc
   recovery/remove_exterior.cc
   recovery/suppress_steiner_point.cc
   recovery/suppression_order.cc

@@ -8,6 +8,7 @@
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/find_simplex.h>
 #include <intact/recovery/recover_boundary.h>
+#include <intact/recovery/coplanar_patches.h>
 #include <intact/recovery/recover_patch_by_cavity.h>
 
 #include <boost/test/unit_test.hpp>

@@ -12,6 +12,7 @@
 #include <intact/recovery/equal_weight_point.h>
 #include <intact/recovery/facet_pieces.h>
 #include <intact/recovery/recover_facet.h>
+#include <intact/recovery/coplanar_patches.h>
 #include <intact/recovery/recover_patch_by_cavity.h>
 #include <intact/recovery/recover_segment.h>
 #include <intact/recovery/relocate_suppressed.h>

@@ -8,7 +8,6 @@
 #include <intact/relocation/relocate_point.h>
 
 #include "base/assert.h"
-#include "base/union_find.h"
 
 #include <algorithm>
 #include <cmath>
@@ -659,42 +658,5 @@ namespace intact
     result.cavity_tets = shape.cavity.size();
     result.reason.clear();
     return result;
-  }
-
-  std::vector<std::vector<std::size_t>>
-  coplanar_patches(TetMesh &mesh, const SurfaceMesh &surface, const std::vector<std::size_t> &missing)
-  {
-    std::vector<std::size_t> sorted = missing;
-    std::sort(sorted.begin(), sorted.end());
-    std::vector<std::size_t> parent(sorted.size());
-    for (std::size_t i = 0; i < parent.size(); ++i)
-      parent[i] = i;
-    std::map<Edge, std::size_t> first_use;
-    std::vector<TetId> scratch;
-    for (std::size_t i = 0; i < sorted.size(); ++i)
-      {
-        const Tri &t = surface.triangles[sorted[i]];
-        for (int j = 0; j < 3; ++j)
-          {
-            const Edge e = edge_key(t[j], t[(j + 1) % 3]);
-            const auto [it, fresh] = first_use.emplace(e, i);
-            if (fresh)
-              continue;
-            const Tri &o = surface.triangles[sorted[it->second]];
-            const VertexId apex = o[0] + o[1] + o[2] - e[0] - e[1];
-            const auto &p = surface.points;
-            if (orient3d(p[t[0]], p[t[1]], p[t[2]], p[apex]) == 0 &&
-                find_edge_tet(mesh, e[0], e[1], scratch) == invalid_tet)
-              parent[internal::find_root(parent, i)] = internal::find_root(parent, it->second);
-          }
-      }
-    std::map<std::size_t, std::vector<std::size_t>> groups;
-    for (std::size_t i = 0; i < sorted.size(); ++i)
-      groups[internal::find_root(parent, i)].push_back(sorted[i]);
-    std::vector<std::vector<std::size_t>> patches;
-    for (auto &[root, g] : groups)
-      patches.push_back(std::move(g));
-    std::sort(patches.begin(), patches.end());
-    return patches;
   }
 } // namespace intact

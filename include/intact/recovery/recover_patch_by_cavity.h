@@ -92,15 +92,4 @@ namespace intact
   PatchRecovery
   recover_patch_by_cavity(TetMesh &mesh, const PatchInput &patch, FeasibleRegionSolver &solver,
                           double min_gamma = 1e-10);
-
-  /**
-   * The missing triangles @p missing grouped into patches for
-   * recover_patch_by_cavity(): two are in one patch when they share an
-   * edge that is missing from @p mesh and lie in one plane (exact test).
-   * A shared edge that is present splits a planar region into smaller,
-   * independent cavities.  Deterministic: patches are ordered by their
-   * smallest triangle, and each lists its triangles in increasing order.
-   */
-  std::vector<std::vector<std::size_t>>
-  coplanar_patches(TetMesh &mesh, const SurfaceMesh &surface, const std::vector<std::size_t> &missing);
 } // namespace intact

@@ -228,18 +228,20 @@ namespace intact
           const auto &first = run.surface.triangles[patches[i].front()];
           for (int j = 0; j < 3; ++j)
             input.plane[j] = run.surface.points[first[j]];
+          bool clipped = true;
           for (const std::size_t k : patches[i])
             {
-              const auto pieces = facet_pieces(run.bc, run.surface, static_cast<std::uint32_t>(k), run.mesh.points());
-              if (pieces.empty())
-                input.triangles.clear();
-              if (pieces.empty())
-                break;
+              const auto facet = static_cast<std::uint32_t>(k);
+              const auto pieces = facet_pieces(run.bc, run.surface, facet, run.mesh.points());
+              clipped = clipped && !pieces.empty();
               input.triangles.insert(input.triangles.end(), pieces.begin(), pieces.end());
-              const auto points = run.bc.facet_points(run.surface, static_cast<std::uint32_t>(k));
-              input.in_plane.insert(input.in_plane.end(), points.begin() + 3, points.end());
+              // The chain points: the facet's points but its corners.
+              const auto &corners = run.surface.triangles[k];
+              for (const VertexId v : run.bc.facet_points(run.surface, facet))
+                if (std::find(corners.begin(), corners.end(), v) == corners.end())
+                  input.in_plane.push_back(v);
             }
-          if (input.triangles.empty())
+          if (!clipped)
             continue;
           input.disposable = disposable;
           const std::size_t first_new = run.mesh.n_vertices();

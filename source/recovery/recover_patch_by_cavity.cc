@@ -3,6 +3,7 @@
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/find_simplex.h>
 #include <intact/mesh/vertex_star.h>
+#include <intact/recovery/boundary_constraints.h>
 #include <intact/recovery/recover_patch_by_cavity.h>
 #include <intact/recovery/relink_cavity.h>
 #include <intact/relocation/relocate_point.h>
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <unordered_map>
 
@@ -19,13 +21,6 @@ namespace intact
   namespace
   {
     using Tri = std::array<VertexId, 3>;
-    using Edge = std::array<VertexId, 2>;
-
-    Edge
-    edge_key(VertexId a, VertexId b)
-    {
-      return {std::min(a, b), std::max(a, b)};
-    }
 
     /// Largest cavity (tets) tried; a patch needing more is left to Steiner points.
     constexpr std::size_t max_cavity_tets = 20000;
@@ -245,13 +240,13 @@ namespace intact
     {
       swallowed.clear();
       std::vector<VertexId> kept_vertices;
-      std::vector<Edge> kept_edges;
+      std::vector<std::uint64_t> kept_edges;
       for (const Side *s : {&up, &down})
         for (const Tri &f : s->faces)
           for (int i = 0; i < 3; ++i)
             {
               kept_vertices.push_back(f[i]);
-              kept_edges.push_back(edge_key(f[i], f[(i + 1) % 3]));
+              kept_edges.push_back(make_edge_key(f[i], f[(i + 1) % 3]));
             }
       std::sort(kept_vertices.begin(), kept_vertices.end());
       std::sort(kept_edges.begin(), kept_edges.end());
@@ -267,7 +262,7 @@ namespace intact
           for (unsigned int e = 0; e < 6; ++e)
             if (is_edge_constrained(mesh, t, e) &&
                 !std::binary_search(kept_edges.begin(), kept_edges.end(),
-                                    edge_key(mesh.vertex(t, tet_numbering::edge_vertex[e][0]),
+                                    make_edge_key(mesh.vertex(t, tet_numbering::edge_vertex[e][0]),
                                              mesh.vertex(t, tet_numbering::edge_vertex[e][1]))))
               return false;
         }
@@ -598,13 +593,16 @@ namespace intact
     std::string
     missing_outline_edge(TetMesh &mesh, const std::vector<Tri> &triangles, std::vector<TetId> &scratch)
     {
-      std::map<Edge, int> uses;
+      std::map<std::uint64_t, int> uses;
       for (const Tri &t : triangles)
         for (int i = 0; i < 3; ++i)
-          ++uses[edge_key(t[i], t[(i + 1) % 3])];
+          ++uses[make_edge_key(t[i], t[(i + 1) % 3])];
       for (const auto &[e, n] : uses)
-        if (n == 1 && find_edge_tet(mesh, e[0], e[1], scratch) == invalid_tet)
-          return std::to_string(e[0]) + "-" + std::to_string(e[1]);
+        {
+          const VertexId a = static_cast<VertexId>(e >> 32), b = static_cast<VertexId>(e & 0xFFFFFFFFu);
+          if (n == 1 && find_edge_tet(mesh, a, b, scratch) == invalid_tet)
+            return std::to_string(a) + "-" + std::to_string(b);
+        }
       return {};
     }
   } // namespace

@@ -44,7 +44,8 @@ namespace intact
         const auto it = sides.find(v);
         if (it != sides.end())
           return it->second;
-        const int s = v == infinite_vertex ? 2 : orient3d(plane[0], plane[1], plane[2], mesh.point(v));
+        Assert(v != infinite_vertex, dealii::ExcMessage("ghost tets are never in a patch cavity"));
+        const int s = orient3d(plane[0], plane[1], plane[2], mesh.point(v));
         sides.emplace(v, s);
         return s;
       }
@@ -129,9 +130,8 @@ namespace intact
       }
     };
 
-    /// The tets whose interiors meet the patch: seeds in the stars of its
-    /// vertices, then a flood across faces.  Empty if a ghost meets it or it
-    /// grows too large.
+    /// The real tets whose interiors meet the patch: seeds in the stars of
+    /// its vertices, then a flood across faces.  Empty if it grows too large.
     std::vector<TetId>
     crossing_tets(Patch &patch, std::vector<TetId> &scratch)
     {
@@ -302,6 +302,20 @@ namespace intact
      * of blocking_faces() does not (a cap of an elliptic cylinder whose
      * other cap is recovered: that centre is deep inside).
      */
+    /// (b - a) x (c - a): orient3d(a, b, c, x) > 0 on the side it points to.
+    std::array<double, 3>
+    normal(const Point3 &a, const Point3 &b, const Point3 &c)
+    {
+      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    }
+
+    double
+    length(const std::array<double, 3> &n)
+    {
+      return std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    }
+
     Point3
     target_point(Patch &patch, const Side &s)
     {
@@ -310,19 +324,13 @@ namespace intact
       for (const Tri &t : patch.triangles)
         {
           const Point3 &a = patch.p(t[0]), &b = patch.p(t[1]), &d = patch.p(t[2]);
-          const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-          const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-          const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+          const double area = 0.5 * length(normal(a, b, d));
           for (int k = 0; k < 3; ++k)
             c[k] += area * (a[k] + b[k] + d[k]) / 3;
           total += area;
         }
-      const Point3 &a = patch.plane[0], &b = patch.plane[1], &d = patch.plane[2];
-      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-      double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-      // orient3d(a, b, d, x) > 0 on the side (b - a) x (d - a) points to.
-      const double h = s.sign * 0.25 * std::sqrt(total) / len;
+      const auto n = normal(patch.plane[0], patch.plane[1], patch.plane[2]);
+      const double h = s.sign * 0.25 * std::sqrt(total) / length(n);
       for (int k = 0; k < 3; ++k)
         c[k] = c[k] / total + h * n[k];
       return c;
@@ -387,11 +395,13 @@ namespace intact
       Point3 point{0, 0, 0};
       double gamma = -1;
       bool is_new = false;
-      /// Without an apex: the faces (indices into the side's faces) that
-      /// blocking_faces() names, those target_point() sees from outside,
-      /// and those that the vertex with
-      /// the fewest such faces sees from outside.
-      std::vector<std::size_t> blocking, blocking_target, blocking_vertex;
+      /**
+       * Without an apex, the faces (indices into the side's faces) to grow
+       * across, in the order they are tried: those target_point() sees
+       * from outside, those blocking_faces() names, and those that the
+       * vertex with the fewest such faces sees from outside.
+       */
+      std::array<std::vector<std::size_t>, 3> blocking;
     };
 
     /// The best apex of a side whose cone has gamma >= @p min_gamma: its own
@@ -408,20 +418,18 @@ namespace intact
             candidates.push_back(v);
       std::sort(candidates.begin(), candidates.end());
       candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-      std::size_t fewest = s.faces.size() + 1;
+      std::vector<std::size_t> fewest(s.faces.size() + 1);
       for (const VertexId v : candidates)
         {
           std::vector<std::size_t> violated;
           const double g = cone_quality(mesh, s.faces, mesh.point(v), v, &violated);
           if (g >= min_gamma && g > best.gamma)
-            best = Apex{v, mesh.point(v), g, false, {}, {}, {}};
-          if (!violated.empty() && violated.size() < fewest)
-            fewest = violated.size(), best.blocking_vertex = std::move(violated);
+            best = Apex{v, mesh.point(v), g, false, {}};
+          if (!violated.empty() && violated.size() < fewest.size())
+            fewest = std::move(violated);
         }
       if (best.gamma >= 0)
         return best;
-      best.blocking = blocking_faces(patch, s, solver);
-      cone_quality(mesh, s.faces, target_point(patch, s), invalid_vertex, &best.blocking_target);
       StarBoundary star;
       Point3 centroid{0, 0, 0};
       for (const Tri &f : s.faces)
@@ -431,11 +439,17 @@ namespace intact
             centroid[k] += mesh.point(f[0])[k] / double(s.faces.size());
         }
       const Relocation r = relocate_point(star, centroid, solver, {false, RegionPoint::chebyshev_centre});
-      if (r.status != Relocation::Status::moved)
-        return best;
-      const double g = cone_quality(mesh, s.faces, r.position, invalid_vertex);
-      if (g >= min_gamma)
-        best = Apex{invalid_vertex, r.position, g, true, {}, {}, {}};
+      if (r.status == Relocation::Status::moved)
+        {
+          const double g = cone_quality(mesh, s.faces, r.position, invalid_vertex);
+          if (g >= min_gamma)
+            return Apex{invalid_vertex, r.position, g, true, {}};
+        }
+      // No apex: where to grow.
+      cone_quality(mesh, s.faces, target_point(patch, s), invalid_vertex, &best.blocking[0]);
+      best.blocking[1] = blocking_faces(patch, s, solver);
+      if (fewest.size() <= s.faces.size())
+        best.blocking[2] = std::move(fewest);
       return best;
     }
 
@@ -445,7 +459,7 @@ namespace intact
       bool ok = false;
       std::vector<std::array<VertexId, 4>> tets;
       std::vector<Point3> points;
-      /// If not ok: the faces that block an apex (as in Apex, in that order).
+      /// If not ok: Apex::blocking.
       std::array<std::vector<std::size_t>, 3> blocking;
     };
 
@@ -458,7 +472,7 @@ namespace intact
       Fill fill;
       if (apex.gamma < 0)
         {
-          fill.blocking = {std::move(apex.blocking_target), std::move(apex.blocking), std::move(apex.blocking_vertex)};
+          fill.blocking = std::move(apex.blocking);
           return fill;
         }
       fill.ok = true;
@@ -522,10 +536,7 @@ namespace intact
             mark_edge_constrained(mesh, t[i], t[(i + 1) % 3], scratch);
         }
     }
-  } // namespace
 
-  namespace
-  {
     /// A cavity split into its two sides, checked to lose nothing.
     struct Shape
     {
@@ -548,10 +559,9 @@ namespace intact
       return {};
     }
 
-    /// Grows @p shape across the faces that block its sides' apexes, towards
-    /// the centre of what they cannot grow across first, else towards
-    /// target_point(), else towards the best vertex.  False, and @p shape unchanged, if no growth gives a
-    /// cavity that loses nothing.
+    /// Grows @p shape across the faces that block its sides' apexes, in the
+    /// order of Apex::blocking.  False, and @p shape unchanged, if no growth
+    /// gives a cavity that loses nothing.
     bool
     grow_shape(Patch &patch, const PatchInput &input, Shape &shape, const Fill &up, const Fill &down)
     {
@@ -654,7 +664,6 @@ namespace intact
     result.removed = std::move(shape.swallowed);
     result.new_points = up.points.size() + down.points.size();
     result.cavity_tets = shape.cavity.size();
-    result.reason.clear();
     return result;
   }
 } // namespace intact

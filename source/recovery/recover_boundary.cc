@@ -195,6 +195,45 @@ namespace intact
       return false;
     }
 
+    /// One planar patch by its cavity (recover_patch_by_cavity()); false if refused.
+    bool
+    recover_one_patch(Run &run, const std::vector<std::size_t> &patch, FeasibleRegionSolver &solver,
+                      std::vector<VertexId> &disposable)
+    {
+      PatchInput input;
+      const auto &first = run.surface.triangles[patch.front()];
+      for (int j = 0; j < 3; ++j)
+        input.plane[j] = run.surface.points[first[j]];
+      for (const std::size_t k : patch)
+        {
+          const auto facet = static_cast<std::uint32_t>(k);
+          const auto pieces = facet_pieces(run.bc, run.surface, facet, run.mesh.points());
+          if (pieces.empty())
+            return false;
+          input.triangles.insert(input.triangles.end(), pieces.begin(), pieces.end());
+          // The chain points: the facet's points but its corners.
+          const auto &corners = run.surface.triangles[k];
+          for (const VertexId v : run.bc.facet_points(run.surface, facet))
+            if (std::find(corners.begin(), corners.end(), v) == corners.end())
+              input.in_plane.push_back(v);
+        }
+      input.disposable = disposable;
+      const std::size_t first_new = run.mesh.n_vertices();
+      const PatchRecovery r = recover_patch_by_cavity(run.mesh, input, solver);
+      if (r.status != PatchRecovery::Status::recovered)
+        return false;
+      run.report.faces_recovered_by_cavity += patch.size();
+      run.report.cavity_points += r.new_points;
+      run.report.cavity_points -= r.removed.size();
+      for (VertexId v = static_cast<VertexId>(first_new); v < run.mesh.n_vertices(); ++v)
+        disposable.push_back(v);
+      std::vector<VertexId> kept;
+      std::set_difference(disposable.begin(), disposable.end(), r.removed.begin(), r.removed.end(),
+                          std::back_inserter(kept));
+      disposable = std::move(kept);
+      return true;
+    }
+
     /**
      * Step 4 for planar patches (beyond the paper): the missing triangles
      * of one plane, joined across their missing edges, are recovered by
@@ -219,45 +258,24 @@ namespace intact
       const auto patches = coplanar_patches(run.mesh, run.surface, missing);
       // The interior points patches add; a later cavity may swallow them.
       std::vector<VertexId> disposable;
+      std::vector<std::size_t> waiting;
       for (std::size_t i = 0; i < patches.size(); ++i)
+        if (in_planar_region(run, patches[i]))
+          waiting.push_back(i);
+      // A patch refused now may succeed once a later one is recovered: its
+      // faces then bound the cavity (nested solids, whose inner caps stop
+      // the outer caps' cavities).  Passes end when one recovers nothing.
+      for (std::size_t before = waiting.size() + 1; !waiting.empty() && waiting.size() < before;)
         {
-          if (!in_planar_region(run, patches[i]))
-            continue;
-          run.progress("patch recovery", i, patches.size());
-          PatchInput input;
-          const auto &first = run.surface.triangles[patches[i].front()];
-          for (int j = 0; j < 3; ++j)
-            input.plane[j] = run.surface.points[first[j]];
-          bool clipped = true;
-          for (const std::size_t k : patches[i])
+          before = waiting.size();
+          std::vector<std::size_t> refused;
+          for (const std::size_t i : waiting)
             {
-              const auto facet = static_cast<std::uint32_t>(k);
-              const auto pieces = facet_pieces(run.bc, run.surface, facet, run.mesh.points());
-              clipped = clipped && !pieces.empty();
-              input.triangles.insert(input.triangles.end(), pieces.begin(), pieces.end());
-              // The chain points: the facet's points but its corners.
-              const auto &corners = run.surface.triangles[k];
-              for (const VertexId v : run.bc.facet_points(run.surface, facet))
-                if (std::find(corners.begin(), corners.end(), v) == corners.end())
-                  input.in_plane.push_back(v);
+              run.progress("patch recovery", i, patches.size());
+              if (!recover_one_patch(run, patches[i], solver, disposable))
+                refused.push_back(i);
             }
-          if (!clipped)
-            continue;
-          input.disposable = disposable;
-          const std::size_t first_new = run.mesh.n_vertices();
-          const PatchRecovery r = recover_patch_by_cavity(run.mesh, input, solver);
-          if (r.status == PatchRecovery::Status::recovered)
-            {
-              run.report.faces_recovered_by_cavity += patches[i].size();
-              run.report.cavity_points += r.new_points;
-              run.report.cavity_points -= r.removed.size();
-              for (VertexId v = static_cast<VertexId>(first_new); v < run.mesh.n_vertices(); ++v)
-                disposable.push_back(v);
-              std::vector<VertexId> kept;
-              std::set_difference(disposable.begin(), disposable.end(), r.removed.begin(), r.removed.end(),
-                                  std::back_inserter(kept));
-              disposable = std::move(kept);
-            }
+          waiting = std::move(refused);
         }
     }
 

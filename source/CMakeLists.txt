@@ -52,6 +52,7 @@ add_library(intact SHARED
   optimization/smooth_vertex.cc
   optimization/improve_by_flips.cc
   optimization/insert_in_cavity.cc
+  optimization/mesh_changes.cc
   optimization/optimize_mesh.cc
   refinement/refine_mesh.cc
   remesh/remesh_state.cc

@@ -2,6 +2,7 @@
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/edge_ring.h>
 #include <intact/optimization/improve_by_flips.h>
+#include <intact/optimization/mesh_changes.h>
 #include <intact/recovery/flip_23.h>
 #include <intact/recovery/remove_edge.h>
 
@@ -58,14 +59,15 @@ namespace intact
   } // namespace
 
   FlipImprovement
-  improve_by_flips(TetMesh &mesh, const double dihedral_bound)
+  improve_by_flips(TetMesh &mesh, const double dihedral_bound, const std::vector<char> *active)
   {
     FlipImprovement done;
     EdgeRing ring;
     const TetId n = static_cast<TetId>(mesh.n_tet_slots());
     for (TetId t = 0; t < n; ++t)
       {
-        if (mesh.is_deleted(t) || mesh.is_ghost(t) || !(tet_min_dihedral(mesh, t) < dihedral_bound))
+        if (mesh.is_deleted(t) || mesh.is_ghost(t) || (active && !has_touched_vertex(mesh, t, *active)) ||
+            !(tet_min_dihedral(mesh, t) < dihedral_bound))
           continue;
         if (try_edge_removals(mesh, t, ring))
           {

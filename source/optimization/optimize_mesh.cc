@@ -1,6 +1,7 @@
 #include <intact/geometry/quality.h>
 #include <intact/optimization/improve_by_flips.h>
 #include <intact/optimization/insert_in_cavity.h>
+#include <intact/optimization/mesh_changes.h>
 #include <intact/optimization/optimize_mesh.h>
 #include <intact/optimization/smooth_vertex.h>
 #include <intact/recovery/collapse_point.h>
@@ -16,26 +17,88 @@ namespace intact
 {
   namespace
   {
-    /// Free vertices of the tets below the bound, sorted, without repeats.
+    /// Free vertices of the tets below the bound, sorted, without repeats;
+    /// only those set in @p touched.
     std::vector<VertexId>
-    free_vertices_of_poor_tets(const DomainMesh &domain, const double bound)
+    free_vertices_of_poor_tets(const DomainMesh &domain, const double bound, const std::vector<char> &touched)
     {
       const TetMesh &mesh = domain.mesh;
       std::vector<VertexId> vertices;
       for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
         {
-          if (mesh.is_deleted(t) || mesh.is_ghost(t))
+          if (mesh.is_deleted(t) || mesh.is_ghost(t) || !has_touched_vertex(mesh, t, touched))
             continue;
           if (!(internal::tet_min_dihedral(mesh, t) < bound))
             continue;
           const VertexId *v = mesh.vertices(t);
           for (unsigned int i = 0; i < 4; ++i)
-            if (v[i] >= domain.n_fixed)
+            if (v[i] >= domain.n_fixed && (v[i] >= touched.size() || touched[v[i]]))
               vertices.push_back(v[i]);
         }
       std::sort(vertices.begin(), vertices.end());
       vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
       return vertices;
+    }
+
+    /**
+     * Poor tets of three or four boundary vertices: little or nothing to
+     * smooth, so a point goes in (remove_by_insertion()).  Only tets with
+     * a vertex set in @p active; the number of points put in.
+     */
+    std::size_t
+    insert_in_poor_boundary_tets(DomainMesh &domain, const double bound, const std::vector<char> &active,
+                                 FeasibleRegionSolver &solver, std::set<std::array<VertexId, 4>> &refused)
+    {
+      std::size_t inserted = 0;
+      const TetId n_slots = static_cast<TetId>(domain.mesh.n_tet_slots());
+      for (TetId t = 0; t < n_slots; ++t)
+        {
+          const TetMesh &mesh = domain.mesh;
+          if (mesh.is_deleted(t) || mesh.is_ghost(t) || !has_touched_vertex(mesh, t, active))
+            continue;
+          const VertexId *v = mesh.vertices(t);
+          const unsigned int fixed =
+            (v[0] < domain.n_fixed) + (v[1] < domain.n_fixed) + (v[2] < domain.n_fixed) + (v[3] < domain.n_fixed);
+          if (fixed < 3 || !(internal::tet_min_dihedral(mesh, t) < bound))
+            continue;
+          // A tet of fixed vertices whose cavities admitted no point is
+          // not tried again while it exists unchanged: the LPs on grown
+          // cavities are the optimisation's largest cost (hammer.obj).
+          std::array<VertexId, 4> key{v[0], v[1], v[2], v[3]};
+          std::sort(key.begin(), key.end());
+          if (refused.count(key))
+            continue;
+          if (remove_by_insertion(domain.mesh, t, solver) != invalid_vertex)
+            ++inserted;
+          else
+            refused.insert(key);
+        }
+      return inserted;
+    }
+
+    /**
+     * A free point still in a sliver after smoothing is trapped (its star
+     * has no better position): it leaves, if the cone that fills its star
+     * from a neighbour is better than the star.  Not the points refinement
+     * placed for a size: beside big boundary faces they are poor by
+     * necessity (tests/test_refinement.cc).  Only points set in @p active.
+     */
+    std::size_t
+    collapse_trapped_points(DomainMesh &domain, const OptimizationOptions &options, const std::vector<char> &active,
+                            std::vector<TetId> &scratch)
+    {
+      std::size_t collapsed = 0;
+      for (const VertexId v : free_vertices_of_poor_tets(domain, options.collapse_bound, active))
+        {
+          if ((v >= domain.n_recovered && !options.collapse_refinement_points) ||
+              domain.mesh.vertex_tet(v) == invalid_tet)
+            continue;
+          // A free vertex is on no ghost: the ghosts' faces are input triangles.
+          const double worst = min_quality(star_boundary(domain.mesh, v, scratch), domain.mesh.point(v));
+          if (collapse_point(domain.mesh, v, 0, worst).done)
+            ++collapsed;
+        }
+      return collapsed;
     }
   } // namespace
 
@@ -46,60 +109,50 @@ namespace intact
     std::vector<TetId> scratch;
     FeasibleRegionSolver solver;
     std::set<std::array<VertexId, 4>> refused;
+    // The worklist: touched[s][v] is set while the neighbourhood of v has
+    // changed since step s last ran (flips, insertion, smoothing, collapse).
+    // A step looks only at what is set, and what it skips would get the
+    // answer it got last time, so the mesh is the one full sweeps make.
+    enum Step : unsigned int { flip_step, insertion_step, smoothing_step, collapse_step, n_steps };
+    std::array<std::vector<char>, n_steps> touched;
+    for (auto &t : touched)
+      t.assign(domain.mesh.n_vertices(), 1);
+    MeshChanges changes;
+    // Runs @p step: clears its worklist, and sets what it changed in every one.
+    auto run = [&](const Step step, const auto &work) {
+      changes.snapshot(domain.mesh);
+      const std::size_t done = work(touched[step]);
+      std::fill(touched[step].begin(), touched[step].end(), 0);
+      if (done > 0)
+        for (auto &t : touched)
+          changes.mark_touched(domain.mesh, t);
+      return done;
+    };
     for (unsigned int round = 0; round < options.rounds; ++round)
       {
         ++report.rounds;
-        const FlipImprovement flips = improve_by_flips(domain.mesh, options.dihedral_bound);
+        FlipImprovement flips;
+        run(flip_step, [&](const std::vector<char> &active) {
+          flips = improve_by_flips(domain.mesh, options.dihedral_bound, &active);
+          return flips.edge_removals + flips.flips_23;
+        });
         report.edge_removals += flips.edge_removals;
         report.flips_23 += flips.flips_23;
-        // Poor tets of three or four boundary vertices: little or nothing to
-        // smooth, so a point goes in.
-        std::size_t inserted = 0;
-        const TetId n_slots = static_cast<TetId>(domain.mesh.n_tet_slots());
-        for (TetId t = 0; t < n_slots; ++t)
-          {
-            const TetMesh &mesh = domain.mesh;
-            if (mesh.is_deleted(t) || mesh.is_ghost(t))
-              continue;
-            const VertexId *v = mesh.vertices(t);
-            const unsigned int fixed =
-              (v[0] < domain.n_fixed) + (v[1] < domain.n_fixed) + (v[2] < domain.n_fixed) + (v[3] < domain.n_fixed);
-            if (fixed < 3 || !(internal::tet_min_dihedral(mesh, t) < options.dihedral_bound))
-              continue;
-            // A tet of fixed vertices whose cavities admitted no point is
-            // not tried again while it exists unchanged: the LPs on grown
-            // cavities are the optimisation's largest cost (hammer.obj).
-            std::array<VertexId, 4> key{v[0], v[1], v[2], v[3]};
-            std::sort(key.begin(), key.end());
-            if (refused.count(key))
-              continue;
-            if (remove_by_insertion(domain.mesh, t, solver) != invalid_vertex)
-              ++inserted;
-            else
-              refused.insert(key);
-          }
+        const std::size_t inserted = run(insertion_step, [&](const std::vector<char> &active) {
+          return insert_in_poor_boundary_tets(domain, options.dihedral_bound, active, solver, refused);
+        });
         domain.vertex_size.resize(domain.mesh.n_vertices(), 0.0);
         report.inserted += inserted;
-        std::size_t moved = 0;
-        for (const VertexId v : free_vertices_of_poor_tets(domain, options.dihedral_bound))
-          moved += smooth_vertex(domain.mesh, v, scratch, solver) ? 1 : 0;
+        std::size_t moved = run(smoothing_step, [&](const std::vector<char> &active) {
+          std::size_t n = 0;
+          for (const VertexId v : free_vertices_of_poor_tets(domain, options.dihedral_bound, active))
+            n += smooth_vertex(domain.mesh, v, scratch, solver) ? 1 : 0;
+          return n;
+        });
         report.smoothed += moved;
-        // A free point still in a sliver after smoothing is trapped (its
-        // star has no better position): it leaves, if the cone that fills
-        // its star from a neighbour is better than the star.  Not the points
-        // refinement placed for a size: beside big boundary faces they are
-        // poor by necessity (tests/test_refinement.cc).
-        std::size_t collapsed = 0;
-        for (const VertexId v : free_vertices_of_poor_tets(domain, options.collapse_bound))
-          {
-            if ((v >= domain.n_recovered && !options.collapse_refinement_points) ||
-                domain.mesh.vertex_tet(v) == invalid_tet)
-              continue;
-            // A free vertex is on no ghost: the ghosts' faces are input triangles.
-            const double worst = min_quality(star_boundary(domain.mesh, v, scratch), domain.mesh.point(v));
-            if (collapse_point(domain.mesh, v, 0, worst).done)
-              ++collapsed;
-          }
+        const std::size_t collapsed = run(collapse_step, [&](const std::vector<char> &active) {
+          return collapse_trapped_points(domain, options, active, scratch);
+        });
         report.collapsed += collapsed;
         moved += collapsed;
         if (moved == 0 && inserted == 0 && flips.edge_removals == 0 && flips.flips_23 == 0)

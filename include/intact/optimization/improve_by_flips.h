@@ -9,6 +9,7 @@
 #include <intact/mesh/tet_mesh.h>
 
 #include <cstddef>
+#include <vector>
 
 namespace intact
 {
@@ -25,7 +26,10 @@ namespace intact
    * unconstrained faces 2-3 if the three new tets beat the two old ones.
    * Constrained faces and edges, and ghosts, are never touched, so the
    * boundary is kept exactly.
+   *
+   * With @p active, only the tets with a vertex v with (*active)[v] set
+   * are looked at (optimize_mesh()'s worklist, MeshChanges).
    */
   FlipImprovement
-  improve_by_flips(TetMesh &mesh, double dihedral_bound);
+  improve_by_flips(TetMesh &mesh, double dihedral_bound, const std::vector<char> *active = nullptr);
 } // namespace intact

@@ -15,6 +15,7 @@
 #include <intact/recovery/recover_boundary.h>
 #include <intact/refinement/refine_mesh.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -241,6 +242,9 @@ main(int argc, char **argv)
         std::fprintf(stderr, "\r%-20s %3zu%%", phase.c_str(), 100 * done / total);
       last = phase;
     };
+  using Clock = std::chrono::steady_clock;
+  auto seconds_since = [](const Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  const Clock::time_point start = Clock::now();
   intact::SurfaceMesh surface;
   try
     {
@@ -258,7 +262,10 @@ main(int argc, char **argv)
     }
   args.options.holes.insert(args.options.holes.end(), surface.holes.begin(), surface.holes.end());
   args.options.regions.insert(args.options.regions.begin(), surface.regions.begin(), surface.regions.end());
+  const double reading = seconds_since(start);
+  const Clock::time_point validation_start = Clock::now();
   const intact::SurfaceValidation validation = intact::validate_surface(surface);
+  const double validating = seconds_since(validation_start);
   if (!args.quiet)
     for (const auto &w : validation.warnings)
       std::cerr << "intact-mesh: warning: " << w.message << "\n";
@@ -305,7 +312,17 @@ main(int argc, char **argv)
       result.report.points = result.mesh.points.size();
       result.report.interior_points = result.report.points - surface.points.size();
     }
-  const intact::QualityStatistics quality = intact::measure_quality(result.mesh.points, result.mesh.tets);
+  // The quality is for the summary, the report and the plot only.
+  const bool need_quality = !args.quiet || !args.stats.empty() || !args.plot.empty();
+  const intact::QualityStatistics quality =
+    need_quality ? intact::measure_quality(result.mesh.points, result.mesh.tets) : intact::QualityStatistics{};
+  {
+    // The tool's phases around the library's: its total is the whole run.
+    auto &seconds = result.report.seconds;
+    seconds["reading"] = reading;
+    seconds["input validation"] = validating;
+    seconds["total"] = seconds_since(start);
+  }
   if (show_progress)
     std::fprintf(stderr, "\r%-60s\r", "");
   try

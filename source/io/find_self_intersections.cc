@@ -9,6 +9,7 @@
 #include <CGAL/intersections.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace intact
@@ -40,30 +41,32 @@ namespace intact
       return s * p.side(a, b, q) > 0 && s * p.side(a, q, c) > 0;
     }
 
+    /// Are x and y strictly on one side of the plane of (a, b, c)?
+    bool
+    strictly_one_side(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &x, const Point3 &y)
+    {
+      const int sx = orient3d(a, b, c, x);
+      return sx != 0 && sx == orient3d(a, b, c, y);
+    }
+
     bool
     intersect(const SurfaceMesh &s, const std::uint32_t i, const std::uint32_t j)
     {
       const auto &t = s.triangles[i], &u = s.triangles[j];
-      std::vector<VertexId> shared;
+      // The shared corners, and the others of each triangle (no allocation:
+      // this runs for every pair of overlapping boxes, most of which are
+      // neighbours).
+      std::array<VertexId, 3> shared{}, ot{}, ou{};
+      std::size_t n_shared = 0, n_ot = 0, n_ou = 0;
       for (const VertexId x : t)
-        if (std::find(u.begin(), u.end(), x) != u.end())
-          shared.push_back(x);
+        (std::find(u.begin(), u.end(), x) != u.end() ? shared[n_shared++] : ot[n_ot++]) = x;
+      for (const VertexId x : u)
+        if (std::find(t.begin(), t.end(), x) == t.end())
+          ou[n_ou++] = x;
       auto pt = [&](VertexId v) -> const Point3 & { return s.points[v]; };
-      auto others = [&](const std::array<VertexId, 3> &tri) {
-        std::vector<VertexId> o;
-        for (const VertexId x : tri)
-          if (std::find(shared.begin(), shared.end(), x) == shared.end())
-            o.push_back(x);
-        return o;
-      };
-      const K::Triangle_3 T(to_cgal(pt(t[0])), to_cgal(pt(t[1])), to_cgal(pt(t[2])));
-      const K::Triangle_3 U(to_cgal(pt(u[0])), to_cgal(pt(u[1])), to_cgal(pt(u[2])));
-      if (shared.empty())
-        return CGAL::do_intersect(T, U);
-      if (shared.size() == 3)
+      if (n_shared == 3)
         return false; // a repeated triangle, reported as such
-      const auto ot = others(t), ou = others(u);
-      if (shared.size() == 2)
+      if (n_shared == 2)
         {
           const Point3 &a = pt(shared[0]), &b = pt(shared[1]), &c = pt(ot[0]), &d = pt(ou[0]);
           if (orient3d(a, b, c, d) != 0)
@@ -71,9 +74,25 @@ namespace intact
           const Projection p(a, b, c);
           return p.side(a, b, c) * p.side(a, b, d) > 0; // folded onto each other
         }
+      if (n_shared == 0)
+        {
+          // Most pairs of boxes that overlap hold triangles that a plane
+          // separates: one exact orientation each, before CGAL's test.
+          if (strictly_one_side(pt(t[0]), pt(t[1]), pt(t[2]), pt(u[0]), pt(u[1])) &&
+              orient3d(pt(t[0]), pt(t[1]), pt(t[2]), pt(u[0])) == orient3d(pt(t[0]), pt(t[1]), pt(t[2]), pt(u[2])))
+            return false;
+          const K::Triangle_3 T(to_cgal(pt(t[0])), to_cgal(pt(t[1])), to_cgal(pt(t[2])));
+          const K::Triangle_3 U(to_cgal(pt(u[0])), to_cgal(pt(u[1])), to_cgal(pt(u[2])));
+          return CGAL::do_intersect(T, U);
+        }
       // One shared vertex a: an opposite edge crosses the other triangle,
-      // or, coplanar, the corners at a overlap.
+      // or, coplanar, the corners at a overlap.  If one triangle's opposite
+      // edge is strictly on one side of the other's plane, the triangles
+      // meet in a only.
       const Point3 &a = pt(shared[0]), &b = pt(ot[0]), &c = pt(ot[1]), &d = pt(ou[0]), &e = pt(ou[1]);
+      if (strictly_one_side(a, b, c, d, e) || strictly_one_side(a, d, e, b, c))
+        return false;
+      const K::Triangle_3 T(to_cgal(a), to_cgal(b), to_cgal(c)), U(to_cgal(a), to_cgal(d), to_cgal(e));
       if (CGAL::do_intersect(K::Segment_3(to_cgal(b), to_cgal(c)), U) ||
           CGAL::do_intersect(K::Segment_3(to_cgal(d), to_cgal(e)), T))
         return true;

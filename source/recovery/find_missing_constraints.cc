@@ -3,35 +3,106 @@
 #include <intact/recovery/find_missing_constraints.h>
 
 #include <algorithm>
-#include <unordered_map>
+#include <cstdint>
 
 namespace intact
 {
+  namespace
+  {
+    /**
+     * The input's edges and triangles by their smallest vertex, in sorted
+     * runs (compressed rows): a lookup is a short scan of one vertex's run,
+     * where hash tables cost a cache miss each (this runs for every edge of
+     * every tet, twice per recovery).
+     */
+    struct InputIndex
+    {
+      std::vector<std::uint32_t> edge_start, face_start;
+      /// Per edge: its larger vertex; per face: its two larger vertices and its triangle.
+      std::vector<VertexId> edge_other;
+      std::vector<std::array<VertexId, 2>> face_others;
+      std::vector<std::uint32_t> face_triangle;
+      std::vector<std::array<VertexId, 2>> edge_list;
+
+      explicit InputIndex(const SurfaceMesh &surface)
+      {
+        const std::size_t n = surface.points.size();
+        std::vector<std::array<VertexId, 2>> edges;
+        std::vector<std::pair<FaceKey, std::uint32_t>> faces;
+        edges.reserve(3 * surface.triangles.size());
+        for (std::uint32_t k = 0; k < surface.triangles.size(); ++k)
+          {
+            const auto &t = surface.triangles[k];
+            faces.emplace_back(make_face_key(t[0], t[1], t[2]), k);
+            for (unsigned int i = 0; i < 3; ++i)
+              edges.push_back({std::min(t[i], t[(i + 1) % 3]), std::max(t[i], t[(i + 1) % 3])});
+          }
+        std::sort(edges.begin(), edges.end());
+        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+        // A repeated triangle maps to its first copy, as before.
+        std::stable_sort(faces.begin(), faces.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+        edge_list = edges;
+        edge_start.assign(n + 1, 0);
+        for (const auto &e : edges)
+          ++edge_start[e[0] + 1];
+        for (std::size_t v = 0; v < n; ++v)
+          edge_start[v + 1] += edge_start[v];
+        edge_other.reserve(edges.size());
+        for (const auto &e : edges)
+          edge_other.push_back(e[1]);
+        face_start.assign(n + 1, 0);
+        for (const auto &f : faces)
+          ++face_start[f.first[0] + 1];
+        for (std::size_t v = 0; v < n; ++v)
+          face_start[v + 1] += face_start[v];
+        for (const auto &f : faces)
+          {
+            face_others.push_back({f.first[1], f.first[2]});
+            face_triangle.push_back(f.second);
+          }
+      }
+
+      /// The index of input edge a-b in edge_list, or -1.
+      std::int64_t
+      edge(VertexId a, VertexId b) const
+      {
+        if (a > b)
+          std::swap(a, b);
+        if (b >= edge_start.size() - 1)
+          return -1;
+        for (std::uint32_t i = edge_start[a]; i < edge_start[a + 1]; ++i)
+          if (edge_other[i] == b)
+            return i;
+        return -1;
+      }
+
+      /// The input triangle with these sorted vertices (its first copy), or -1.
+      std::int64_t
+      face(const FaceKey &k) const
+      {
+        if (k[2] >= face_start.size() - 1)
+          return -1;
+        for (std::uint32_t i = face_start[k[0]]; i < face_start[k[0] + 1]; ++i)
+          if (face_others[i][0] == k[1] && face_others[i][1] == k[2])
+            return face_triangle[i];
+        return -1;
+      }
+    };
+  } // namespace
+
   /*
    * One pass over the tets instead of a star search per input edge and
-   * triangle: every tet looks its six edges and four faces up in hash
-   * tables of the input's.  A constrained edge is marked on every tet
-   * around it, and a face on both sides, simply because the pass visits
-   * all of them.
+   * triangle: every tet looks its six edges and four faces up in the
+   * input's index.  A constrained edge is marked on every tet around it,
+   * and a face on both sides, simply because the pass visits all of them.
    */
   MissingConstraints
   find_missing_constraints(TetMesh &mesh, const SurfaceMesh &surface, const bool mark)
   {
     MissingConstraints result;
     result.n_triangles = surface.triangles.size();
-    std::unordered_map<std::uint64_t, std::uint32_t> edges;
-    std::unordered_map<FaceKey, std::uint32_t, FaceKeyHash> faces;
-    std::vector<std::array<VertexId, 2>> edge_list;
-    edges.reserve(3 * surface.triangles.size());
-    faces.reserve(surface.triangles.size());
-    for (std::uint32_t k = 0; k < surface.triangles.size(); ++k)
-      {
-        const auto &t = surface.triangles[k];
-        faces.emplace(make_face_key(t[0], t[1], t[2]), k);
-        for (unsigned int i = 0; i < 3; ++i)
-          if (edges.emplace(make_edge_key(t[i], t[(i + 1) % 3]), static_cast<std::uint32_t>(edge_list.size())).second)
-            edge_list.push_back({std::min(t[i], t[(i + 1) % 3]), std::max(t[i], t[(i + 1) % 3])});
-      }
+    const InputIndex index(surface);
+    const auto &edge_list = index.edge_list;
     result.n_edges = edge_list.size();
     std::vector<char> edge_present(edge_list.size(), 0), face_present(surface.triangles.size(), 0);
     for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
@@ -46,10 +117,10 @@ namespace intact
             const VertexId a = v[tet_numbering::edge_vertex[e][0]], b = v[tet_numbering::edge_vertex[e][1]];
             if (a == infinite_vertex || b == infinite_vertex)
               continue;
-            const auto it = edges.find(make_edge_key(a, b));
-            if (it == edges.end())
+            const std::int64_t i = index.edge(a, b);
+            if (i < 0)
               continue;
-            edge_present[it->second] = 1;
+            edge_present[i] = 1;
             input_edges |= 1u << e;
             flags |= mark ? std::uint16_t(TetMesh::constrained_edge_0 << e) : 0;
           }
@@ -62,13 +133,10 @@ namespace intact
             if ((input_edges & face_edges[f]) != face_edges[f])
               continue;
             const auto &fv = tet_numbering::face_vertex[f];
-            const VertexId a = v[fv[0]], b = v[fv[1]], c = v[fv[2]];
-            if (a == infinite_vertex || b == infinite_vertex || c == infinite_vertex)
+            const std::int64_t k = index.face(make_face_key(v[fv[0]], v[fv[1]], v[fv[2]]));
+            if (k < 0)
               continue;
-            const auto it = faces.find(make_face_key(a, b, c));
-            if (it == faces.end())
-              continue;
-            face_present[it->second] = 1;
+            face_present[k] = 1;
             flags |= mark ? std::uint16_t(TetMesh::constrained_face_0 << f) : 0;
           }
         mesh.set_flags(t, flags);
@@ -76,11 +144,10 @@ namespace intact
     for (std::size_t i = 0; i < edge_list.size(); ++i)
       if (!edge_present[i])
         result.missing_edges.push_back(edge_list[i]);
-    std::sort(result.missing_edges.begin(), result.missing_edges.end());
     for (std::size_t k = 0; k < surface.triangles.size(); ++k)
       {
         const auto &t = surface.triangles[k];
-        if (!face_present[faces.at(make_face_key(t[0], t[1], t[2]))]) // a repeated triangle shares its first's
+        if (!face_present[index.face(make_face_key(t[0], t[1], t[2]))]) // a repeated triangle shares its first's
           result.missing_triangles.push_back(k);
       }
     return result;

@@ -475,6 +475,7 @@ namespace intact
           r.failures.clear();
           suppress_steiner_points(run);
           verify(run);
+          run.phase_done("verification");
           // Another order rescues a few stuck points (rotor.off: 2), never
           // hundreds (joint.off, oblong.off): fail fast then.
           constexpr std::size_t max_left_for_retry = 16;
@@ -569,12 +570,16 @@ namespace intact
         run_pipeline(*run);
       }
     report.planar_patches = run->planar_patches ? 1 : 0;
+    if (report.success)
+      {
+        number_regions(run->mesh, run->bc, surface, run->tet_region);
+        result.mesh = extract(*run);
+        name_regions(result.mesh, surface, options.regions);
+        run->phase_done("regions and extraction");
+      }
     report.seconds["total"] = std::chrono::duration<double>(Clock::now() - start).count();
     if (!report.success)
       return result;
-    number_regions(run->mesh, run->bc, surface, run->tet_region);
-    result.mesh = extract(*run);
-    name_regions(result.mesh, surface, options.regions);
     report.tets = result.mesh.tets.size();
     report.points = result.mesh.points.size();
     report.interior_points = report.points - surface.points.size();

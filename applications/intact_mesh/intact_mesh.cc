@@ -15,7 +15,9 @@
 #include <intact/recovery/recover_boundary.h>
 #include <intact/refinement/refine_mesh.h>
 
+#include <atomic>
 #include <chrono>
+#include <future>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -222,6 +224,73 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                  r.boundary_steiner_points_remaining, r.tets, r.points,
                  r.interior_points, r.regions, r.seconds.count("total") ? r.seconds.at("total") : 0.0);
   }
+  /// Prints the problems of an invalid input (two lists: the checks and the
+  /// crossings); the exit code 2.
+  int
+  report_invalid(const std::string &input, const intact::SurfaceValidation &checks,
+                 const intact::SurfaceValidation &crossings)
+  {
+    std::cerr << "\nintact-mesh: invalid input '" << input << "': " << checks.n_errors + crossings.n_errors
+              << " problem(s)\n";
+    for (const auto *v : {&checks, &crossings})
+      {
+        for (const auto &e : v->errors)
+          std::cerr << "  " << e.message << "\n";
+        if (v->n_errors > v->errors.size())
+          std::cerr << "  ... and " << v->n_errors - v->errors.size() << " more\n";
+      }
+    return 2;
+  }
+
+  /// Raised through the recovery's progress callback to stop it.
+  struct Crossed
+  {};
+
+  /**
+   * recover_boundary() on the main thread while find_crossing_triangles()
+   * runs on another: the crossing test is the costly part of the input
+   * checks (a sixth of the run on hammer.obj), and this machine has two
+   * cores.  If triangles cross, the recovery is stopped at its next
+   * progress report and its result is thrown away; @p crossing says why.
+   * The result never depends on the timing: a mesh is only returned for
+   * an input without crossings.
+   */
+  intact::BoundaryRecovery
+  recover_while_checking_crossings(const intact::SurfaceMesh &surface, intact::RecoveryOptions options,
+                                   intact::SurfaceValidation &crossing)
+  {
+    std::atomic<bool> crossed{false};
+    auto check = std::async(std::launch::async, [&surface, &crossed] {
+      intact::SurfaceValidation v = intact::find_crossing_triangles(surface);
+      crossed = !v.valid();
+      return v;
+    });
+    const auto shown = options.progress;
+    options.progress = [&crossed, shown](const std::string &phase, std::size_t done, std::size_t total) {
+      if (crossed)
+        throw Crossed{};
+      if (shown)
+        shown(phase, done, total);
+    };
+    intact::BoundaryRecovery result;
+    try
+      {
+        result = intact::recover_boundary(surface, options);
+      }
+    catch (const Crossed &)
+      {
+        result = {};
+      }
+    catch (...)
+      {
+        crossing = check.get();
+        throw;
+      }
+    crossing = check.get();
+    if (!crossing.valid())
+      result = {};
+    return result;
+  }
 } // namespace
 
 int
@@ -264,30 +333,28 @@ main(int argc, char **argv)
   args.options.regions.insert(args.options.regions.begin(), surface.regions.begin(), surface.regions.end());
   const double reading = seconds_since(start);
   const Clock::time_point validation_start = Clock::now();
-  const intact::SurfaceValidation validation = intact::validate_surface(surface);
+  const intact::SurfaceValidation validation = intact::validate_surface(surface, 20, false);
   const double validating = seconds_since(validation_start);
   if (!args.quiet)
     for (const auto &w : validation.warnings)
       std::cerr << "intact-mesh: warning: " << w.message << "\n";
   if (!validation.valid())
-    {
-      std::cerr << "intact-mesh: invalid input '" << args.input << "': " << validation.n_errors << " problem(s)\n";
-      for (const auto &e : validation.errors)
-        std::cerr << "  " << e.message << "\n";
-      if (validation.n_errors > validation.errors.size())
-        std::cerr << "  ... and " << validation.n_errors - validation.errors.size() << " more\n";
-      return 2;
-    }
+    return report_invalid(args.input, validation, intact::find_crossing_triangles(surface));
   intact::BoundaryRecovery result;
+  intact::SurfaceValidation crossing;
   try
     {
-      result = intact::recover_boundary(surface, args.options);
+      result = recover_while_checking_crossings(surface, args.options, crossing);
     }
   catch (const intact::Error &e)
     {
+      if (!crossing.valid()) // the crossings explain it better
+        return report_invalid(args.input, crossing, {});
       std::cerr << "\nintact-mesh: invalid input '" << args.input << "': " << e.what() << "\n";
       return 2;
     }
+  if (!crossing.valid())
+    return report_invalid(args.input, crossing, {});
   intact::MeshRefinementReport refinement;
   if (result.report.success && args.refine)
     {

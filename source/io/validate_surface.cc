@@ -27,7 +27,20 @@ namespace intact
   } // namespace
 
   SurfaceValidation
-  validate_surface(SurfaceMesh &s, const std::size_t max_reported)
+  find_crossing_triangles(const SurfaceMesh &s, const std::size_t max_reported)
+  {
+    SurfaceValidation v;
+    std::size_t n_pairs = 0;
+    for (const TrianglePair &p : find_self_intersections(s, max_reported, n_pairs))
+      v.errors.push_back({SurfaceProblem::Kind::self_intersection,
+                          "self-intersection: " + triangle_text(s, p.first) + " and " + triangle_text(s, p.second) +
+                            " at " + to_string(s.points[s.triangles[p.first][0]]) + " cross each other"});
+    v.n_errors = n_pairs;
+    return v;
+  }
+
+  SurfaceValidation
+  validate_surface(SurfaceMesh &s, const std::size_t max_reported, const bool self_intersections)
   {
     SurfaceValidation v;
     auto error = [&](SurfaceProblem::Kind kind, const std::string &m) {
@@ -107,13 +120,12 @@ namespace intact
         error(K::open_edge, "open boundary: edge " + std::to_string(e.first) + "-" + std::to_string(e.second) +
                               " from " + to_string(s.points[e.first]) + " to " + to_string(s.points[e.second]) +
                               " belongs to " + triangle_text(s, c.second) + " only");
-    {
-        std::size_t n_pairs = 0;
-        for (const TrianglePair &p : find_self_intersections(s, max_reported, n_pairs))
-          error(K::self_intersection,
-                "self-intersection: " + triangle_text(s, p.first) + " and " + triangle_text(s, p.second) + " at " +
-                  to_string(s.points[s.triangles[p.first][0]]) + " cross each other");
-        v.n_errors += n_pairs - std::min(n_pairs, max_reported);
+    if (self_intersections)
+      {
+        const SurfaceValidation crossing = find_crossing_triangles(s, max_reported);
+        for (const SurfaceProblem &p : crossing.errors)
+          error(p.kind, p.message);
+        v.n_errors += crossing.n_errors - crossing.errors.size();
       }
     std::size_t n_found = 0;
     for (const std::string &m : internal::non_manifold_vertices(s, max_reported, n_found))

@@ -63,11 +63,23 @@ namespace intact
    * meet.  Warnings: merged duplicates, unused vertices, vertices closer
    * than near_duplicate_tolerance of the model's size, and inconsistent
    * orientation (ignored: the mesher does not need it).  At most
-   * @p max_reported problems of each list are kept.
+   * @p max_reported problems of each list are kept.  Without
+   * @p self_intersections the crossing test, the one costly check, is
+   * left to find_crossing_triangles(), which a caller may run beside the
+   * meshing (intact-mesh does, on its second core).
    */
   /// Distinct vertices closer than this fraction of the bounding-box diagonal get a warning.
   inline constexpr double near_duplicate_tolerance = 1e-10;
 
   SurfaceValidation
-  validate_surface(SurfaceMesh &surface, std::size_t max_reported = 20);
+  validate_surface(SurfaceMesh &surface, std::size_t max_reported = 20, bool self_intersections = true);
+
+  /**
+   * The self-intersection errors of validate_surface() alone, for a
+   * surface that passed the other checks (indices in range, no duplicate
+   * vertices).  Reads @p surface only, so it may run while another thread
+   * meshes it.
+   */
+  SurfaceValidation
+  find_crossing_triangles(const SurfaceMesh &surface, std::size_t max_reported = 20);
 } // namespace intact

@@ -8,7 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <numeric>
 
 namespace intact
 {
@@ -64,17 +64,22 @@ namespace intact
     if (!v.valid())
       return v; // nothing below can be evaluated
 
-    // Exact duplicates: merged into the lowest index.
-    std::map<Point3, VertexId> first;
+    // Exact duplicates: merged into the lowest index.  Sorted runs, not
+    // tree maps: these checks run on every input (hammer.obj: 60k triangles).
     std::vector<VertexId> to(s.points.size());
+    {
+      std::vector<VertexId> order(s.points.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::sort(order.begin(), order.end(), [&s](VertexId a, VertexId b) {
+        return s.points[a] != s.points[b] ? s.points[a] < s.points[b] : a < b;
+      });
+      for (std::size_t i = 0; i < order.size(); ++i)
+        to[order[i]] = i > 0 && s.points[order[i]] == s.points[order[i - 1]] ? to[order[i - 1]] : order[i];
+    }
     for (VertexId i = 0; i < s.points.size(); ++i)
-      {
-        const auto [it, fresh] = first.emplace(s.points[i], i);
-        to[i] = it->second;
-        if (!fresh)
-          warning(K::duplicate_vertex, "vertex " + std::to_string(i) + " at " + to_string(s.points[i]) +
-                                         " repeats vertex " + std::to_string(it->second) + ": merged");
-      }
+      if (to[i] != i)
+        warning(K::duplicate_vertex, "vertex " + std::to_string(i) + " at " + to_string(s.points[i]) +
+                                       " repeats vertex " + std::to_string(to[i]) + ": merged");
     // The merged vertices leave the list (later ones move down), so that
     // the mesher never sees two equal points.
     std::vector<VertexId> compact(s.points.size(), invalid_vertex);
@@ -90,8 +95,21 @@ namespace intact
         x = compact[to[x]];
     s.points.swap(kept);
 
-    std::map<FaceKey, std::size_t> seen;
-    std::map<std::pair<VertexId, VertexId>, std::pair<std::size_t, std::size_t>> edges; // count, a triangle
+    // The first earlier copy of each triangle, and the edges with a triangle each.
+    std::vector<std::size_t> repeats(s.triangles.size(), s.triangles.size());
+    {
+      std::vector<std::pair<FaceKey, std::size_t>> keys;
+      keys.reserve(s.triangles.size());
+      for (std::size_t k = 0; k < s.triangles.size(); ++k)
+        keys.emplace_back(make_face_key(s.triangles[k][0], s.triangles[k][1], s.triangles[k][2]), k);
+      std::sort(keys.begin(), keys.end());
+      for (std::size_t i = 1; i < keys.size(); ++i)
+        if (keys[i].first == keys[i - 1].first)
+          repeats[keys[i].second] = repeats[keys[i - 1].second] < s.triangles.size() ? repeats[keys[i - 1].second]
+                                                                                     : keys[i - 1].second;
+    }
+    std::vector<std::array<std::size_t, 3>> edges; // a, b (a < b), a triangle
+    edges.reserve(3 * s.triangles.size());
     std::vector<char> used(s.points.size(), 0);
     for (std::size_t k = 0; k < s.triangles.size(); ++k)
       {
@@ -106,20 +124,29 @@ namespace intact
         if (collinear(s.points[t[0]], s.points[t[1]], s.points[t[2]]))
           error(K::degenerate_triangle, triangle_text(s, k) + " has collinear corners " + to_string(s.points[t[0]]) +
                                           ", " + to_string(s.points[t[1]]) + ", " + to_string(s.points[t[2]]));
-        const auto [it, fresh] = seen.emplace(make_face_key(t[0], t[1], t[2]), k);
-        if (!fresh)
-          error(K::duplicate_triangle, triangle_text(s, k) + " repeats " + triangle_text(s, it->second));
+        if (repeats[k] < s.triangles.size())
+          error(K::duplicate_triangle, triangle_text(s, k) + " repeats " + triangle_text(s, repeats[k]));
         for (unsigned int i = 0; i < 3; ++i)
           {
-            auto &e = edges[std::minmax(t[i], t[(i + 1) % 3])];
-            e.second = e.first++ == 0 ? k : e.second;
+            const auto [a, b] = std::minmax(t[i], t[(i + 1) % 3]);
+            edges.push_back({a, b, k});
           }
       }
-    for (const auto &[e, c] : edges)
-      if (c.first == 1)
-        error(K::open_edge, "open boundary: edge " + std::to_string(e.first) + "-" + std::to_string(e.second) +
-                              " from " + to_string(s.points[e.first]) + " to " + to_string(s.points[e.second]) +
-                              " belongs to " + triangle_text(s, c.second) + " only");
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t i = 0; i < edges.size();)
+      {
+        std::size_t j = i + 1;
+        while (j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1])
+          ++j;
+        if (j == i + 1)
+          {
+            const VertexId a = static_cast<VertexId>(edges[i][0]), b = static_cast<VertexId>(edges[i][1]);
+            error(K::open_edge, "open boundary: edge " + std::to_string(a) + "-" + std::to_string(b) + " from " +
+                                  to_string(s.points[a]) + " to " + to_string(s.points[b]) + " belongs to " +
+                                  triangle_text(s, edges[i][2]) + " only");
+          }
+        i = j;
+      }
     if (self_intersections)
       {
         const SurfaceValidation crossing = find_crossing_triangles(s, max_reported);

@@ -53,27 +53,28 @@ namespace intact
         for (unsigned int f = 0; f < 4; ++f)
           {
             const FaceRef r = mesh.neighbor(t, f);
-            const std::string here = "face " + std::to_string(f) + " of tet " + std::to_string(t);
+            // Built only for a problem: this runs for every face of the mesh.
+            auto here = [&] { return "face " + std::to_string(f) + " of tet " + std::to_string(t); };
             if (r == invalid_face || tet_of(r) >= mesh.n_tet_slots())
               {
-                problem(here + " has no neighbour");
+                problem(here() + " has no neighbour");
                 continue;
               }
             if (mesh.is_deleted(tet_of(r)))
               {
-                problem(here + " borders deleted tet " + std::to_string(tet_of(r)));
+                problem(here() + " borders deleted tet " + std::to_string(tet_of(r)));
                 continue;
               }
             if (mesh.opposite(r) != make_face(t, f))
               {
-                problem(here + " is not reciprocated by tet " + std::to_string(tet_of(r)));
+                problem(here() + " is not reciprocated by tet " + std::to_string(tet_of(r)));
                 continue;
               }
             // Seen from the other side the face has the opposite orientation.
             std::array<VertexId, 3> a = oriented_face(t, f), b = oriented_face(tet_of(r), face_of(r));
             std::swap(b[1], b[2]);
             if (a != b)
-              problem(here + " and face " + std::to_string(face_of(r)) + " of tet " + std::to_string(tet_of(r)) +
+              problem(here() + " and face " + std::to_string(face_of(r)) + " of tet " + std::to_string(tet_of(r)) +
                       " do not match in vertices and orientation");
           }
       }

@@ -5,6 +5,7 @@
 #include <intact/recovery/boundary_constraints.h>
 
 #include <algorithm>
+#include <charconv>
 #include <tuple>
 #include <map>
 #include <unordered_map>
@@ -46,6 +47,61 @@ namespace intact
         return std::tie(tag, interface) < std::tie(o.tag, o.interface);
       }
     };
+
+    /**
+     * Numbers to text through std::to_chars, buffered: the node and element
+     * lists are most of a mesh file, and iostream formatting was most of
+     * the time to write one.  Doubles get the shortest text that reads
+     * back to the same value (as exact as 17 digits, and shorter).
+     */
+    class NumberText
+    {
+    public:
+      explicit NumberText(std::ostream &out)
+        : out(out)
+      {}
+      ~NumberText()
+      {
+        flush();
+      }
+      NumberText &
+      operator<<(const std::uint64_t x)
+      {
+        return put(x);
+      }
+      NumberText &
+      operator<<(const double x)
+      {
+        return put(x);
+      }
+      NumberText &
+      operator<<(const char c)
+      {
+        buffer.push_back(c);
+        return *this;
+      }
+      void
+      flush()
+      {
+        out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+        buffer.clear();
+      }
+
+    private:
+      template <typename T>
+      NumberText &
+      put(const T x)
+      {
+        char text[32];
+        const auto end = std::to_chars(text, text + sizeof text, x).ptr;
+        buffer.append(text, end);
+        if (buffer.size() > (1u << 20))
+          flush();
+        return *this;
+      }
+      std::ostream &out;
+      std::string buffer;
+    };
   } // namespace
 
   void
@@ -79,31 +135,38 @@ namespace intact
       out << r << " " << box() << " 1 " << r << " 0\n";
     out << "$EndEntities\n$Nodes\n1 " << volume.points.size() << " 1 " << volume.points.size() << "\n";
     out << "3 " << (regions.empty() ? 1 : regions.begin()->first) << " 0 " << volume.points.size() << "\n";
-    for (std::size_t v = 0; v < volume.points.size(); ++v)
-      out << v + 1 << "\n";
-    for (const Point3 &p : volume.points)
-      out << p[0] << " " << p[1] << " " << p[2] << "\n";
+    {
+      NumberText text(out);
+      for (std::uint64_t v = 0; v < volume.points.size(); ++v)
+        text << v + 1 << '\n';
+      for (const Point3 &p : volume.points)
+        text << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    }
     out << "$EndNodes\n$Elements\n"
         << groups.size() + regions.size() << " " << surface.triangles.size() + volume.tets.size() << " 1 "
         << surface.triangles.size() + volume.tets.size() << "\n";
-    std::size_t element = 0;
+    std::uint64_t element = 0;
     entity = 0;
     for (const auto &[g, list] : groups)
       {
         out << "2 " << ++entity << " 2 " << list.size() << "\n";
+        NumberText text(out);
         for (const std::uint32_t k : list)
           {
             const auto &t = surface.triangles[k];
-            out << ++element << " " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+            text << ++element << ' ' << std::uint64_t(t[0] + 1) << ' ' << std::uint64_t(t[1] + 1) << ' '
+                 << std::uint64_t(t[2] + 1) << '\n';
           }
       }
     for (const auto &[r, list] : regions)
       {
         out << "3 " << r << " 4 " << list.size() << "\n";
+        NumberText text(out);
         for (const std::size_t i : list)
           {
             const auto &t = volume.tets[i];
-            out << ++element << " " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " " << t[3] + 1 << "\n";
+            text << ++element << ' ' << std::uint64_t(t[0] + 1) << ' ' << std::uint64_t(t[1] + 1) << ' '
+                 << std::uint64_t(t[2] + 1) << ' ' << std::uint64_t(t[3] + 1) << '\n';
           }
       }
     out << "$EndElements\n";

@@ -103,6 +103,22 @@ namespace intact
           }
   }
 
+  namespace
+  {
+    /// Sorted vertex triples compared field by field: std::array's == is a
+    /// call to memcmp, and this runs for every flip.
+    bool
+    same(const std::array<VertexId, 3> &a, const std::array<VertexId, 3> &b)
+    {
+      return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+    }
+    bool
+    before(const std::array<VertexId, 3> &a, const std::array<VertexId, 3> &b)
+    {
+      return a[0] != b[0] ? a[0] < b[0] : a[1] != b[1] ? a[1] < b[1] : a[2] < b[2];
+    }
+  } // namespace
+
   void
   relink_cavity(TetMesh &mesh, const std::vector<TetId> &new_tets, const std::vector<FaceRef> &outside,
                 const std::vector<std::array<VertexId, 3>> &constrained_faces,
@@ -114,36 +130,45 @@ namespace intact
       FaceRef face;
       bool is_new;
     };
-    std::vector<Side> sides;
+    // Kept between calls: a flip relinks a handful of faces, and the
+    // allocation cost more than the sort.
+    thread_local std::vector<Side> sides;
+    sides.clear();
     for (const TetId t : new_tets)
       for (unsigned int f = 0; f < 4; ++f)
         sides.push_back({face_key(mesh, t, f), make_face(t, f), true});
     for (const FaceRef r : outside)
       sides.push_back({face_key(mesh, tet_of(r), face_of(r)), r, false});
     std::sort(sides.begin(), sides.end(), [](const Side &a, const Side &b) {
-      return a.key != b.key ? a.key < b.key : a.face < b.face;
+      return !same(a.key, b.key) ? before(a.key, b.key) : a.face < b.face;
     });
     for (std::size_t i = 0; i + 1 < sides.size(); i += 2)
       {
-        Assert(sides[i].key == sides[i + 1].key, dealii::ExcMessage("cavity faces do not pair up"));
+        Assert(same(sides[i].key, sides[i + 1].key), dealii::ExcMessage("cavity faces do not pair up"));
         Assert(sides[i].is_new || sides[i + 1].is_new, dealii::ExcInternalError());
         mesh.link(sides[i].face, sides[i + 1].face);
       }
     for (const TetId t : new_tets)
       {
         std::uint16_t flags = mesh.flags(t);
-        for (unsigned int f = 0; f < 4; ++f)
-          if (std::find(constrained_faces.begin(), constrained_faces.end(), face_key(mesh, t, f)) !=
-              constrained_faces.end())
-            flags |= TetMesh::constrained_face_0 << f;
-        for (unsigned int e = 0; e < 6; ++e)
-          {
-            std::array<VertexId, 2> k{mesh.vertex(t, tet_numbering::edge_vertex[e][0]),
-                                      mesh.vertex(t, tet_numbering::edge_vertex[e][1])};
-            std::sort(k.begin(), k.end());
-            if (std::find(constrained_edges.begin(), constrained_edges.end(), k) != constrained_edges.end())
-              flags |= TetMesh::constrained_edge_0 << e;
-          }
+        if (!constrained_faces.empty())
+          for (unsigned int f = 0; f < 4; ++f)
+            {
+              const auto k = face_key(mesh, t, f);
+              if (std::any_of(constrained_faces.begin(), constrained_faces.end(),
+                              [&](const std::array<VertexId, 3> &c) { return same(c, k); }))
+                flags |= TetMesh::constrained_face_0 << f;
+            }
+        if (!constrained_edges.empty())
+          for (unsigned int e = 0; e < 6; ++e)
+            {
+              const VertexId a = mesh.vertex(t, tet_numbering::edge_vertex[e][0]),
+                             b = mesh.vertex(t, tet_numbering::edge_vertex[e][1]);
+              const VertexId lo = std::min(a, b), hi = std::max(a, b);
+              if (std::any_of(constrained_edges.begin(), constrained_edges.end(),
+                              [&](const std::array<VertexId, 2> &c) { return c[0] == lo && c[1] == hi; }))
+                flags |= TetMesh::constrained_edge_0 << e;
+            }
         mesh.set_flags(t, flags);
         for (unsigned int i = 0; i < 4; ++i)
           if (mesh.vertex(t, i) != infinite_vertex)

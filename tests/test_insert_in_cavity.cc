@@ -9,6 +9,8 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
+
 using namespace intact;
 
 namespace
@@ -116,4 +118,26 @@ BOOST_AUTO_TEST_CASE(a_moved_vertex_takes_the_whole_cavity)
   BOOST_TEST(insert_in_cavity(other, real_tets(other), p, 5) == invalid_vertex);
   BOOST_TEST(insert_in_cavity(other, {0, 1, 2}, p, 4) == invalid_vertex);
   BOOST_TEST(check_validity(other).valid());
+}
+
+BOOST_AUTO_TEST_CASE(cone_bound_is_half_the_sharpest_boundary_angle)
+{
+  // One tet: every edge is on the boundary, and its interior angle there is
+  // the tet's own dihedral angle; the bound is half the smallest.
+  TetMesh one = build_from_tets({{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}, {{0, 1, 2, 3}});
+  BOOST_TEST(cone_dihedral_bound(one, {0}) == 0.5 * std::acos(1.0 / 3) * 180 / std::acos(-1.0),
+             boost::test_tools::tolerance(1e-9));
+  // The bipyramid: the shared triangle's edges have the two tets' angles
+  // added; every cone over its boundary really stays below the bound.
+  TetMesh two = bipyramid();
+  const double bound = cone_dihedral_bound(two, {0, 1});
+  FeasibleRegionSolver solver;
+  const CavityPoint c = best_cavity_point(two, {0, 1}, 0, solver);
+  BOOST_REQUIRE(!c.cavity.empty());
+  BOOST_TEST(c.min_dihedral <= bound + 1e-9);
+  BOOST_TEST(bound < 90.0);
+  // With only_if_better, a cavity whose bound is below its worst tet is
+  // refused before any LP, and the mesh is untouched.
+  const CavityPoint refused = best_cavity_point(one, {0}, 0, solver, 96, true);
+  BOOST_TEST(refused.cavity.empty());
 }

@@ -133,3 +133,30 @@ BOOST_AUTO_TEST_CASE(mesh_statistics_and_table_1_histogram)
   BOOST_TEST(measure_quality(p, {}).tets == 0u);
   BOOST_TEST(q.json_fields().find("\"sharp_angle_histogram\": [") != std::string::npos);
 }
+
+BOOST_AUTO_TEST_CASE(dihedral_below_agrees_with_the_angle)
+{
+  const auto below = [](const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d, double degrees) {
+    return has_dihedral_below(a, b, c, d, std::cos(degrees * pi / 180));
+  };
+  // The regular tet: every angle is acos(1/3) = 70.53 degrees.
+  BOOST_REQUIRE(positive(r0, r2, r1, r3));
+  BOOST_TEST(below(r0, r2, r1, r3, 70.6));
+  BOOST_TEST(!below(r0, r2, r1, r3, 70.5));
+  // Flat and inverted tets are below any bound.
+  BOOST_TEST(below({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, 1));
+  BOOST_TEST(below(r0, r1, r2, r3, 1));
+  // On a spread of shapes, the same answer as min_dihedral_angle() away from the bound.
+  unsigned int checked = 0;
+  for (int i = 1; i <= 40; ++i)
+    for (const double bound : {5.0, 20.0, 45.0, 89.0})
+      {
+        const Point3 d{0.3, 0.2, 0.05 * i};
+        const double angle = min_dihedral_angle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, d);
+        if (std::abs(angle - bound) < 1e-6)
+          continue;
+        BOOST_TEST(below({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, d, bound) == (angle < bound));
+        ++checked;
+      }
+  BOOST_TEST(checked > 150u);
+}

@@ -1,5 +1,7 @@
 #include <intact/geometry/quality.h>
 
+#include "base/assert.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -164,6 +166,35 @@ namespace intact
           largest = std::max(largest, den > 0 ? -dot(n[i], n[j]) / den : 1.0);
         }
     return std::acos(std::clamp(largest, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  }
+
+  bool
+  has_dihedral_below(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d, const double cos_bound)
+  {
+    Assert(cos_bound >= 0, dealii::ExcMessage("bounds above 90 degrees are not supported"));
+    if (!(signed_volume(a, b, c, d) > 0))
+      return true;
+    const Point3 *p[4] = {&a, &b, &c, &d};
+    std::array<Vec, 4> n;
+    std::array<double, 4> length2;
+    for (int i = 0; i < 4; ++i)
+      {
+        n[i] = outward_area_vector(p, i);
+        length2[i] = dot(n[i], n[i]);
+      }
+    // cos = -n_i.n_j / (|n_i| |n_j|) > cos_bound >= 0, squared.
+    const double c2 = cos_bound * cos_bound;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        {
+          const double den2 = length2[i] * length2[j];
+          if (!(den2 > 0))
+            return true;
+          const double minus_dot = -dot(n[i], n[j]);
+          if (minus_dot > 0 && minus_dot * minus_dot > c2 * den2)
+            return true;
+        }
+    return false;
   }
 
   double

@@ -63,11 +63,12 @@ namespace intact
   {
     FlipImprovement done;
     EdgeRing ring;
+    const double cos_bound = internal::cosine_of_degrees(dihedral_bound);
     const TetId n = static_cast<TetId>(mesh.n_tet_slots());
     for (TetId t = 0; t < n; ++t)
       {
         if (mesh.is_deleted(t) || mesh.is_ghost(t) || (active && !has_touched_vertex(mesh, t, *active)) ||
-            !(tet_min_dihedral(mesh, t) < dihedral_bound))
+            !internal::tet_dihedral_below(mesh, t, cos_bound))
           continue;
         if (try_edge_removals(mesh, t, ring))
           {

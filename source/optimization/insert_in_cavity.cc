@@ -165,15 +165,51 @@ namespace intact
     }
   } // namespace
 
+  double
+  cone_dihedral_bound(const TetMesh &mesh, const std::vector<TetId> &cavity)
+  {
+    // Per edge of the cavity's tets, the sum of their dihedral angles at it:
+    // 360 degrees inside the cavity, its interior angle on its boundary.
+    std::vector<std::pair<std::uint64_t, double>> sums;
+    sums.reserve(6 * cavity.size());
+    for (const TetId t : cavity)
+      {
+        const VertexId *v = mesh.vertices(t);
+        const auto angles = dihedral_angles(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
+        for (unsigned int e = 0; e < 6; ++e)
+          {
+            // dihedral_angles() lists (0,1) (0,2) (0,3) (1,2) (1,3) (2,3).
+            static constexpr unsigned int ends[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+            const VertexId a = v[ends[e][0]], b = v[ends[e][1]];
+            sums.emplace_back((std::uint64_t(std::min(a, b)) << 32) | std::max(a, b), angles[e]);
+          }
+      }
+    std::sort(sums.begin(), sums.end());
+    double bound = 180;
+    for (std::size_t i = 0; i < sums.size();)
+      {
+        double sum = 0;
+        std::size_t j = i;
+        for (; j < sums.size() && sums[j].first == sums[i].first; ++j)
+          sum += sums[j].second;
+        bound = std::min(bound, 0.5 * sum);
+        i = j;
+      }
+    return bound;
+  }
+
   CavityPoint
   best_cavity_point(TetMesh &mesh, const std::vector<TetId> &seed, const unsigned int layers,
-                    FeasibleRegionSolver &solver, const std::size_t max_tets)
+                    FeasibleRegionSolver &solver, const std::size_t max_tets, const bool only_if_better)
   {
     CavityPoint best;
     std::vector<TetId> cavity = seed;
     for (unsigned int layer = 0; layer < layers; ++layer)
       grow(mesh, cavity);
     if (cavity.size() > max_tets)
+      return best;
+    // A margin for rounding: the bound is a sum of computed angles.
+    if (only_if_better && cone_dihedral_bound(mesh, cavity) + 1e-9 < worst_angle(mesh, cavity))
       return best;
     const std::vector<FaceRef> boundary = cavity_boundary(mesh, cavity);
     if (boundary.empty())
@@ -206,7 +242,7 @@ namespace intact
     // a sliver (am.off: inradius 1e-8).
     for (unsigned int layers = 1; layers <= 3; ++layers)
       {
-        const CavityPoint c = best_cavity_point(mesh, {t}, layers, solver);
+        const CavityPoint c = best_cavity_point(mesh, {t}, layers, solver, 96, true);
         if (!c.cavity.empty() && c.min_dihedral > worst_angle(mesh, c.cavity))
           return insert_in_cavity(mesh, c.cavity, c.point);
       }

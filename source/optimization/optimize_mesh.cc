@@ -22,13 +22,14 @@ namespace intact
     std::vector<VertexId>
     free_vertices_of_poor_tets(const DomainMesh &domain, const double bound, const std::vector<char> &touched)
     {
+      const double cos_bound = internal::cosine_of_degrees(bound);
       const TetMesh &mesh = domain.mesh;
       std::vector<VertexId> vertices;
       for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
         {
           if (mesh.is_deleted(t) || mesh.is_ghost(t) || !has_touched_vertex(mesh, t, touched))
             continue;
-          if (!(internal::tet_min_dihedral(mesh, t) < bound))
+          if (!internal::tet_dihedral_below(mesh, t, cos_bound))
             continue;
           const VertexId *v = mesh.vertices(t);
           for (unsigned int i = 0; i < 4; ++i)
@@ -50,6 +51,7 @@ namespace intact
                                  FeasibleRegionSolver &solver, std::set<std::array<VertexId, 4>> &refused)
     {
       std::size_t inserted = 0;
+      const double cos_bound = internal::cosine_of_degrees(bound);
       const TetId n_slots = static_cast<TetId>(domain.mesh.n_tet_slots());
       for (TetId t = 0; t < n_slots; ++t)
         {
@@ -59,7 +61,7 @@ namespace intact
           const VertexId *v = mesh.vertices(t);
           const unsigned int fixed =
             (v[0] < domain.n_fixed) + (v[1] < domain.n_fixed) + (v[2] < domain.n_fixed) + (v[3] < domain.n_fixed);
-          if (fixed < 3 || !(internal::tet_min_dihedral(mesh, t) < bound))
+          if (fixed < 3 || !internal::tet_dihedral_below(mesh, t, cos_bound))
             continue;
           // A tet of fixed vertices whose cavities admitted no point is
           // not tried again while it exists unchanged: the LPs on grown
@@ -124,8 +126,16 @@ namespace intact
       const std::size_t done = work(touched[step]);
       std::fill(touched[step].begin(), touched[step].end(), 0);
       if (done > 0)
-        for (auto &t : touched)
-          changes.mark_touched(domain.mesh, t);
+        {
+          std::vector<char> changed;
+          changes.mark_touched(domain.mesh, changed);
+          for (auto &t : touched)
+            {
+              t.resize(changed.size(), 0);
+              for (std::size_t v = 0; v < changed.size(); ++v)
+                t[v] |= changed[v];
+            }
+        }
       return done;
     };
     for (unsigned int round = 0; round < options.rounds; ++round)

@@ -8,6 +8,9 @@
 #include <intact/geometry/quality.h>
 #include <intact/mesh/tet_mesh.h>
 
+#include <cmath>
+#include <numbers>
+
 namespace intact::internal
 {
   inline double
@@ -15,5 +18,20 @@ namespace intact::internal
   {
     const VertexId *v = mesh.vertices(t);
     return min_dihedral_angle(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
+  }
+
+  /// Has tet @p t a dihedral angle below the angle of cosine @p cos_bound (has_dihedral_below())?
+  inline bool
+  tet_dihedral_below(const TetMesh &mesh, const TetId t, const double cos_bound)
+  {
+    const VertexId *v = mesh.vertices(t);
+    return has_dihedral_below(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]), cos_bound);
+  }
+
+  /// The cosine of an angle in degrees.
+  inline double
+  cosine_of_degrees(const double degrees)
+  {
+    return std::cos(degrees * std::numbers::pi / 180.0);
   }
 } // namespace intact::internal

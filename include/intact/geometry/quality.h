@@ -46,6 +46,16 @@ namespace intact
   min_dihedral_angle(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d);
 
   /**
+   * Is min_dihedral_angle() below the angle whose cosine is @p cos_bound
+   * (an angle of at most 90 degrees)?  The same test without square
+   * roots or arccosine: the optimisation asks it of every tet it looks
+   * at, and the angle itself only of the few it works on.  Up to rounding
+   * at the bound itself, the answer is min_dihedral_angle() < bound.
+   */
+  bool
+  has_dihedral_below(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d, double cos_bound);
+
+  /**
    * The centre of the sphere through the four points, in floating point.
    * For a flat tet the division by its volume makes it far away or
    * non-finite; callers check with std::isfinite.

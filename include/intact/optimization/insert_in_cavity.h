@@ -39,7 +39,9 @@ namespace intact
    * The cavity of @p seed grown by @p layers layers of real neighbours
    * across unconstrained faces, and the centre of the largest ball in the
    * region that sees each of its boundary faces (one LP).  Empty cavity if
-   * it grows beyond @p max_tets or its region is empty.
+   * it grows beyond @p max_tets or its region is empty, or, with
+   * @p only_if_better, if no point can beat the cavity's worst dihedral
+   * angle (cone_dihedral_bound(); no LP then).
    */
   struct CavityPoint
   {
@@ -50,7 +52,19 @@ namespace intact
   };
   CavityPoint
   best_cavity_point(TetMesh &mesh, const std::vector<TetId> &seed, unsigned int layers,
-                    FeasibleRegionSolver &solver, std::size_t max_tets = 96);
+                    FeasibleRegionSolver &solver, std::size_t max_tets = 96, bool only_if_better = false);
+
+  /**
+   * An upper bound on the smallest dihedral angle (degrees) of any cone
+   * from one point over the boundary of @p cavity: half the cavity's
+   * interior dihedral angle at its sharpest boundary edge.  At a boundary
+   * edge the cone has exactly two tets, whose angles there add up to that
+   * interior angle.  Most poor tets next to the boundary sit in such an
+   * edge (a sharp crease of the input), and no insertion can help them:
+   * the bound says so before the LP is solved.
+   */
+  double
+  cone_dihedral_bound(const TetMesh &mesh, const std::vector<TetId> &cavity);
 
   /**
    * Removes the poor tet @p t by inserting one point into the cavity of t

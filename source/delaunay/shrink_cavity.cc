@@ -37,7 +37,7 @@ namespace intact::internal
     bool
     swallows_constrained_edge(const TetMesh &mesh, const TetId t)
     {
-      EdgeRing ring;
+      thread_local EdgeRing ring; // kept: an allocation per call cost more than the walk
       for (unsigned int e = 0; e < 6; ++e)
         {
           if (!is_edge_constrained(mesh, t, e))

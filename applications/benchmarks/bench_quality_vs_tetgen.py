@@ -13,7 +13,13 @@ issue's targets: every model, and <= 1.0).
 With --plots DIR it also writes DIR/<model>.svg: intact's dihedral-angle
 distribution over TetGen's.
 
-usage: bench_quality_vs_tetgen.py BUILD_DIR [--quality R] [--plots DIR] [--corpus DIR] [FILES...]
+Where both tools take under a second, the pair of runs is repeated (--repeat
+N, default 5, in turn) and each tool's fastest time is kept: at a few
+milliseconds this VM's noise is as large as the times, and the median ratio
+over the corpus is mostly such models.  The outputs are the same each time
+(both tools are deterministic).
+
+usage: bench_quality_vs_tetgen.py BUILD_DIR [--quality R] [--repeat N] [--plots DIR] [--corpus DIR] [FILES...]
 """
 import json
 import os
@@ -45,13 +51,15 @@ def main():
     intact = os.path.join(build, "applications", "intact-mesh")
     intact_check = os.path.join(build, "applications", "intact-check")
     corpus = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared", "corpus")
-    quality, plots, files = "1.4", None, []
+    quality, plots, files, repeat = "1.4", None, [], 5
     while args:
         a = args.pop(0)
         if a == "--corpus":
             corpus = args.pop(0)
         elif a == "--quality":
             quality = args.pop(0)
+        elif a == "--repeat":
+            repeat = max(1, int(args.pop(0)))
         elif a == "--plots":
             plots = args.pop(0)
             os.makedirs(plots, exist_ok=True)
@@ -75,8 +83,15 @@ def main():
             for f in (mine, theirs):
                 if os.path.exists(f):
                     os.remove(f)
-            seconds, code = run([intact, off, "-o", mine, "--refine", "--quality", quality, "-q"], 1800)
-            t_seconds, t_code = run(["tetgen", "-pYq" + quality, "-gQ", off], 1800)
+            mine_command = [intact, off, "-o", mine, "--refine", "--quality", quality, "-q"]
+            their_command = ["tetgen", "-pYq" + quality, "-gQ", off]
+            seconds, code = run(mine_command, 1800)
+            t_seconds, t_code = run(their_command, 1800)
+            for _ in range(repeat - 1):
+                if max(seconds, t_seconds) >= 1.0:
+                    break
+                seconds = min(seconds, run(mine_command, 1800)[0])
+                t_seconds = min(t_seconds, run(their_command, 1800)[0])
             name = os.path.splitext(os.path.basename(model))[0]
             a = check(intact_check, off, mine, work) if code == 0 else {}
             b = check(intact_check, off, theirs, work) if os.path.exists(theirs) else {}

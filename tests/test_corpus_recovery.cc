@@ -42,7 +42,10 @@ namespace
     "cgal/pinion.off", "cgal/triceratops.off",
     // CAD models whose planar faces are recovered by re-meshing the
     // cavities that cross them (recover_patch_by_cavity(), session 6).
-    "cgal/part.off", "cgal/handle.off"};
+    "cgal/part.off", "cgal/handle.off",
+    // Its last Steiner point had a sliver tile along its edge (session 7,
+    // recover_facet's find_tiling refuses them).
+    "odedstein/boot.obj"};
 
   /// Worst dihedral angles (degrees) that `refine_mesh()` reaches today on
   /// some models, where TetGen -pYq1.4 gets 3.1, 6.7, 6.4 and 7.5 (doc/quality.md):

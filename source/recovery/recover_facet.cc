@@ -29,8 +29,23 @@ namespace intact
      */
     Tiling
     find_tiling(TetMesh &mesh, const std::vector<VertexId> &points, const FacetPlane &plane,
-                const std::vector<DirectedEdge> &boundary, std::vector<TetId> &scratch)
+                const std::vector<DirectedEdge> &boundary, const std::array<std::vector<VertexId>, 3> &chains,
+                std::vector<TetId> &scratch)
     {
+      // A tile of both ends of an edge's chain and a point of that chain
+      // is a sliver along the whole edge: the edge is a mesh edge, and its
+      // Steiner point was put a hair beside it (rounding).  Suppression
+      // cannot undo it (boot.obj), so it is never a piece.  Slivers along
+      // part of a chain are fine: there the chain bends into the triangle.
+      auto spans_a_chain = [&](VertexId x, VertexId y, VertexId z) {
+        const std::array<VertexId, 3> tile{x, y, z};
+        auto in = [](const auto &list, VertexId v) { return std::find(list.begin(), list.end(), v) != list.end(); };
+        for (const auto &c : chains)
+          if (c.size() > 2 && in(tile, c.front()) && in(tile, c.back()) &&
+              std::all_of(tile.begin(), tile.end(), [&](VertexId v) { return in(c, v); }))
+            return true;
+        return false;
+      };
       Tiling tiling;
       std::map<DirectedEdge, bool> open;
       std::vector<DirectedEdge> stack(boundary.rbegin(), boundary.rend());
@@ -52,7 +67,7 @@ namespace intact
           VertexId best = invalid_vertex;
           int best_closes = -1;
           for (const VertexId z : vertices_around_edge(mesh, x, y, scratch))
-            if (z != infinite_vertex && on_facet(z) &&
+            if (z != infinite_vertex && on_facet(z) && !spans_a_chain(x, y, z) &&
                 plane.side2d(mesh.point(x), mesh.point(y), mesh.point(z)) > 0)
               {
                 const int closes = int(is_open({y, z})) + int(is_open({z, x}));
@@ -165,9 +180,11 @@ namespace intact
     const auto &tri = surface.triangles[facet];
     const FacetPlane plane(surface.points[tri[0]], surface.points[tri[1]], surface.points[tri[2]]);
     std::vector<DirectedEdge> boundary;
+    std::array<std::vector<VertexId>, 3> chains;
     for (unsigned int k = 0; k < 3; ++k)
       {
         const auto &chain = bc.chains[bc.facet_edges[facet][k]];
+        chains[k].assign(chain.begin(), chain.end());
         const bool forward = chain.front() == tri[k];
         for (std::size_t i = 0; i + 1 < chain.size(); ++i)
           boundary.push_back(forward ? DirectedEdge{chain[i], chain[i + 1]}
@@ -180,7 +197,7 @@ namespace intact
     for (;;)
       {
         const std::vector<VertexId> points = bc.facet_points(surface, facet);
-        const Tiling tiling = find_tiling(mesh, points, plane, boundary, scratch);
+        const Tiling tiling = find_tiling(mesh, points, plane, boundary, chains, scratch);
         if (tiling.complete)
           {
             for (const auto &f : tiling.faces)

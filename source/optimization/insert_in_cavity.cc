@@ -178,9 +178,8 @@ namespace intact
         const auto angles = dihedral_angles(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
         for (unsigned int e = 0; e < 6; ++e)
           {
-            // dihedral_angles() lists (0,1) (0,2) (0,3) (1,2) (1,3) (2,3).
-            static constexpr unsigned int ends[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-            const VertexId a = v[ends[e][0]], b = v[ends[e][1]];
+            // dihedral_angles() lists the edges in tet_numbering's order.
+            const VertexId a = v[tet_numbering::edge_vertex[e][0]], b = v[tet_numbering::edge_vertex[e][1]];
             sums.emplace_back((std::uint64_t(std::min(a, b)) << 32) | std::max(a, b), angles[e]);
           }
       }

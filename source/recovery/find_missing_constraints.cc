@@ -18,16 +18,16 @@ namespace intact
     struct InputIndex
     {
       std::vector<std::uint32_t> edge_start, face_start;
-      /// Per edge: its larger vertex; per face: its two larger vertices and its triangle.
-      std::vector<VertexId> edge_other;
+      /// The input edges, sorted (smaller vertex first): the rows of edge_start.
+      std::vector<std::array<VertexId, 2>> edge_list;
+      /// Per face: its two larger vertices and its triangle.
       std::vector<std::array<VertexId, 2>> face_others;
       std::vector<std::uint32_t> face_triangle;
-      std::vector<std::array<VertexId, 2>> edge_list;
 
       explicit InputIndex(const SurfaceMesh &surface)
       {
         const std::size_t n = surface.points.size();
-        std::vector<std::array<VertexId, 2>> edges;
+        std::vector<std::array<VertexId, 2>> &edges = edge_list;
         std::vector<std::pair<FaceKey, std::uint32_t>> faces;
         edges.reserve(3 * surface.triangles.size());
         for (std::uint32_t k = 0; k < surface.triangles.size(); ++k)
@@ -41,15 +41,11 @@ namespace intact
         edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
         // A repeated triangle maps to its first copy, as before.
         std::stable_sort(faces.begin(), faces.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
-        edge_list = edges;
         edge_start.assign(n + 1, 0);
         for (const auto &e : edges)
           ++edge_start[e[0] + 1];
         for (std::size_t v = 0; v < n; ++v)
           edge_start[v + 1] += edge_start[v];
-        edge_other.reserve(edges.size());
-        for (const auto &e : edges)
-          edge_other.push_back(e[1]);
         face_start.assign(n + 1, 0);
         for (const auto &f : faces)
           ++face_start[f.first[0] + 1];
@@ -71,7 +67,7 @@ namespace intact
         if (b >= edge_start.size() - 1)
           return -1;
         for (std::uint32_t i = edge_start[a]; i < edge_start[a + 1]; ++i)
-          if (edge_other[i] == b)
+          if (edge_list[i][1] == b)
             return i;
         return -1;
       }

@@ -151,8 +151,11 @@ def fan_cylinders_nested():
 
 
 CASES = {"schonhardt_tiny": schonhardt_tiny, "wedge": wedge, "needle": needle,
-         "stretched_sphere": stretched_sphere, "thin_slab": thin_slab, "fan_cylinder": fan_cylinder}
-KNOWN_FAILURES = {"fan_cylinders_nested": fan_cylinders_nested}
+         "stretched_sphere": stretched_sphere, "thin_slab": thin_slab, "fan_cylinder": fan_cylinder,
+         "fan_cylinders_nested": fan_cylinders_nested}
+# Inputs that intact cannot mesh yet, written to known_failures/ (none now:
+# fan_cylinders_nested was one until plane flips, session 8).
+KNOWN_FAILURES = {}
 
 
 def main():

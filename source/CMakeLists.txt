@@ -24,6 +24,7 @@ add_library(intact SHARED
   relocation/relocate_point.cc
   recovery/relink_cavity.cc
   recovery/flip_23.cc
+  recovery/flip_in_plane.cc
   recovery/flip_32.cc
   recovery/remove_edge.cc
   recovery/find_missing_constraints.cc

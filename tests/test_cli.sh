@@ -35,13 +35,17 @@ expect 1 "no output file" -- "$mesh" "$meshes/twisted_tower.off"
 expect 1 "unknown option" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --frobnicate
 expect 1 "unknown output format" -- "$mesh" "$meshes/twisted_tower.off" -o x.vtk
 expect 1 "takes when-needed, always or never" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --planar-patches sometimes
+expect 1 "takes on or off" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --plane-flips maybe
 # part.off (CAD): the paper's route alone leaves Steiner points in its
-# planes and fails honestly; with planar patches it is recovered.
-expect 3 "no output written" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --stats part.json
+# planes and fails honestly; with planar patches it is recovered, and by
+# default (plane flips) too.
+expect 3 "no output written" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --plane-flips off --stats part.json
 no_file part.msh
 grep -q '"planar_patches": 0' part.json || { echo "FAIL: part.json does not say planar_patches 0"; fail=1; }
-expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --stats part.json
+expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --plane-flips off --stats part.json
 grep -q '"planar_patches": 1' part.json || { echo "FAIL: part.json does not say planar_patches 1"; fail=1; }
+expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
+expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --stats part.json
 expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
 no_file x.
 expect 1 "cannot open" -- "$mesh" missing.off -o missing.msh

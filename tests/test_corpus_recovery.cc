@@ -45,7 +45,10 @@ namespace
     "cgal/part.off", "cgal/handle.off",
     // Its last Steiner point had a sliver tile along its edge (session 7,
     // recover_facet's find_tiling refuses them).
-    "odedstein/boot.obj"};
+    "odedstein/boot.obj",
+    // CAD models whose planes' edges are recovered by flips in the plane
+    // with interior points (flip_in_plane(), session 8).
+    "cgal/oblong.off", "cgal/spool.off", "cgal/dragknob.off"};
 
   /// Worst dihedral angles (degrees) that `refine_mesh()` reaches today on
   /// some models, where TetGen -pYq1.4 gets 3.1, 6.7, 6.4 and 7.5 (doc/quality.md):

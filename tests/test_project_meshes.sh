@@ -22,6 +22,7 @@ for off in hard/*.off; do
 done
 # Known failures must fail honestly: exit code 3, a reason, no output file.
 for off in hard/known_failures/*.off; do
+  [ -e "$off" ] || continue # none at the moment
   name=$(basename "$off" .off)
   "$mesh" "$off" -o "$name.msh" -q 2> "$name.err"; rc=$?
   if [ $rc -ne 3 ]; then echo "FAIL: $name exited $rc, not 3 (if it is fixed, move it to CASES)"; fail=1; fi

@@ -10,11 +10,15 @@
 #include <intact/recovery/find_missing_constraints.h>
 #include <intact/recovery/recover_edge_by_flips.h>
 #include <intact/recovery/recover_face_by_flips.h>
+#include <intact/recovery/flip_in_plane.h>
+#include <intact/recovery/recover_edge_in_plane.h>
+#include <intact/geometry/predicates.h>
 
 #include <boost/test/unit_test.hpp>
 
 #include "test_support.h"
 
+#include <cmath>
 #include <random>
 
 using namespace intact;
@@ -114,4 +118,94 @@ BOOST_AUTO_TEST_CASE(missing_edges_of_a_bumpy_surface)
                                                      << after.missing_triangles.size() << ", after face flips "
                                                      << last.missing_triangles.size() << " (" << attempted
                                                      << " attempted)");
+}
+
+namespace
+{
+  /// A fan of 14 long triangles from rim point 0 of an ellipse (10 by 1)
+  /// in the plane z = 0, as CAD planes are triangulated, with @p n_off
+  /// random points above and below it, at least 1.5 away: the Delaunay
+  /// mesh of all of them.  Nearer points make tets that pierce the plane,
+  /// which recover_edge_in_plane() does not always mend (doc/recovery.md).
+  TetMesh
+  fan_in_a_cloud(const unsigned int n_off, std::vector<std::array<VertexId, 2>> &fan_edges)
+  {
+    std::vector<Point3> points;
+    const unsigned int n_rim = 16;
+    for (unsigned int k = 0; k < n_rim; ++k)
+      points.push_back({10 * std::cos(2 * M_PI * k / n_rim), std::sin(2 * M_PI * k / n_rim), 0});
+    std::mt19937 g(5);
+    std::uniform_real_distribution<double> x(-12, 12), y(-3, 3), z(1.5, 4);
+    for (unsigned int i = 0; i < n_off; ++i)
+      points.push_back({x(g), y(g), (i % 2 ? 1 : -1) * z(g)});
+    for (VertexId k = 2; k + 1 < n_rim; ++k)
+      fan_edges.push_back({0, k});
+    return std::move(delaunay_tetrahedralize(points).mesh);
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(plane_flips_recover_a_fan_with_interior_points_only)
+{
+  std::vector<std::array<VertexId, 2>> fan;
+  TetMesh paper = fan_in_a_cloud(60, fan);
+  unsigned int missing = 0, paper_recovered = 0;
+  for (const auto &e : fan)
+    if (!is_edge(paper, e[0], e[1]))
+      {
+        ++missing;
+        paper_recovered += recover_edge_in_plane(paper, e[0], e[1]).status == EdgeRecovery::Status::recovered;
+      }
+  BOOST_TEST_REQUIRE(missing > 0u); // else the fan tests nothing
+  BOOST_TEST_MESSAGE("fan edges missing after Delaunay " << missing << ", recovered by the paper's swaps "
+                                                         << paper_recovered);
+  BOOST_TEST(paper_recovered < missing); // the case needs more than swaps
+  // Now with plane flips: every fan edge, with new points off the plane only.
+  fan.clear();
+  TetMesh mesh = fan_in_a_cloud(60, fan);
+  const std::size_t n_before = mesh.n_vertices();
+  FeasibleRegionSolver solver;
+  const Point3 in_plane = mesh.point(1);
+  unsigned int new_points = 0;
+  for (const auto &e : fan)
+    {
+      const EdgeRecovery r = recover_edge_in_plane(mesh, e[0], e[1], 256, &solver, &in_plane);
+      BOOST_TEST((r.status == EdgeRecovery::Status::recovered), e[0] << "-" << e[1] << ": " << r.reason);
+      new_points += r.new_points;
+    }
+  BOOST_TEST(new_points > 0u);
+  BOOST_TEST(mesh.n_vertices() == n_before + new_points);
+  for (const auto &e : fan)
+    BOOST_TEST(is_edge(mesh, e[0], e[1]));
+  for (VertexId v = static_cast<VertexId>(n_before); v < mesh.n_vertices(); ++v)
+    BOOST_TEST(orient3d(mesh.point(0), mesh.point(1), mesh.point(2), mesh.point(v)) != 0);
+  const ValidityReport report = check_validity(mesh, {.convex_hull = true});
+  BOOST_TEST(report.valid(), report.summary());
+  BOOST_TEST_MESSAGE("plane flips: " << new_points << " interior points");
+}
+
+BOOST_AUTO_TEST_CASE(a_plane_flip_of_an_octahedron_needs_no_point)
+{
+  // c-d is the short diagonal of the square c p d q, so Delaunay has it,
+  // with a above and b below: the flip to p-q cones each half from them.
+  const std::vector<Point3> points = {{-1, 0, 0}, {1, 0, 0}, {0, -2, 0}, {0, 2, 0}, {0, 0, 1.5}, {0, 0, -1.5}};
+  TetMesh mesh = std::move(delaunay_tetrahedralize(points).mesh);
+  BOOST_TEST_REQUIRE(is_edge(mesh, 0, 1));
+  BOOST_TEST_REQUIRE(!is_edge(mesh, 2, 3));
+  FeasibleRegionSolver solver;
+  // Refused when asked to: nothing changes.
+  const PlaneFlip refused =
+    flip_in_plane(mesh, 0, 1, points[2], &solver, true, [](VertexId, VertexId) { return false; });
+  BOOST_TEST(!refused.done);
+  BOOST_TEST(is_edge(mesh, 0, 1));
+  const PlaneFlip f = flip_in_plane(mesh, 0, 1, points[2], &solver, true);
+  BOOST_TEST_REQUIRE(f.done, f.reason);
+  BOOST_TEST(f.new_points == 0u);
+  BOOST_TEST(!is_edge(mesh, 0, 1));
+  BOOST_TEST(is_edge(mesh, 2, 3));
+  const ValidityReport report = check_validity(mesh, {.convex_hull = true});
+  BOOST_TEST(report.valid(), report.summary());
+  // Back the other way: the square is convex both ways.
+  const PlaneFlip back = flip_in_plane(mesh, 2, 3, points[0], &solver, true);
+  BOOST_TEST(back.done, back.reason);
+  BOOST_TEST(is_edge(mesh, 0, 1));
 }

@@ -213,19 +213,33 @@ BOOST_AUTO_TEST_CASE(an_elliptic_cylinder_with_fan_caps_is_recovered)
   // The paper's route alone leaves Steiner points in the caps: it fails, honestly.
   RecoveryOptions never;
   never.planar_patches = PlanarPatches::never;
+  never.plane_flips = false;
   const BoundaryRecovery without = recover_boundary(s, never);
   BOOST_TEST(!without.report.success);
   BOOST_TEST(!without.report.failures.empty());
   BOOST_TEST(without.mesh.tets.empty());
   BOOST_TEST(without.report.planar_patches == 0u);
-  // By default the recovery runs again with planar patches, and finishes.
-  const BoundaryRecovery r = recover_boundary(s);
+  // Without plane flips the recovery runs again with planar patches, and finishes.
+  RecoveryOptions no_plane_flips;
+  no_plane_flips.plane_flips = false;
+  const BoundaryRecovery r = recover_boundary(s, no_plane_flips);
   BOOST_TEST_REQUIRE(r.report.success, r.report.to_json());
   BOOST_TEST(r.report.planar_patches == 1u);
   BOOST_TEST(r.report.missing_faces_after_flips > 0u);
   BOOST_TEST(r.report.faces_recovered_by_cavity > 0u);
   BOOST_TEST(r.report.boundary_steiner_points_remaining == 0u);
   check_recovered_mesh(s, r.mesh);
+  // By default the second run recovers the caps' edges by flips in their
+  // planes, with interior points only: no Steiner point enters the plane.
+  const BoundaryRecovery flips = recover_boundary(s);
+  BOOST_TEST_REQUIRE(flips.report.success, flips.report.to_json());
+  BOOST_TEST(flips.report.planar_patches == 1u);
+  BOOST_TEST(flips.report.plane_flip_points > 0u);
+  BOOST_TEST(flips.report.missing_edges_after_delaunay > 0u);
+  BOOST_TEST(flips.report.missing_edges_after_flips == 0u);
+  BOOST_TEST(flips.report.steiner_points_on_edges == 0u);
+  BOOST_TEST(flips.report.steiner_points_on_faces == 0u);
+  check_recovered_mesh(s, flips.mesh);
 }
 
 BOOST_AUTO_TEST_CASE(a_cube_keeps_the_papers_route_unless_asked)
@@ -236,12 +250,14 @@ BOOST_AUTO_TEST_CASE(a_cube_keeps_the_papers_route_unless_asked)
   s.triangles = {{0, 1, 3}, {3, 1, 2}, {0, 4, 1}, {1, 4, 5}, {3, 2, 7}, {7, 2, 6},
                  {4, 0, 3}, {7, 4, 3}, {6, 4, 7}, {6, 5, 4}, {1, 5, 6}, {2, 1, 6}};
   s.tags.assign(s.triangles.size(), 0);
-  const BoundaryRecovery paper = recover_boundary(s);
+  RecoveryOptions paper_options;
+  paper_options.plane_flips = false;
+  const BoundaryRecovery paper = recover_boundary(s, paper_options);
   BOOST_TEST_REQUIRE(paper.report.success, paper.report.to_json());
   BOOST_TEST(paper.report.planar_patches == 0u);
   BOOST_TEST(paper.report.faces_recovered_by_cavity == 0u);
   check_recovered_mesh(s, paper.mesh);
-  RecoveryOptions always;
+  RecoveryOptions always = paper_options;
   always.planar_patches = PlanarPatches::always;
   const BoundaryRecovery patches = recover_boundary(s, always);
   BOOST_TEST_REQUIRE(patches.report.success, patches.report.to_json());

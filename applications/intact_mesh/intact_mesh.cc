@@ -53,6 +53,11 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
                         that cross them instead of Steiner points in the
                         plane; when-needed runs again with them only if
                         the recovery without them cannot finish
+  --plane-flips on|off  on (default): in the run with planar patches, an
+                        edge inside a plane of the surface is recovered by
+                        flips in that plane, each made possible by at most
+                        one new interior point per side, before any Steiner
+                        point goes into the plane
   --hole X,Y,Z          a point inside a cell to leave empty (repeatable)
   --region X,Y,Z,ID     the region holding the point gets id ID (>= 1) as its
                         physical volume / material id; regions not named
@@ -136,6 +141,13 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                 a.options.planar_patches = v == "always"  ? intact::PlanarPatches::always
                                            : v == "never" ? intact::PlanarPatches::never
                                                           : intact::PlanarPatches::when_needed;
+              }
+            else if (arg == "--plane-flips")
+              {
+                const std::string v = value();
+                if (v != "on" && v != "off")
+                  throw std::invalid_argument("--plane-flips takes on or off, not '" + v + "'");
+                a.options.plane_flips = v == "on";
               }
             else if (arg == "--hole")
               {

@@ -20,6 +20,8 @@
 #include <intact/recovery/suppress_steiner_point.h>
 
 #include <algorithm>
+#include <optional>
+#include <unordered_map>
 #include <chrono>
 #include <memory>
 #include <cmath>
@@ -114,6 +116,41 @@ namespace intact
       return all;
     }
 
+    /**
+     * For each of @p edges (input vertex pairs), a third point of the plane
+     * of its two input triangles when they are coplanar (an apex), else
+     * nothing: recover_edge_in_plane() repairs its plane with it.
+     */
+    std::vector<std::optional<Point3>>
+    planes_of_edges(const SurfaceMesh &surface, const std::vector<std::array<VertexId, 2>> &edges)
+    {
+      std::unordered_map<std::uint64_t, std::size_t> index;
+      const auto key = [](VertexId a, VertexId b) {
+        if (a > b)
+          std::swap(a, b);
+        return (std::uint64_t(a) << 32) | b;
+      };
+      for (std::size_t i = 0; i < edges.size(); ++i)
+        index.emplace(key(edges[i][0], edges[i][1]), i);
+      std::vector<std::array<VertexId, 2>> apexes(edges.size(), {invalid_vertex, invalid_vertex});
+      for (const auto &t : surface.triangles)
+        for (unsigned int k = 0; k < 3; ++k)
+          {
+            const auto it = index.find(key(t[k], t[(k + 1) % 3]));
+            if (it == index.end())
+              continue;
+            auto &a = apexes[it->second];
+            (a[0] == invalid_vertex ? a[0] : a[1]) = t[(k + 2) % 3];
+          }
+      std::vector<std::optional<Point3>> planes(edges.size());
+      const auto &p = surface.points;
+      for (std::size_t i = 0; i < edges.size(); ++i)
+        if (apexes[i][1] != invalid_vertex &&
+            orient3d(p[edges[i][0]], p[edges[i][1]], p[apexes[i][0]], p[apexes[i][1]]) == 0)
+          planes[i] = p[apexes[i][0]];
+      return planes;
+    }
+
     /// Steps 2-3: Delaunay of the points, then flips.
     void
     delaunay_and_flips(Run &run)
@@ -126,10 +163,27 @@ namespace intact
       const MissingConstraints m0 = find_missing_constraints(run.mesh, run.surface, true);
       run.report.missing_edges_after_delaunay = m0.missing_edges.size();
       run.report.missing_faces_after_delaunay = m0.missing_triangles.size();
-      for (const auto &e : m0.missing_edges)
-        if (recover_edge_by_flips(run.mesh, e[0], e[1]).status == EdgeRecovery::Status::recovered ||
-            recover_edge_in_plane(run.mesh, e[0], e[1]).status == EdgeRecovery::Status::recovered)
-          mark_edge_constrained(run.mesh, e[0], e[1], run.scratch);
+      // Plane flips belong to the planar route, with the patches: where the
+      // paper's route finishes it meshes boxes better (the cube: 45 degrees
+      // refined, against 22.4 with one point per side).  With them, an edge
+      // inside a plane of the surface is traced in the plane first: the 3D
+      // flips would turn the plane's crossing edges into edges that pierce
+      // it, which the tracing in the plane cannot handle.
+      const bool plane_flips = run.planar_patches && run.options.plane_flips;
+      FeasibleRegionSolver solver;
+      const std::vector<std::optional<Point3>> planes = planes_of_edges(run.surface, m0.missing_edges);
+      for (std::size_t i = 0; i < m0.missing_edges.size(); ++i)
+        {
+          const auto &e = m0.missing_edges[i];
+          const bool in_plane_first = planes[i] && plane_flips;
+          if (!in_plane_first && recover_edge_by_flips(run.mesh, e[0], e[1]).status == EdgeRecovery::Status::recovered)
+            continue;
+          const EdgeRecovery r = recover_edge_in_plane(run.mesh, e[0], e[1], 256, plane_flips ? &solver : nullptr,
+                                                       planes[i] ? &*planes[i] : nullptr);
+          run.report.plane_flip_points += r.new_points;
+          if (in_plane_first && r.status != EdgeRecovery::Status::recovered)
+            recover_edge_by_flips(run.mesh, e[0], e[1]);
+        }
       for (const std::size_t k : m0.missing_triangles)
         {
           const auto &t = run.surface.triangles[k];
@@ -617,6 +671,7 @@ namespace intact
       {"suppression_attempts", suppression_attempts},
       {"boundary_steiner_points_remaining", boundary_steiner_points_remaining},
       {"interior_points", interior_points},
+      {"plane_flip_points", plane_flip_points},
       {"tets", tets},
       {"points", points},
       {"regions", regions}};

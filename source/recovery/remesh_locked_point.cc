@@ -147,10 +147,15 @@ namespace intact
             }
       std::sort(inside.begin(), inside.end());
       inside.erase(std::unique(inside.begin(), inside.end()), inside.end());
+      // The cavity's faces are mostly faces of the mesh, not planes of
+      // the input: the paper's flips, without plane flips, which measured
+      // slower here (oblong.off's edge suppression 22 s -> 132 s with them).
+      RecoveryOptions options;
+      options.plane_flips = false;
       BoundaryRecovery r;
       try
         {
-          r = recover_boundary(surface);
+          r = recover_boundary(surface, options);
         }
       catch (const Error &)
         {

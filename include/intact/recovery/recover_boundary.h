@@ -37,6 +37,14 @@ namespace intact
   struct RecoveryOptions
   {
     PlanarPatches planar_patches = PlanarPatches::when_needed;
+    /**
+     * Step 3 for edges inside a plane of the surface, in the route with
+     * planar patches (see planar_patches): 2D flips of the plane's
+     * crossing edges, each made possible by at most one new interior point
+     * per side (flip_in_plane()), before any Steiner point goes into the
+     * plane.  Off: that route has the paper's flips and the patches only.
+     */
+    bool plane_flips = true;
     SteinerOrder steiner_order = SteinerOrder::paper;
     std::uint32_t random_seed = 1;
     RelocationOptions relocation;
@@ -90,6 +98,8 @@ namespace intact
     std::size_t suppression_attempts = 0;
     std::size_t boundary_steiner_points_remaining = 0;
     std::size_t interior_points = 0, tets = 0, points = 0, regions = 0;
+    /// Interior points that flip_in_plane() added to recover edges in planes.
+    std::size_t plane_flip_points = 0;
     /// Wall seconds per phase, and "total".
     std::map<std::string, double> seconds;
 

@@ -25,6 +25,8 @@ namespace intact
     };
     Status status = Status::stuck;
     unsigned int n_flips = 0;
+    /// Interior points added (recover_edge_in_plane() with a solver only).
+    unsigned int new_points = 0;
     std::string reason;
   };
 

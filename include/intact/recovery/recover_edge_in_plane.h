@@ -12,6 +12,7 @@
 #pragma once
 
 #include <intact/recovery/recover_edge_by_flips.h>
+#include <intact/relocation/feasible_region.h>
 
 namespace intact
 {
@@ -21,7 +22,16 @@ namespace intact
    * recovered, or stuck (no crossing edge can be removed), or blocked when
    * the segment is not crossed in a plane of mesh faces only (it passes
    * through a vertex, or leaves the plane's faces).
+   *
+   * With @p solver, when no crossing edge can be removed as it is, the
+   * first one that flip_in_plane() can flip is flipped with up to two new
+   * interior points, and the tracing goes on; and where an edge pierces the
+   * plane along the segment (it is then not made of faces there), that
+   * edge is removed first.  @p in_plane, a third point of the plane, finds
+   * the piercing edges at u itself.  Without a solver, the mesh keeps its
+   * points and the plane must be made of faces.
    */
   EdgeRecovery
-  recover_edge_in_plane(TetMesh &mesh, VertexId u, VertexId v, unsigned int max_flips = 256);
+  recover_edge_in_plane(TetMesh &mesh, VertexId u, VertexId v, unsigned int max_flips = 256,
+                        FeasibleRegionSolver *solver = nullptr, const Point3 *in_plane = nullptr);
 } // namespace intact

@@ -333,6 +333,10 @@ namespace intact
         }
     }
 
+    /// Planar edges missing after the paper's flips from which the paper's
+    /// route is skipped for the planar one (PlanarPatches::when_needed).
+    constexpr std::size_t planar_route_at = 40;
+
     /// Step 4: Steiner points on the edges, then on the triangles still missing.
     bool
     insert_steiner_points(Run &run)
@@ -348,6 +352,20 @@ namespace intact
         }
       for (const std::size_t k : run.after_flips.missing_triangles)
         run.planar_missing += in_planar_region(run, {k}) ? 1 : 0;
+      for (const auto &e : run.after_flips.missing_edges)
+        run.report.planar_edges_missing_after_flips += is_planar_edge(run, bc.edge_index(e[0], e[1])) ? 1 : 0;
+      // So many edges missing inside planes that the paper's route, which
+      // puts Steiner points in them, has never finished on the corpus
+      // (the most it finished with is 34, pipe.off; the planar route's
+      // models start at 40): straight to the planar route, which would
+      // otherwise run after a slow failure (oblong.off: 11.7 s).
+      if (!run.planar_patches && run.options.planar_patches == PlanarPatches::when_needed &&
+          run.report.planar_edges_missing_after_flips >= planar_route_at && run.planar_missing > 0)
+        {
+          run.report.failures.push_back(std::to_string(run.report.planar_edges_missing_after_flips) +
+                                        " edges inside planes are missing after flips: the planar route");
+          return false;
+        }
       recover_edges(run, now);
       if (!run.report.failures.empty())
         return false;
@@ -672,6 +690,7 @@ namespace intact
       {"boundary_steiner_points_remaining", boundary_steiner_points_remaining},
       {"interior_points", interior_points},
       {"plane_flip_points", plane_flip_points},
+      {"planar_edges_missing_after_flips", planar_edges_missing_after_flips},
       {"tets", tets},
       {"points", points},
       {"regions", regions}};

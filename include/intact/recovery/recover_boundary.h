@@ -28,7 +28,9 @@ namespace intact
     /// Only if the paper's route cannot finish: the whole recovery is run
     /// again with patches.  Where both finish, the paper's route meshes
     /// boxes and cubes better (one interior point at the centre, not one
-    /// per patch).
+    /// per patch).  With 40 or more edges inside planes missing after the
+    /// paper's flips, its route stops there and the planar one runs: it
+    /// has never finished so on the corpus (doc/recovery.md).
     when_needed,
     /// Always.
     always,
@@ -100,6 +102,8 @@ namespace intact
     std::size_t interior_points = 0, tets = 0, points = 0, regions = 0;
     /// Interior points that flip_in_plane() added to recover edges in planes.
     std::size_t plane_flip_points = 0;
+    /// Of missing_edges_after_flips, those whose two triangles are coplanar.
+    std::size_t planar_edges_missing_after_flips = 0;
     /// Wall seconds per phase, and "total".
     std::map<std::string, double> seconds;
 

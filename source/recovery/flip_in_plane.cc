@@ -7,6 +7,8 @@
 #include <intact/recovery/relink_cavity.h>
 #include <intact/relocation/relocate_point.h>
 
+#include "recovery/cone_quality.h"
+
 #include <algorithm>
 #include <array>
 #include <string>
@@ -24,18 +26,13 @@ namespace intact
     /// Below this gamma, a new apex near the middle of the edge is poor.
     constexpr double poor_gamma = 1e-3;
 
-    /// A face of a half, oriented inwards, and the tet face it is (none for
-    /// the two flipped in-plane triangles, which are new).
-    struct HalfFace
-    {
-      Tri v;
-      FaceRef ref = invalid_face;
-    };
-
     /// One side's half of the star of c-d, possibly grown.
     struct Half
     {
-      std::vector<HalfFace> faces;
+      /// Its faces, oriented inwards, and the tet face each is (invalid_face
+      /// for the two flipped in-plane triangles, which are new).
+      std::vector<Tri> faces;
+      std::vector<FaceRef> refs;
       std::vector<TetId> tets;
       /// Its vertices strictly off the plane: apex candidates.
       std::vector<VertexId> off_plane;
@@ -43,38 +40,19 @@ namespace intact
       Point3 towards{0, 0, 0};
     };
 
-    /// The worst gamma of the cone from @p apex (id @p apex_id, or
-    /// invalid_vertex for a new point) over the faces of @p half; negative
-    /// if a tet is not strictly positive, and then the faces that fail are
-    /// listed in @p violated if given.
+    /// One more face of @p half.
+    void
+    add_face(Half &half, const Tri &v, const FaceRef ref)
+    {
+      half.faces.push_back(v);
+      half.refs.push_back(ref);
+    }
+
     double
     cone_quality(const TetMesh &mesh, const Half &half, const Point3 &apex, const VertexId apex_id,
                  std::vector<std::size_t> *violated = nullptr, const double min_gamma = 0)
     {
-      double worst = 1;
-      for (std::size_t i = 0; i < half.faces.size(); ++i)
-        {
-          const Tri &f = half.faces[i].v;
-          if (f[0] == apex_id || f[1] == apex_id || f[2] == apex_id)
-            continue;
-          const Point3 &a = mesh.point(f[0]), &b = mesh.point(f[1]), &c = mesh.point(f[2]);
-          if (orient3d(a, b, c, apex) <= 0)
-            {
-              worst = -1;
-              if (!violated)
-                return -1;
-              violated->push_back(i);
-            }
-          else
-            {
-              const double g = gamma_quality(a, b, c, apex);
-              if (violated && g < min_gamma)
-                violated->push_back(i);
-              if (worst >= 0)
-                worst = std::min(worst, g);
-            }
-        }
-      return worst;
+      return internal::cone_quality(mesh, half.faces, apex, apex_id, violated, min_gamma);
     }
 
     /// The half between ring positions @p from and @p to (exclusive), going forwards.
@@ -91,8 +69,7 @@ namespace intact
             {
               const unsigned int j = mesh.local_index(t, apex);
               const auto &fv = tet_numbering::face_vertex[j];
-              half.faces.push_back({{mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2])},
-                                    make_face(t, j)});
+              add_face(half, {mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2])}, make_face(t, j));
             }
           if (i == to)
             break;
@@ -113,7 +90,7 @@ namespace intact
             return false;
           if (o < 0)
             std::swap(f[0], f[1]);
-          half.faces.push_back({f, invalid_face});
+          add_face(half, f, invalid_face);
         }
       return true;
     }
@@ -132,12 +109,12 @@ namespace intact
     {
       StarBoundary star;
       Point3 start{0, 0, 0};
-      for (const HalfFace &f : half.faces)
+      for (const Tri &f : half.faces)
         {
-          star.faces.push_back({mesh.point(f.v[0]), mesh.point(f.v[1]), mesh.point(f.v[2])});
+          star.faces.push_back({mesh.point(f[0]), mesh.point(f[1]), mesh.point(f[2])});
           for (unsigned int k = 0; k < 3; ++k)
             for (unsigned int i = 0; i < 3; ++i)
-              start[i] += mesh.point(f.v[k])[i] / (3.0 * double(half.faces.size()));
+              start[i] += mesh.point(f[k])[i] / (3.0 * double(half.faces.size()));
         }
       const Relocation r = relocate_point(star, start, solver, {false, RegionPoint::chebyshev_centre});
       if (r.status == Relocation::Status::moved && cone_quality(mesh, half, r.position, invalid_vertex) >= min_gamma)
@@ -161,8 +138,8 @@ namespace intact
     bool
     on_half(const Half &half, const VertexId v)
     {
-      for (const HalfFace &f : half.faces)
-        if (f.v[0] == v || f.v[1] == v || f.v[2] == v)
+      for (const Tri &f : half.faces)
+        if (f[0] == v || f[1] == v || f[2] == v)
           return true;
       return false;
     }
@@ -171,8 +148,8 @@ namespace intact
     std::size_t
     find_face(const Half &half, const FaceRef r)
     {
-      for (std::size_t i = 0; i < half.faces.size(); ++i)
-        if (half.faces[i].ref == r)
+      for (std::size_t i = 0; i < half.refs.size(); ++i)
+        if (half.refs[i] == r)
           return i;
       return std::string::npos;
     }
@@ -189,8 +166,8 @@ namespace intact
     {
       std::vector<FaceRef> refs;
       for (const std::size_t i : violated)
-        if (half.faces[i].ref != invalid_face && !is_face_constrained(mesh, half.faces[i].ref))
-          refs.push_back(half.faces[i].ref);
+        if (half.refs[i] != invalid_face && !is_face_constrained(mesh, half.refs[i]))
+          refs.push_back(half.refs[i]);
       bool grown = false;
       for (const FaceRef r : refs)
         {
@@ -220,13 +197,16 @@ namespace intact
               gone.push_back(shared[j]);
           std::sort(gone.rbegin(), gone.rend());
           for (const std::size_t i : gone)
-            half.faces.erase(half.faces.begin() + static_cast<std::ptrdiff_t>(i));
+            {
+              half.faces.erase(half.faces.begin() + static_cast<std::ptrdiff_t>(i));
+              half.refs.erase(half.refs.begin() + static_cast<std::ptrdiff_t>(i));
+            }
           for (unsigned int j = 0; j < 4; ++j)
             if (shared[j] == std::string::npos)
               {
                 const auto &fv = tet_numbering::face_vertex[j];
-                half.faces.push_back({{mesh.vertex(x, fv[0]), mesh.vertex(x, fv[1]), mesh.vertex(x, fv[2])},
-                                      make_face(x, j)});
+                add_face(half, {mesh.vertex(x, fv[0]), mesh.vertex(x, fv[1]), mesh.vertex(x, fv[2])},
+                         make_face(x, j));
               }
           half.tets.push_back(x);
           if (std::find(half.off_plane.begin(), half.off_plane.end(), w) == half.off_plane.end())
@@ -270,9 +250,9 @@ namespace intact
           if (growth == max_growth || !grow(mesh, half, other, violated))
             return false;
         }
-      for (const HalfFace &f : half.faces)
-        if (f.v[0] != apex && f.v[1] != apex && f.v[2] != apex)
-          fresh.push_back({f.v[0], f.v[1], f.v[2], apex});
+      for (const Tri &f : half.faces)
+        if (f[0] != apex && f[1] != apex && f[2] != apex)
+          fresh.push_back({f[0], f[1], f[2], apex});
       return true;
     }
     /// Are all of @p faces and @p edges (sorted vertex sets) faces and

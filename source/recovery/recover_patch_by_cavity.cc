@@ -9,6 +9,7 @@
 #include <intact/relocation/relocate_point.h>
 
 #include "base/assert.h"
+#include "recovery/cone_quality.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +21,7 @@ namespace intact
 {
   namespace
   {
+    using internal::cone_quality;
     using Tri = std::array<VertexId, 3>;
 
     /// Largest cavity (tets) tried; a patch needing more is left to Steiner points.
@@ -267,33 +269,6 @@ namespace intact
               return false;
         }
       return true;
-    }
-
-    /// The worst gamma of the cone from @p apex over the faces of @p faces
-    /// that do not contain it; -1 if one of those tets is not positive, and
-    /// then @p violated (if given) lists the faces that see it from outside.
-    double
-    cone_quality(const TetMesh &mesh, const std::vector<Tri> &faces, const Point3 &apex, const VertexId apex_id,
-                 std::vector<std::size_t> *violated = nullptr)
-    {
-      double worst = 1;
-      for (std::size_t i = 0; i < faces.size(); ++i)
-        {
-          const Tri &f = faces[i];
-          if (f[0] == apex_id || f[1] == apex_id || f[2] == apex_id)
-            continue;
-          const Point3 &a = mesh.point(f[0]), &b = mesh.point(f[1]), &c = mesh.point(f[2]);
-          if (orient3d(a, b, c, apex) <= 0)
-            {
-              worst = -1;
-              if (!violated)
-                return -1;
-              violated->push_back(i);
-            }
-          else if (worst >= 0)
-            worst = std::min(worst, gamma_quality(a, b, c, apex));
-        }
-      return worst;
     }
 
     /**

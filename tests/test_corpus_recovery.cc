@@ -55,7 +55,10 @@ namespace
   /// falling below is a regression.  am.off is the flat-cap case
   /// (remove_by_insertion()).
   const std::vector<std::pair<std::string, double>> refined_dihedral_floor = {
-    {"cgal/am.off", 5.0}, {"cgal/elephant.off", 10.0}, {"cgal/knot1.off", 10.0}, {"cgal/sphere.off", 15.0}};
+    {"cgal/am.off", 5.0}, {"cgal/elephant.off", 10.0}, {"cgal/knot1.off", 10.0}, {"cgal/sphere.off", 15.0},
+    // Flat caps on two boundary faces removed through the star of their
+    // flat inner edge (session 8): 0.37 and 0.96 degrees without it.
+    {"odedstein/boot.obj", 1.5}, {"odedstein/nefertiti-lowres.obj", 1.1}};
 
   /// Refines a recovered mesh: the boundary must survive exactly, and a
   /// poor worst angle must not fall.

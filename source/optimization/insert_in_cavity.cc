@@ -1,5 +1,6 @@
 #include <intact/geometry/quality.h>
 #include <intact/mesh/constraints.h>
+#include <intact/mesh/edge_ring.h>
 #include <intact/mesh/vertex_star.h>
 #include <intact/optimization/insert_in_cavity.h>
 #include <intact/recovery/relink_cavity.h>
@@ -9,6 +10,7 @@
 #include "optimization/tet_angle.h"
 
 #include <algorithm>
+#include <bitset>
 
 namespace intact
 {
@@ -244,6 +246,32 @@ namespace intact
         const CavityPoint c = best_cavity_point(mesh, {t}, layers, solver, 96, true);
         if (!c.cavity.empty() && c.min_dihedral > worst_angle(mesh, c.cavity))
           return insert_in_cavity(mesh, c.cavity, c.point);
+      }
+    // A flat cap on two nearly coplanar boundary faces has an inner edge
+    // with a dihedral angle near 180 degrees, reflex in every cavity that
+    // holds only some of the tets around it: the region that sees such a
+    // cavity is empty or a sliver (am.off with plane flips: 2.5e-5 degrees
+    // left).  The whole star of that edge is star-shaped from the edge's
+    // interior, so it is tried as the cavity.  Only for caps of two or
+    // more boundary faces: with one, hammer.obj took three times the
+    // insertions (doc/quality.md).
+    if (std::bitset<4>(mesh.flags(t) & 0xFu).count() < 2)
+      return invalid_vertex;
+    const auto angles = dihedral_angles(mesh.point(mesh.vertex(t, 0)), mesh.point(mesh.vertex(t, 1)),
+                                        mesh.point(mesh.vertex(t, 2)), mesh.point(mesh.vertex(t, 3)));
+    for (unsigned int e = 0; e < 6; ++e)
+      {
+        if (angles[e] < 90 || is_edge_constrained(mesh, t, e))
+          continue;
+        EdgeRing ring;
+        if (collect_edge_ring(mesh, t, e, ring, 32) != EdgeRingStatus::complete)
+          continue;
+        for (unsigned int layers = 0; layers <= 1; ++layers)
+          {
+            const CavityPoint c = best_cavity_point(mesh, ring.tets, layers, solver, 96, true);
+            if (!c.cavity.empty() && c.min_dihedral > worst_angle(mesh, c.cavity))
+              return insert_in_cavity(mesh, c.cavity, c.point);
+          }
       }
     return invalid_vertex;
   }

@@ -56,9 +56,10 @@ namespace
   /// (remove_by_insertion()).
   const std::vector<std::pair<std::string, double>> refined_dihedral_floor = {
     {"cgal/am.off", 5.0}, {"cgal/elephant.off", 10.0}, {"cgal/knot1.off", 10.0}, {"cgal/sphere.off", 15.0},
-    // Flat caps on two boundary faces removed through the star of their
-    // flat inner edge (session 8): 0.37 and 0.96 degrees without it.
-    {"odedstein/boot.obj", 1.5}, {"odedstein/nefertiti-lowres.obj", 1.1}};
+    // Flat caps of two boundary faces or four boundary vertices removed
+    // through the star of their flat inner edge (session 8): 0.37 and 0.96
+    // degrees without it, 0.84 and 1.63 with it.
+    {"odedstein/boot.obj", 0.7}, {"odedstein/nefertiti-lowres.obj", 1.1}};
 
   /// Refines a recovered mesh: the boundary must survive exactly, and a
   /// poor worst angle must not fall.

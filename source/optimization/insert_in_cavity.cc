@@ -236,7 +236,7 @@ namespace intact
   }
 
   VertexId
-  remove_by_insertion(TetMesh &mesh, const TetId t, FeasibleRegionSolver &solver)
+  remove_by_insertion(TetMesh &mesh, const TetId t, FeasibleRegionSolver &solver, const bool all_fixed)
   {
     // One layer of neighbours, then two, then three: next to a flat cap the
     // neighbours are often flat too, and the region that sees one layer is
@@ -253,9 +253,10 @@ namespace intact
     // cavity is empty or a sliver (am.off with plane flips: 2.5e-5 degrees
     // left).  The whole star of that edge is star-shaped from the edge's
     // interior, so it is tried as the cavity.  Only for caps of two or
-    // more boundary faces: with one, hammer.obj took three times the
-    // insertions (doc/quality.md).
-    if (std::bitset<4>(mesh.flags(t) & 0xFu).count() < 2)
+    // more boundary faces, or of four boundary vertices (eight.off: a
+    // sliver of one boundary face): for every tet of one boundary face,
+    // hammer.obj took three times the insertions (doc/quality.md).
+    if (!all_fixed && std::bitset<4>(mesh.flags(t) & 0xFu).count() < 2)
       return invalid_vertex;
     const auto angles = dihedral_angles(mesh.point(mesh.vertex(t, 0)), mesh.point(mesh.vertex(t, 1)),
                                         mesh.point(mesh.vertex(t, 2)), mesh.point(mesh.vertex(t, 3)));

@@ -70,7 +70,7 @@ namespace intact
           std::sort(key.begin(), key.end());
           if (refused.count(key))
             continue;
-          if (remove_by_insertion(domain.mesh, t, solver) != invalid_vertex)
+          if (remove_by_insertion(domain.mesh, t, solver, fixed == 4) != invalid_vertex)
             ++inserted;
           else
             refused.insert(key);

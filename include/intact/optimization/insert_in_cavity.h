@@ -72,10 +72,11 @@ namespace intact
    * largest ball in the region from which every boundary face of that
    * cavity is seen (one LP, relocation module), if the new tets' worst
    * dihedral angle beats the old ones'.  If @p t has two or more
-   * constrained faces, the star of each of its edges with a dihedral angle
-   * of 90 degrees or more (and that star with a layer of neighbours) is
-   * tried too.  @return the new vertex, or invalid_vertex.
+   * constrained faces, or @p all_fixed (its four vertices are on the
+   * boundary), the star of each of its edges with a dihedral angle of 90
+   * degrees or more (and that star with a layer of neighbours) is tried
+   * too.  @return the new vertex, or invalid_vertex.
    */
   VertexId
-  remove_by_insertion(TetMesh &mesh, TetId t, FeasibleRegionSolver &solver);
+  remove_by_insertion(TetMesh &mesh, TetId t, FeasibleRegionSolver &solver, bool all_fixed = false);
 } // namespace intact

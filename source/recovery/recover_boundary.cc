@@ -20,8 +20,6 @@
 #include <intact/recovery/suppress_steiner_point.h>
 
 #include <algorithm>
-#include <optional>
-#include <unordered_map>
 #include <chrono>
 #include <memory>
 #include <cmath>
@@ -116,39 +114,17 @@ namespace intact
       return all;
     }
 
-    /**
-     * For each of @p edges (input vertex pairs), a third point of the plane
-     * of its two input triangles when they are coplanar (an apex), else
-     * nothing: recover_edge_in_plane() repairs its plane with it.
-     */
-    std::vector<std::optional<Point3>>
-    planes_of_edges(const SurfaceMesh &surface, const std::vector<std::array<VertexId, 2>> &edges)
+    /// Is input edge @p e inside a plane: are its two triangles coplanar?
+    bool
+    is_planar_edge(const Run &run, const std::uint32_t e)
     {
-      std::unordered_map<std::uint64_t, std::size_t> index;
-      const auto key = [](VertexId a, VertexId b) {
-        if (a > b)
-          std::swap(a, b);
-        return (std::uint64_t(a) << 32) | b;
-      };
-      for (std::size_t i = 0; i < edges.size(); ++i)
-        index.emplace(key(edges[i][0], edges[i][1]), i);
-      std::vector<std::array<VertexId, 2>> apexes(edges.size(), {invalid_vertex, invalid_vertex});
-      for (const auto &t : surface.triangles)
-        for (unsigned int k = 0; k < 3; ++k)
-          {
-            const auto it = index.find(key(t[k], t[(k + 1) % 3]));
-            if (it == index.end())
-              continue;
-            auto &a = apexes[it->second];
-            (a[0] == invalid_vertex ? a[0] : a[1]) = t[(k + 2) % 3];
-          }
-      std::vector<std::optional<Point3>> planes(edges.size());
-      const auto &p = surface.points;
-      for (std::size_t i = 0; i < edges.size(); ++i)
-        if (apexes[i][1] != invalid_vertex &&
-            orient3d(p[edges[i][0]], p[edges[i][1]], p[apexes[i][0]], p[apexes[i][1]]) == 0)
-          planes[i] = p[apexes[i][0]];
-      return planes;
+      const auto &facets = run.bc.edge_facets[e];
+      if (facets.size() != 2)
+        return false;
+      const auto &p = run.surface.points;
+      const auto &t = run.surface.triangles[facets[0]], &u = run.surface.triangles[facets[1]];
+      const VertexId apex = u[0] + u[1] + u[2] - run.bc.edges[e][0] - run.bc.edges[e][1];
+      return orient3d(p[t[0]], p[t[1]], p[t[2]], p[apex]) == 0;
     }
 
     /// Steps 2-3: Delaunay of the points, then flips.
@@ -171,15 +147,20 @@ namespace intact
       // it, which the tracing in the plane cannot handle.
       const bool plane_flips = run.planar_patches && run.options.plane_flips;
       FeasibleRegionSolver solver;
-      const std::vector<std::optional<Point3>> planes = planes_of_edges(run.surface, m0.missing_edges);
-      for (std::size_t i = 0; i < m0.missing_edges.size(); ++i)
+      run.bc = BoundaryConstraints::from_surface(run.surface);
+      for (const auto &e : m0.missing_edges)
         {
-          const auto &e = m0.missing_edges[i];
-          const bool in_plane_first = planes[i] && plane_flips;
+          // A third point of the plane of a planar edge (an apex of one of
+          // its triangles) finds the edges that pierce the plane at e[0].
+          const std::uint32_t k = run.bc.edge_index(e[0], e[1]);
+          const bool planar = is_planar_edge(run, k);
+          const auto &t = run.surface.triangles[run.bc.edge_facets[k].front()];
+          const Point3 &apex = run.surface.points[t[0] + t[1] + t[2] - e[0] - e[1]];
+          const bool in_plane_first = planar && plane_flips;
           if (!in_plane_first && recover_edge_by_flips(run.mesh, e[0], e[1]).status == EdgeRecovery::Status::recovered)
             continue;
           const EdgeRecovery r = recover_edge_in_plane(run.mesh, e[0], e[1], 256, plane_flips ? &solver : nullptr,
-                                                       planes[i] ? &*planes[i] : nullptr);
+                                                       planar ? &apex : nullptr);
           run.report.plane_flip_points += r.new_points;
           if (in_plane_first && r.status != EdgeRecovery::Status::recovered)
             recover_edge_by_flips(run.mesh, e[0], e[1]);
@@ -220,19 +201,6 @@ namespace intact
             bc.add_steiner(r.chain[j], SteinerKind::edge, e);
           run.report.max_steiner_per_edge = std::max(run.report.max_steiner_per_edge, r.chain.size() - 2);
         }
-    }
-
-    /// Is input edge @p e inside a plane: are its two triangles coplanar?
-    bool
-    is_planar_edge(const Run &run, const std::uint32_t e)
-    {
-      const auto &facets = run.bc.edge_facets[e];
-      if (facets.size() != 2)
-        return false;
-      const auto &p = run.surface.points;
-      const auto &t = run.surface.triangles[facets[0]], &u = run.surface.triangles[facets[1]];
-      const VertexId apex = u[0] + u[1] + u[2] - run.bc.edges[e][0] - run.bc.edges[e][1];
-      return orient3d(p[t[0]], p[t[1]], p[t[2]], p[apex]) == 0;
     }
 
     /// Is the patch part of a planar region of the surface: more than one
@@ -341,8 +309,7 @@ namespace intact
     bool
     insert_steiner_points(Run &run)
     {
-      auto &bc = run.bc;
-      bc = BoundaryConstraints::from_surface(run.surface);
+      auto &bc = run.bc; // built with the flips (Step 3)
       // Edges inside a plane wait for their patch's cavity.
       std::vector<std::uint32_t> now, later;
       for (const auto &e : run.after_flips.missing_edges)

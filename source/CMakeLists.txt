@@ -27,6 +27,7 @@ add_library(intact SHARED
   recovery/flip_in_plane.cc
   recovery/flip_32.cc
   recovery/remove_edge.cc
+  recovery/remove_edge_recursively.cc
   recovery/find_missing_constraints.cc
   recovery/recover_edge_by_flips.cc
   recovery/recover_face_by_flips.cc

@@ -11,6 +11,8 @@
 #include <intact/recovery/flip_23.h>
 #include <intact/recovery/flip_32.h>
 #include <intact/recovery/remove_edge.h>
+#include <intact/recovery/remove_edge_recursively.h>
+#include <intact/mesh/find_simplex.h>
 
 #include <boost/test/unit_test.hpp>
 
@@ -228,5 +230,137 @@ BOOST_AUTO_TEST_CASE(edge_removal_across_a_random_mesh)
   BOOST_TEST(done_by_ring[3] > 10);
   BOOST_TEST(done_by_ring[4] + done_by_ring[5] + done_by_ring[6] > 10);
   BOOST_TEST(refused > 10);
+  BOOST_TEST(testing::euler_characteristic(mesh) == 1);
+}
+
+namespace
+{
+  /// Everything a rollback must give back: each slot's vertices,
+  /// neighbours and flags, each vertex's tet, and the slot counts.
+  struct MeshImage
+  {
+    std::vector<std::array<VertexId, 4>> vertices;
+    std::vector<std::array<FaceRef, 4>> neighbors;
+    std::vector<std::uint16_t> flags;
+    std::vector<TetId> vertex_tets;
+    std::size_t live = 0;
+
+    explicit MeshImage(const TetMesh &mesh)
+      : live(mesh.n_live_tets())
+    {
+      for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+        {
+          vertices.push_back(mesh.tet(t));
+          neighbors.push_back({mesh.neighbor(t, 0), mesh.neighbor(t, 1), mesh.neighbor(t, 2), mesh.neighbor(t, 3)});
+          flags.push_back(mesh.flags(t));
+        }
+      for (VertexId v = 0; v < mesh.n_vertices(); ++v)
+        vertex_tets.push_back(mesh.vertex_tet(v));
+    }
+    bool
+    operator==(const MeshImage &o) const
+    {
+      return vertices == o.vertices && neighbors == o.neighbors && flags == o.flags &&
+             vertex_tets == o.vertex_tets && live == o.live;
+    }
+  };
+
+  /// Up to @p n random flips (2-3 on faces, edge removal); how many were done.
+  int
+  random_flips(TetMesh &mesh, std::mt19937 &g, const int n)
+  {
+    int done = 0;
+    for (int trial = 0; trial < n; ++trial)
+      {
+        const TetId t = std::uniform_int_distribution<TetId>(0, TetId(mesh.n_tet_slots() - 1))(g);
+        if (mesh.is_deleted(t) || mesh.is_ghost(t))
+          continue;
+        const bool flipped = g() % 2 ? flip_23(mesh, make_face(t, g() % 4)).status == FlipStatus::done
+                                     : remove_edge(mesh, t, g() % 6).status == FlipStatus::done;
+        done += flipped;
+      }
+    return done;
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(journal_rolls_flips_back_exactly)
+{
+  DelaunayResult d = delaunay_tetrahedralize(testing::random_points(200, 11));
+  TetMesh &mesh = d.mesh;
+  std::mt19937 g(3);
+  // Some slots on the free list first, so that the flips reuse them.
+  BOOST_REQUIRE(random_flips(mesh, g, 200) > 20);
+  const MeshImage before(mesh);
+  mesh.begin_journal();
+  BOOST_REQUIRE(random_flips(mesh, g, 100) > 10);
+  // A nested journal kept, and one rolled back, inside the outer one.
+  mesh.begin_journal();
+  BOOST_REQUIRE(random_flips(mesh, g, 100) > 10);
+  mesh.end_journal();
+  const MeshImage middle(mesh);
+  mesh.begin_journal();
+  BOOST_REQUIRE(random_flips(mesh, g, 100) > 10);
+  BOOST_TEST(!(MeshImage(mesh) == middle));
+  mesh.rollback();
+  BOOST_TEST((MeshImage(mesh) == middle));
+  require_valid(mesh);
+  mesh.rollback();
+  BOOST_TEST(!mesh.journaling());
+  BOOST_TEST((MeshImage(mesh) == before));
+  require_valid(mesh);
+  // The free list is back too: the same slot comes next.
+  TetMesh copy = mesh;
+  BOOST_TEST(copy.create_tet(0, 1, 2, 3) == mesh.create_tet(0, 1, 2, 3));
+  // Kept changes stay.
+  mesh.delete_tet(TetId(mesh.n_tet_slots() - 1));
+  mesh.begin_journal();
+  BOOST_REQUIRE(random_flips(mesh, g, 100) > 10);
+  const MeshImage kept(mesh);
+  mesh.end_journal();
+  BOOST_TEST((MeshImage(mesh) == kept));
+}
+
+BOOST_AUTO_TEST_CASE(recursive_removal_takes_edges_that_one_removal_cannot)
+{
+  // A grid: cospherical points everywhere, so the mesh is full of rings
+  // that one n -> 2n - 4 step cannot triangulate (as on CAD models).
+  DelaunayResult d = delaunay_tetrahedralize(testing::grid_points(6, 6, 6));
+  TetMesh &mesh = d.mesh;
+  std::mt19937 g(5);
+  int removed = 0, refused = 0;
+  std::vector<TetId> scratch;
+  for (int trial = 0; trial < 1500; ++trial)
+    {
+      const TetId t = std::uniform_int_distribution<TetId>(0, TetId(mesh.n_tet_slots() - 1))(g);
+      if (mesh.is_deleted(t) || mesh.is_ghost(t))
+        continue;
+      const unsigned int e = g() % 6;
+      const VertexId a = mesh.vertex(t, tet_numbering::edge_vertex[e][0]);
+      const VertexId b = mesh.vertex(t, tet_numbering::edge_vertex[e][1]);
+      if (remove_edge(mesh, t, e).status == FlipStatus::done)
+        continue;
+      const MeshImage before(mesh);
+      mesh.begin_journal();
+      RecursiveRemovalLimits limits;
+      if (remove_edge_recursively(mesh, t, a, b, limits))
+        {
+          mesh.end_journal();
+          ++removed;
+          BOOST_REQUIRE(find_edge_tet(mesh, a, b, scratch) == invalid_tet);
+          // More than the one flip that remove_edge() refused.
+          BOOST_REQUIRE(limits.flip_budget <= RecursiveRemovalLimits{}.flip_budget - 2);
+          require_valid(mesh);
+        }
+      else
+        {
+          mesh.rollback();
+          ++refused;
+          BOOST_REQUIRE((MeshImage(mesh) == before));
+        }
+    }
+  BOOST_TEST_MESSAGE("removed " << removed << " refused " << refused);
+  BOOST_TEST(removed > 10);
+  BOOST_TEST(refused > 10);
+  require_valid(mesh);
   BOOST_TEST(testing::euler_characteristic(mesh) == 1);
 }

@@ -27,6 +27,7 @@ namespace intact
   void
   TetMesh::replace_vertex_arrays(std::vector<Point3> &&points, std::vector<TetId> &&vertex_tet)
   {
+    Assert(!journaling(), dealii::ExcMessage("vertex arrays replaced during a journal"));
     AssertDimension(points.size(), points_.size());
     AssertDimension(vertex_tet.size(), points_.size());
     points_ = std::move(points);
@@ -54,6 +55,7 @@ namespace intact
     if (free_head_ != invalid_tet)
       {
         t = free_head_;
+        save_tet(t);
         free_head_ = records_[t].neighbors[0];
         --n_free_;
         tet_flags_[t] = 0;
@@ -72,10 +74,70 @@ namespace intact
   TetMesh::delete_tet(const TetId t)
   {
     Assert(!is_deleted(t), dealii::ExcMessage("tet deleted twice"));
+    save_tet(t);
     tet_flags_[t] = deleted;
     records_[t].neighbors[0] = free_head_;
     free_head_ = t;
     ++n_free_;
+  }
+
+  void
+  TetMesh::begin_journal()
+  {
+    journal_marks_.push_back(
+      {saved_tets_.size(), saved_vertices_.size(), tet_flags_.size(), points_.size(), n_free_, free_head_});
+    journal_slots_ = tet_flags_.size();
+    journal_vertices_ = points_.size();
+  }
+
+  void
+  TetMesh::rollback()
+  {
+    Assert(journaling(), dealii::ExcMessage("no journal to roll back"));
+    const JournalMark m = journal_marks_.back();
+    // Newest first, so that each slot ends with its oldest saved contents.
+    for (std::size_t i = saved_tets_.size(); i-- > m.saved_tets;)
+      {
+        const SavedTet &s = saved_tets_[i];
+        records_[s.t] = s.record;
+        // Saved in the middle of an operation, perhaps, but restored between two.
+        tet_flags_[s.t] = s.flags & ~(mark_a | mark_b);
+      }
+    for (std::size_t i = saved_vertices_.size(); i-- > m.saved_vertices;)
+      {
+        const SavedVertex &s = saved_vertices_[i];
+        points_[s.v] = s.point;
+        vertex_tet_[s.v] = s.tet;
+      }
+    records_.resize(m.slots);
+    tet_flags_.resize(m.slots);
+    points_.resize(m.vertices);
+    vertex_tet_.resize(m.vertices);
+    n_free_ = m.n_free;
+    free_head_ = m.free_head;
+    saved_tets_.resize(m.saved_tets);
+    saved_vertices_.resize(m.saved_vertices);
+    end_journal();
+  }
+
+  void
+  TetMesh::end_journal()
+  {
+    Assert(journaling(), dealii::ExcMessage("no journal to end"));
+    journal_marks_.pop_back();
+    if (journal_marks_.empty())
+      {
+        saved_tets_.clear();
+        saved_vertices_.clear();
+        journal_slots_ = journal_vertices_ = 0;
+      }
+    else
+      {
+        // An outer journal records, beyond its own mark, what the inner
+        // one recorded: the inner entries stay, the bounds go back.
+        journal_slots_ = journal_marks_.back().slots;
+        journal_vertices_ = journal_marks_.back().vertices;
+      }
   }
 
   std::size_t

@@ -128,6 +128,7 @@ namespace intact
     void
     set_point(const VertexId v, const Point3 &p)
     {
+      save_vertex(v);
       points_[v] = p;
     }
 
@@ -147,6 +148,7 @@ namespace intact
     void
     set_vertex_tet(const VertexId v, const TetId t)
     {
+      save_vertex(v);
       vertex_tet_[v] = t;
     }
 
@@ -244,6 +246,7 @@ namespace intact
     void
     set_vertex(const TetId t, const unsigned int i, const VertexId v)
     {
+      save_tet(t);
       records_[t].vertices[i] = v;
     }
 
@@ -251,6 +254,7 @@ namespace intact
     void
     set_vertices(const TetId t, const std::array<VertexId, 4> &v)
     {
+      save_tet(t);
       for (unsigned int i = 0; i < 4; ++i)
         records_[t].vertices[i] = v[i];
     }
@@ -289,6 +293,7 @@ namespace intact
     void
     set_neighbor(const FaceRef a, const FaceRef b)
     {
+      save_tet(tet_of(a));
       records_[tet_of(a)].neighbors[face_of(a)] = b;
     }
 
@@ -296,6 +301,8 @@ namespace intact
     void
     link(const FaceRef a, const FaceRef b)
     {
+      save_tet(tet_of(a));
+      save_tet(tet_of(b));
       records_[tet_of(a)].neighbors[face_of(a)] = b;
       records_[tet_of(b)].neighbors[face_of(b)] = a;
     }
@@ -309,7 +316,38 @@ namespace intact
     void
     set_flags(const TetId t, const std::uint16_t f)
     {
+      // The scratch marks are clear between operations: no need to journal them.
+      if ((tet_flags_[t] ^ f) & ~(mark_a | mark_b))
+        save_tet(t);
       tet_flags_[t] = f;
+    }
+    /// @}
+
+    /**
+     * @name Journal
+     * Between begin_journal() and end_journal() every change is recorded,
+     * so that rollback() can restore the mesh exactly as it was: vertex and
+     * tet ids, neighbours, flags and the free list.  A search through flips
+     * (remove_edge_recursively()) tries a sequence and takes it back if it
+     * fails.  Journals nest: each rollback() or end_journal() closes the
+     * innermost one.
+     */
+    /// @{
+    void
+    begin_journal();
+
+    /// Undoes every change since the innermost begin_journal() and closes it.
+    void
+    rollback();
+
+    /// Keeps the changes and closes the innermost journal.
+    void
+    end_journal();
+
+    bool
+    journaling() const
+    {
+      return !journal_marks_.empty();
     }
     /// @}
 
@@ -344,5 +382,43 @@ namespace intact
 
     TetId free_head_ = invalid_tet;
     std::size_t n_free_ = 0;
+
+    /// The journal: old contents of slots and vertices that existed when it began.
+    struct SavedTet
+    {
+      TetId t;
+      TetRecord record;
+      std::uint16_t flags;
+    };
+    struct SavedVertex
+    {
+      VertexId v;
+      Point3 point;
+      TetId tet;
+    };
+    /// Where one journal began.
+    struct JournalMark
+    {
+      std::size_t saved_tets, saved_vertices, slots, vertices, n_free;
+      TetId free_head;
+    };
+    std::vector<JournalMark> journal_marks_;
+    std::vector<SavedTet> saved_tets_;
+    std::vector<SavedVertex> saved_vertices_;
+    /// Slots and vertices at the innermost mark: those beyond it vanish on rollback.
+    std::size_t journal_slots_ = 0, journal_vertices_ = 0;
+
+    void
+    save_tet(const TetId t)
+    {
+      if (t < journal_slots_)
+        saved_tets_.push_back({t, records_[t], tet_flags_[t]});
+    }
+    void
+    save_vertex(const VertexId v)
+    {
+      if (v < journal_vertices_)
+        saved_vertices_.push_back({v, points_[v], vertex_tet_[v]});
+    }
   };
 } // namespace intact

@@ -1,0 +1,92 @@
+#include <intact/mesh/constraints.h>
+#include <intact/mesh/edge_ring.h>
+#include <intact/mesh/find_simplex.h>
+#include <intact/recovery/flip_23.h>
+#include <intact/recovery/remove_edge.h>
+#include <intact/recovery/remove_edge_recursively.h>
+
+#include <vector>
+
+namespace intact
+{
+  namespace
+  {
+    /// Local edge of t joining global vertices a and b (which it holds).
+    unsigned int
+    edge_of(const TetMesh &mesh, const TetId t, const VertexId a, const VertexId b)
+    {
+      return local_edge(mesh.local_index(t, a), mesh.local_index(t, b));
+    }
+
+    /// One 2-3 flip on a face a-b-p of the ring, or the removal of a
+    /// blocking edge a-p or b-p one level deeper; false, with the mesh
+    /// unchanged, if neither works.
+    bool
+    shrink_ring(TetMesh &mesh, const EdgeRing &ring, RecursiveRemovalLimits &limits, const unsigned int level)
+    {
+      const std::size_t n = ring.ring.size();
+      // Face u-v-ring[i] is the face of tets[i] opposite ring[i - 1].
+      for (std::size_t i = 0; i < n; ++i)
+        {
+          const TetId t = ring.tets[i];
+          const FaceRef f = make_face(t, mesh.local_index(t, ring.ring[(i + n - 1) % n]));
+          if (flip_23(mesh, f).status == FlipStatus::done)
+            {
+              --limits.flip_budget;
+              return true;
+            }
+        }
+      if (level == limits.max_level)
+        return false;
+      for (std::size_t i = 0; i < n; ++i)
+        for (const VertexId x : {ring.u, ring.v})
+          {
+            if (limits.flip_budget == 0 || limits.try_budget == 0)
+              return false;
+            // tets[i] holds x and ring[i]; a try that fails is rolled
+            // back, so the ring stays as collected.
+            mesh.begin_journal();
+            if (remove_edge_recursively(mesh, ring.tets[i], x, ring.ring[i], limits, level + 1))
+              {
+                mesh.end_journal();
+                return true;
+              }
+            mesh.rollback();
+          }
+      return false;
+    }
+  } // namespace
+
+  bool
+  remove_edge_recursively(TetMesh &mesh, TetId t, const VertexId a, const VertexId b,
+                          RecursiveRemovalLimits &limits, const unsigned int level)
+  {
+    if (limits.try_budget == 0)
+      return false;
+    --limits.try_budget;
+    std::vector<TetId> scratch;
+    for (unsigned int round = 0; limits.flip_budget > 0 && round <= 16; ++round)
+      {
+        if (t == invalid_tet)
+          {
+            t = find_edge_tet(mesh, a, b, scratch, true);
+            if (t == invalid_tet)
+              return find_edge_tet(mesh, a, b, scratch) == invalid_tet;
+          }
+        const unsigned int e = edge_of(mesh, t, a, b);
+        if (is_edge_constrained(mesh, t, e))
+          return false;
+        if (remove_edge(mesh, t, e).status == FlipStatus::done)
+          {
+            --limits.flip_budget;
+            return true;
+          }
+        EdgeRing ring;
+        if (collect_edge_ring(mesh, t, e, ring) != EdgeRingStatus::complete ||
+            !shrink_ring(mesh, ring, limits, level))
+          return false;
+        t = invalid_tet;
+      }
+    return false;
+  }
+} // namespace intact

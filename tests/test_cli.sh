@@ -36,12 +36,17 @@ expect 1 "unknown option" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --frob
 expect 1 "unknown output format" -- "$mesh" "$meshes/twisted_tower.off" -o x.vtk
 expect 1 "takes when-needed, always or never" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --planar-patches sometimes
 expect 1 "takes on or off" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --plane-flips maybe
-# part.off (CAD): the paper's route alone leaves Steiner points in its
-# planes and fails honestly; with planar patches it is recovered, and by
-# default (plane flips) too.
-expect 3 "no output written" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --plane-flips off --stats part.json
+expect 1 "takes when-needed, always or never" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --deep-flips sometimes
+# part.off (CAD): the paper's route alone, with plain flips, leaves Steiner
+# points in its planes and fails honestly; with deep flips the paper's
+# route finishes; with planar patches it is recovered, and by default
+# (plane flips) too.
+expect 3 "no output written" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --plane-flips off --deep-flips never --stats part.json
 no_file part.msh
 grep -q '"planar_patches": 0' part.json || { echo "FAIL: part.json does not say planar_patches 0"; fail=1; }
+expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --plane-flips off --deep-flips always --stats part.json
+grep -q '"deep_flips": 1' part.json || { echo "FAIL: part.json does not say deep_flips 1"; fail=1; }
+expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
 expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --plane-flips off --stats part.json
 grep -q '"planar_patches": 1' part.json || { echo "FAIL: part.json does not say planar_patches 1"; fail=1; }
 expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh

@@ -48,7 +48,11 @@ namespace
     "odedstein/boot.obj",
     // CAD models whose planes' edges are recovered by flips in the plane
     // with interior points (flip_in_plane(), session 8).
-    "cgal/oblong.off", "cgal/spool.off", "cgal/dragknob.off"};
+    "cgal/oblong.off", "cgal/spool.off", "cgal/dragknob.off",
+    // Recovered once a stuck edge is also flipped from its other end, and
+    // failures run again with deep flips (remove_edge_recursively(),
+    // session 9): hand.off by the first, joint.off by the second.
+    "cgal/hand.off", "cgal/joint.off"};
 
   /// Worst dihedral angles (degrees) that `refine_mesh()` reaches today on
   /// some models, where TetGen -pYq1.4 gets 3.1, 6.7, 6.4 and 7.5 (doc/quality.md):

@@ -53,6 +53,10 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
                         that cross them instead of Steiner points in the
                         plane; when-needed runs again with them only if
                         the recovery without them cannot finish
+  --deep-flips WHEN     when-needed (default), always or never: flips that
+                        first remove the edges blocking a flip, a few levels
+                        deep, taken back when they fail; when-needed runs
+                        again with them only if the runs without fail
   --plane-flips on|off  on (default): in the run with planar patches, an
                         edge inside a plane of the surface is recovered by
                         flips in that plane, each made possible by at most
@@ -141,6 +145,15 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                 a.options.planar_patches = v == "always"  ? intact::PlanarPatches::always
                                            : v == "never" ? intact::PlanarPatches::never
                                                           : intact::PlanarPatches::when_needed;
+              }
+            else if (arg == "--deep-flips")
+              {
+                const std::string v = value();
+                if (v != "when-needed" && v != "always" && v != "never")
+                  throw std::invalid_argument("--deep-flips takes when-needed, always or never, not '" + v + "'");
+                a.options.deep_flips = v == "always"  ? intact::DeepFlips::always
+                                       : v == "never" ? intact::DeepFlips::never
+                                                      : intact::DeepFlips::when_needed;
               }
             else if (arg == "--plane-flips")
               {

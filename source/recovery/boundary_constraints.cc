@@ -54,7 +54,7 @@ namespace intact
   BoundaryConstraints::add_steiner(const VertexId v, const SteinerKind kind, const std::uint32_t host)
   {
     const auto index = static_cast<std::uint32_t>(steiner.size());
-    steiner.push_back({v, kind, host, SteinerState::on_boundary});
+    steiner.push_back({v, kind, host, SteinerState::on_boundary, 0, 0});
     steiner_of_vertex[v] = index;
     return index;
   }

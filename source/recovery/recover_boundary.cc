@@ -47,6 +47,8 @@ namespace intact
       MissingConstraints after_flips;
       /// Whether Step 4 recovers planar patches (RecoveryOptions::planar_patches).
       bool planar_patches = false;
+      /// Whether Step 3 removes blocking edges recursively (RecoveryOptions::deep_flips).
+      bool deep_flips = false;
       /// Triangles missing after flips that lie in a planar region: a run
       /// without patches that fails is worth repeating with them only then.
       std::size_t planar_missing = 0;
@@ -165,6 +167,13 @@ namespace intact
           if (in_plane_first && r.status != EdgeRecovery::Status::recovered)
             recover_edge_by_flips(run.mesh, e[0], e[1]);
         }
+      // Deeper flips for what is left (remove_edge_recursively()): after
+      // the first pass, so that edges the plain flips recover take the
+      // same flips as without.
+      if (run.deep_flips)
+        for (const auto &e : m0.missing_edges)
+          if (find_edge_tet(run.mesh, e[0], e[1], run.scratch) == invalid_tet)
+            recover_edge_by_flips(run.mesh, e[0], e[1], 200, true);
       for (const std::size_t k : m0.missing_triangles)
         {
           const auto &t = run.surface.triangles[k];
@@ -593,21 +602,50 @@ namespace intact
     report.input_vertices = surface.points.size();
     report.input_triangles = surface.triangles.size();
     const auto start = Clock::now();
-    auto run = std::make_unique<Run>(Run{surface, options, report, {}, {}, {}, {}, {}, {}});
-    run->planar_patches = options.planar_patches == PlanarPatches::always;
-    run_pipeline(*run);
-    if (!report.success && options.planar_patches == PlanarPatches::when_needed && run->planar_missing > 0)
+    // The routes, in order, as (planar patches, deep flips); each later
+    // one runs from scratch only if those before failed, and the phase
+    // times add up.
+    std::vector<std::pair<bool, bool>> routes;
+    for (const bool deep : {false, true})
       {
-        // Again from scratch, with planar patches; the phase times add up.
-        const auto seconds = report.seconds;
-        report = RecoveryReport{};
-        report.input_vertices = surface.points.size();
-        report.input_triangles = surface.triangles.size();
-        report.seconds = seconds;
-        run = std::make_unique<Run>(Run{surface, options, report, {}, {}, {}, {}, {}, {}});
-        run->planar_patches = true;
-        run_pipeline(*run);
+        if ((deep && options.deep_flips == DeepFlips::never) || (!deep && options.deep_flips == DeepFlips::always))
+          continue;
+        // With deep flips the planar route first: it recovers joint.off,
+        // the paper's route hand.off (doc/recovery.md).
+        for (const bool planar : deep ? std::vector<bool>{true, false} : std::vector<bool>{false, true})
+          if ((planar || options.planar_patches != PlanarPatches::always) &&
+              (!planar || options.planar_patches != PlanarPatches::never))
+            routes.emplace_back(planar, deep);
       }
+    std::unique_ptr<Run> run;
+    // A planar route only helps if some missing triangle lies in a plane:
+    // when_needed skips it if the first run, the paper's, found none.
+    bool planar_useful = true;
+    for (const auto &[planar, deep] : routes)
+      {
+        if (planar && !planar_useful)
+          continue;
+        if (run)
+          {
+            const auto seconds = report.seconds;
+            const std::size_t runs = report.runs;
+            report = RecoveryReport{};
+            report.input_vertices = surface.points.size();
+            report.input_triangles = surface.triangles.size();
+            report.seconds = seconds;
+            report.runs = runs;
+          }
+        run = std::make_unique<Run>(Run{surface, options, report, {}, {}, {}, {}, {}, {}});
+        run->planar_patches = planar;
+        run->deep_flips = deep;
+        ++report.runs;
+        run_pipeline(*run);
+        if (report.success)
+          break;
+        if (report.runs == 1 && !planar && options.planar_patches == PlanarPatches::when_needed)
+          planar_useful = run->planar_missing > 0;
+      }
+    report.deep_flips = run->deep_flips ? 1 : 0;
     report.planar_patches = run->planar_patches ? 1 : 0;
     if (report.success)
       {
@@ -653,6 +691,8 @@ namespace intact
       {"faces_recovered_by_cavity", faces_recovered_by_cavity},
       {"cavity_points", cavity_points},
       {"planar_patches", planar_patches},
+      {"deep_flips", deep_flips},
+      {"runs", runs},
       {"suppression_attempts", suppression_attempts},
       {"boundary_steiner_points_remaining", boundary_steiner_points_remaining},
       {"interior_points", interior_points},

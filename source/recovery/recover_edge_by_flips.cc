@@ -3,10 +3,12 @@
 #include <intact/recovery/flip_23.h>
 #include <intact/recovery/recover_edge_by_flips.h>
 #include <intact/recovery/remove_edge.h>
+#include <intact/recovery/remove_edge_recursively.h>
 
 #include "mesh/orient_replacing.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace intact
 {
@@ -47,16 +49,52 @@ namespace intact
       return {};
     }
 
-    /// Tries to remove the edge of t between its local vertices a and b.
+    /**
+     * Tries to remove the edge of t between its local vertices a and b,
+     * directly, else recursively (remove_edge_recursively()), whose flips
+     * are taken back if the edge stays.
+     */
     bool
-    try_remove_edge(TetMesh &mesh, const TetId t, const unsigned int a, const unsigned int b)
+    try_remove_edge(TetMesh &mesh, const TetId t, const unsigned int a, const unsigned int b, const bool deep)
     {
-      return remove_edge(mesh, t, local_edge(a, b)).status == FlipStatus::done;
+      if (remove_edge(mesh, t, local_edge(a, b)).status == FlipStatus::done)
+        return true;
+      if (!deep)
+        return false;
+      RecursiveRemovalLimits limits;
+      if (getenv("DBG_LEVEL")) limits.max_level = atoi(getenv("DBG_LEVEL"));
+      if (getenv("DBG_TRIES")) limits.try_budget = atoi(getenv("DBG_TRIES"));
+      if (getenv("DBG_FLIPS")) limits.flip_budget = atoi(getenv("DBG_FLIPS"));
+      mesh.begin_journal();
+      const bool removed = remove_edge_recursively(mesh, t, mesh.vertex(t, a), mesh.vertex(t, b), limits);
+      if (removed)
+        mesh.end_journal();
+      else
+        mesh.rollback();
+      return removed;
     }
   } // namespace
+  EdgeRecovery
+  recover_edge_from(TetMesh &mesh, const VertexId u, const VertexId v, const unsigned int max_flips,
+                        const bool deep);
 
   EdgeRecovery
-  recover_edge_by_flips(TetMesh &mesh, const VertexId u, const VertexId v, const unsigned int max_flips)
+  recover_edge_by_flips(TetMesh &mesh, const VertexId u, const VertexId v, const unsigned int max_flips,
+                        const bool deep)
+  {
+    EdgeRecovery r = recover_edge_from(mesh, u, v, max_flips, deep);
+    if (r.status == EdgeRecovery::Status::stuck)
+      {
+        const unsigned int n = r.n_flips;
+        r = recover_edge_from(mesh, v, u, max_flips, deep);
+        r.n_flips += n;
+      }
+    return r;
+  }
+
+  EdgeRecovery
+  recover_edge_from(TetMesh &mesh, const VertexId u, const VertexId v, const unsigned int max_flips,
+                        const bool deep)
   {
     EdgeRecovery result;
     std::vector<TetId> star;
@@ -100,7 +138,7 @@ namespace intact
             for (unsigned int k = 0; k < 4; ++k)
               if (k != c.face && k != zero)
                 others[n++] = k;
-            progress = try_remove_edge(mesh, c.tet, others[0], others[1]);
+            progress = try_remove_edge(mesh, c.tet, others[0], others[1], deep);
           }
         else
           {
@@ -108,7 +146,7 @@ namespace intact
             for (unsigned int a = 0; a < 4 && !progress; ++a)
               for (unsigned int b = a + 1; b < 4 && !progress; ++b)
                 if (a != c.face && b != c.face)
-                  progress = try_remove_edge(mesh, c.tet, a, b);
+                  progress = try_remove_edge(mesh, c.tet, a, b, deep);
           }
         if (!progress)
           {

@@ -144,6 +144,7 @@ namespace intact
     // settle what they can, more only repeat the same refusals.
     constexpr unsigned int max_unlock_passes = 6;
     constexpr std::size_t max_points_to_remesh = 16;
+    constexpr unsigned int max_unlock_tries = 24, max_remesh_tries = 3;
     unsigned int unlock_passes = 0;
     for (unsigned int round = 0; round < max_rounds && !pending.empty(); ++round)
       {
@@ -196,11 +197,15 @@ namespace intact
               {
                 if (mesh.vertex_tet(v) == invalid_tet) // remeshed away with a neighbour's cavity
                   continue;
+                SteinerPoint &s = bc.steiner[bc.steiner_of_vertex.at(v)];
+                if (++s.unlock_tries > max_unlock_tries)
+                  continue;
                 std::vector<VertexId> removed;
                 const bool done = unlock_by_moving_neighbours(mesh, bc, v, solver) ||
                                   unlock_by_flips(mesh, v, solver, result.face_swaps) ||
                                   unlock_by_restarring(mesh, v, solver) ||
-                                  (remesh && remesh_locked_point(mesh, bc, v, removed));
+                                  (remesh && ++s.remesh_tries <= max_remesh_tries && bc.remesh_budget > 0 &&
+                                   (--bc.remesh_budget, remesh_locked_point(mesh, bc, v, removed)));
                 for (const VertexId x : removed)
                   bc.steiner[bc.steiner_of_vertex.at(x)].state = SteinerState::interior;
                 result.remeshed += !removed.empty();

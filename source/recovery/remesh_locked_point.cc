@@ -152,6 +152,11 @@ namespace intact
       // slower here (oblong.off's edge suppression 22 s -> 132 s with them).
       RecoveryOptions options;
       options.plane_flips = false;
+      // One cavity is tried per layer, and runs are many: no third and
+      // fourth route (corpus loop 206 s with them, part.off 125 s).
+      options.deep_flips = DeepFlips::never;
+      options.planar_patches = PlanarPatches::never;
+      options.suppression_retries = 0;
       BoundaryRecovery r;
       try
         {

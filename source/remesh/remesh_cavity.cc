@@ -156,6 +156,7 @@ namespace intact::remesh
       {
         RecoveryOptions recovery;
         recovery.remesh_locked_points = false; // a failed cavity grows: cheaper
+        recovery.deep_flips = DeepFlips::never; // likewise
         recovered = recover_boundary(c.surface, recovery);
       }
     catch (const Error &e)

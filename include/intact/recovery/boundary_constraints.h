@@ -82,6 +82,11 @@ namespace intact
     /// The input edge (index into BoundaryConstraints::edges) or triangle.
     std::uint32_t host;
     SteinerState state;
+    /// Times relocate_suppressed() has tried to unlock it (neighbours,
+    /// swaps, cavities), and to remesh its neighbourhood: both capped, as
+    /// more tries mostly repeat the same refusals (part.off tried each of
+    /// its last 20 points up to 300 times, before the caps).
+    unsigned int unlock_tries = 0, remesh_tries = 0;
   };
 
   struct BoundaryConstraints
@@ -102,6 +107,13 @@ namespace intact
     std::vector<SteinerPoint> steiner;
     /// Mesh vertex -> index into steiner.
     std::unordered_map<VertexId, std::uint32_t> steiner_of_vertex;
+    /**
+     * Neighbourhoods of locked points that relocate_suppressed() may still
+     * mesh again (remesh_locked_point(), a recovery each) in this
+     * suppression attempt.  A run that needs more fails anyway, slowly:
+     * part.off's first route spent 82 s in 188 of them and failed.
+     */
+    unsigned int remesh_budget = 48;
 
     static BoundaryConstraints
     from_surface(const SurfaceMesh &surface);

@@ -36,9 +36,24 @@ namespace intact
     always,
   };
 
+  /// When Step 3 also removes the edges that block a flip, a few levels
+  /// deep, with the flips of a failed try rolled back
+  /// (remove_edge_recursively()).
+  enum class DeepFlips
+  {
+    never,
+    /// Only if the runs without cannot finish: the recovery is run again
+    /// with them (planar route first, then the paper's).  Where the plain
+    /// flips finish, they leave fewer flips near the surface, and
+    /// suppression finishes faster (doc/recovery.md).
+    when_needed,
+    always,
+  };
+
   struct RecoveryOptions
   {
     PlanarPatches planar_patches = PlanarPatches::when_needed;
+    DeepFlips deep_flips = DeepFlips::when_needed;
     /**
      * Step 3 for edges inside a plane of the surface, in the route with
      * planar patches (see planar_patches): 2D flips of the plane's
@@ -94,6 +109,8 @@ namespace intact
     std::size_t faces_recovered_by_cavity = 0, cavity_points = 0;
     /// 1 if the run that produced this report recovered planar patches.
     std::size_t planar_patches = 0;
+    /// 1 if that run used deep flips (DeepFlips); the number of runs made.
+    std::size_t deep_flips = 0, runs = 0;
     /// Extra points of the equal-weight Cases I and II (§3.2.2).
     std::size_t equal_weight_points = 0;
     /// 1 if the first order finished; more if retries were needed.

@@ -41,9 +41,13 @@ namespace intact
    * Stops after @p max_flips flips or when no flip is possible, leaving the
    * mesh valid either way.
    *
+   * With @p deep, an edge that edge removal cannot remove at once is
+   * removed by remove_edge_recursively(), whose flips are rolled back
+   * (TetMesh's journal) when it fails.
+   *
    * @pre u and v are used vertices of a mesh closed by ghosts; the segment
    * lies inside the convex hull.
    */
   EdgeRecovery
-  recover_edge_by_flips(TetMesh &mesh, VertexId u, VertexId v, unsigned int max_flips = 200);
+  recover_edge_by_flips(TetMesh &mesh, VertexId u, VertexId v, unsigned int max_flips = 200, bool deep = false);
 } // namespace intact

@@ -108,6 +108,16 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
     return x;
   }
 
+  /// when-needed, always or never, for the options of that form.
+  template <typename When>
+  When
+  parse_when(const std::string &option, const std::string &v)
+  {
+    if (v != "when-needed" && v != "always" && v != "never")
+      throw std::invalid_argument(option + " takes when-needed, always or never, not '" + v + "'");
+    return v == "always" ? When::always : v == "never" ? When::never : When::when_needed;
+  }
+
   bool
   parse(int argc, char **argv, Arguments &a, std::string &error)
   {
@@ -138,23 +148,9 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                 a.options.steiner_order = v == "paper" ? intact::SteinerOrder::paper : intact::SteinerOrder::random;
               }
             else if (arg == "--planar-patches")
-              {
-                const std::string v = value();
-                if (v != "when-needed" && v != "always" && v != "never")
-                  throw std::invalid_argument("--planar-patches takes when-needed, always or never, not '" + v + "'");
-                a.options.planar_patches = v == "always"  ? intact::PlanarPatches::always
-                                           : v == "never" ? intact::PlanarPatches::never
-                                                          : intact::PlanarPatches::when_needed;
-              }
+              a.options.planar_patches = parse_when<intact::PlanarPatches>(arg, value());
             else if (arg == "--deep-flips")
-              {
-                const std::string v = value();
-                if (v != "when-needed" && v != "always" && v != "never")
-                  throw std::invalid_argument("--deep-flips takes when-needed, always or never, not '" + v + "'");
-                a.options.deep_flips = v == "always"  ? intact::DeepFlips::always
-                                       : v == "never" ? intact::DeepFlips::never
-                                                      : intact::DeepFlips::when_needed;
-              }
+              a.options.deep_flips = parse_when<intact::DeepFlips>(arg, value());
             else if (arg == "--plane-flips")
               {
                 const std::string v = value();

@@ -8,7 +8,6 @@
 #include "mesh/orient_replacing.h"
 
 #include <algorithm>
-#include <cstdlib>
 
 namespace intact
 {
@@ -62,9 +61,6 @@ namespace intact
       if (!deep)
         return false;
       RecursiveRemovalLimits limits;
-      if (getenv("DBG_LEVEL")) limits.max_level = atoi(getenv("DBG_LEVEL"));
-      if (getenv("DBG_TRIES")) limits.try_budget = atoi(getenv("DBG_TRIES"));
-      if (getenv("DBG_FLIPS")) limits.flip_budget = atoi(getenv("DBG_FLIPS"));
       mesh.begin_journal();
       const bool removed = remove_edge_recursively(mesh, t, mesh.vertex(t, a), mesh.vertex(t, b), limits);
       if (removed)
@@ -73,15 +69,80 @@ namespace intact
         mesh.rollback();
       return removed;
     }
+
+    /// The walk from u: flips away what the segment crosses first on leaving u.
+    EdgeRecovery
+    recover_edge_from(TetMesh &mesh, const VertexId u, const VertexId v, const unsigned int max_flips,
+                      const bool deep)
+    {
+      EdgeRecovery result;
+      std::vector<TetId> star;
+      while (true)
+        {
+          if (mark_edge_constrained(mesh, u, v, star))
+            {
+              result.status = EdgeRecovery::Status::recovered;
+              return result;
+            }
+          if (result.n_flips >= max_flips)
+            {
+              result.reason = "gave up after " + std::to_string(max_flips) + " flips";
+              return result;
+            }
+          const Crossing c = find_crossing(mesh, u, v, star);
+          if (c.tet == invalid_tet)
+            {
+              result.reason = "the segment leaves the convex hull";
+              result.status = EdgeRecovery::Status::blocked;
+              return result;
+            }
+          bool progress = false;
+          if (c.n_zero >= 2)
+            {
+              // v is on the line of an edge from u: the segment passes
+              // through the edge's other end, a vertex of the mesh.
+              result.status = EdgeRecovery::Status::blocked;
+              result.reason = "the segment passes through another vertex";
+              return result;
+            }
+          if (c.n_zero == 1)
+            {
+              // The segment runs inside the face of t opposite the zero-sign
+              // vertex, which holds u, and leaves it through that face's far
+              // edge: remove that edge.
+              unsigned int zero = 0;
+              while (zero == c.face || c.sign[zero] != 0)
+                ++zero;
+              unsigned int others[2], n = 0;
+              for (unsigned int k = 0; k < 4; ++k)
+                if (k != c.face && k != zero)
+                  others[n++] = k;
+              progress = try_remove_edge(mesh, c.tet, others[0], others[1], deep);
+            }
+          else
+            {
+              progress = flip_23(mesh, make_face(c.tet, c.face)).status == FlipStatus::done;
+              for (unsigned int a = 0; a < 4 && !progress; ++a)
+                for (unsigned int b = a + 1; b < 4 && !progress; ++b)
+                  if (a != c.face && b != c.face)
+                    progress = try_remove_edge(mesh, c.tet, a, b, deep);
+            }
+          if (!progress)
+            {
+              result.reason = "no flip removes the face or edge the segment crosses next";
+              return result;
+            }
+          ++result.n_flips;
+        }
+    }
   } // namespace
-  EdgeRecovery
-  recover_edge_from(TetMesh &mesh, const VertexId u, const VertexId v, const unsigned int max_flips,
-                        const bool deep);
 
   EdgeRecovery
   recover_edge_by_flips(TetMesh &mesh, const VertexId u, const VertexId v, const unsigned int max_flips,
                         const bool deep)
   {
+    // A walk stuck at u's end may go through from v's: the first crossings
+    // differ (hand.off is recovered so, doc/recovery.md).
     EdgeRecovery r = recover_edge_from(mesh, u, v, max_flips, deep);
     if (r.status == EdgeRecovery::Status::stuck)
       {
@@ -90,70 +151,5 @@ namespace intact
         r.n_flips += n;
       }
     return r;
-  }
-
-  EdgeRecovery
-  recover_edge_from(TetMesh &mesh, const VertexId u, const VertexId v, const unsigned int max_flips,
-                        const bool deep)
-  {
-    EdgeRecovery result;
-    std::vector<TetId> star;
-    while (true)
-      {
-        if (mark_edge_constrained(mesh, u, v, star))
-          {
-            result.status = EdgeRecovery::Status::recovered;
-            return result;
-          }
-        if (result.n_flips >= max_flips)
-          {
-            result.reason = "gave up after " + std::to_string(max_flips) + " flips";
-            return result;
-          }
-        const Crossing c = find_crossing(mesh, u, v, star);
-        if (c.tet == invalid_tet)
-          {
-            result.reason = "the segment leaves the convex hull";
-            result.status = EdgeRecovery::Status::blocked;
-            return result;
-          }
-        bool progress = false;
-        if (c.n_zero >= 2)
-          {
-            // v is on the line of an edge from u: the segment passes
-            // through the edge's other end, a vertex of the mesh.
-            result.status = EdgeRecovery::Status::blocked;
-            result.reason = "the segment passes through another vertex";
-            return result;
-          }
-        if (c.n_zero == 1)
-          {
-            // The segment runs inside the face of t opposite the zero-sign
-            // vertex, which holds u, and leaves it through that face's far
-            // edge: remove that edge.
-            unsigned int zero = 0;
-            while (zero == c.face || c.sign[zero] != 0)
-              ++zero;
-            unsigned int others[2], n = 0;
-            for (unsigned int k = 0; k < 4; ++k)
-              if (k != c.face && k != zero)
-                others[n++] = k;
-            progress = try_remove_edge(mesh, c.tet, others[0], others[1], deep);
-          }
-        else
-          {
-            progress = flip_23(mesh, make_face(c.tet, c.face)).status == FlipStatus::done;
-            for (unsigned int a = 0; a < 4 && !progress; ++a)
-              for (unsigned int b = a + 1; b < 4 && !progress; ++b)
-                if (a != c.face && b != c.face)
-                  progress = try_remove_edge(mesh, c.tet, a, b, deep);
-          }
-        if (!progress)
-          {
-            result.reason = "no flip removes the face or edge the segment crosses next";
-            return result;
-          }
-        ++result.n_flips;
-      }
   }
 } // namespace intact

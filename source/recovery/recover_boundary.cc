@@ -49,6 +49,8 @@ namespace intact
       bool planar_patches = false;
       /// Whether Step 3 removes blocking edges recursively (RecoveryOptions::deep_flips).
       bool deep_flips = false;
+      /// The run stopped after its flips for the planar route (planar_route_at).
+      bool skipped_to_planar = false;
       /// Triangles missing after flips that lie in a planar region: a run
       /// without patches that fails is worth repeating with them only then.
       std::size_t planar_missing = 0;
@@ -340,6 +342,7 @@ namespace intact
         {
           run.report.failures.push_back(std::to_string(run.report.planar_edges_missing_after_flips) +
                                         " edges inside planes are missing after flips: the planar route");
+          run.skipped_to_planar = true;
           return false;
         }
       recover_edges(run, now);
@@ -593,6 +596,29 @@ namespace intact
     }
   } // namespace
 
+  namespace
+  {
+    /// The routes in the order tried, as (planar patches, deep flips).
+    std::vector<std::pair<bool, bool>>
+    routes_to_try(const RecoveryOptions &options)
+    {
+      std::vector<std::pair<bool, bool>> routes;
+      for (const bool deep : {false, true})
+        {
+          if ((deep && options.deep_flips == DeepFlips::never) || (!deep && options.deep_flips == DeepFlips::always))
+            continue;
+          // With deep flips the planar route first: the paper's route,
+          // which would stop at once for the planar one on CAD models
+          // (planar_route_at), is then for the rest (boot.obj).
+          for (const bool planar : deep ? std::vector<bool>{true, false} : std::vector<bool>{false, true})
+            if ((planar || options.planar_patches != PlanarPatches::always) &&
+                (!planar || options.planar_patches != PlanarPatches::never))
+              routes.emplace_back(planar, deep);
+        }
+      return routes;
+    }
+  } // namespace
+
   BoundaryRecovery
   recover_boundary(const SurfaceMesh &surface, const RecoveryOptions &options)
   {
@@ -602,31 +628,24 @@ namespace intact
     report.input_vertices = surface.points.size();
     report.input_triangles = surface.triangles.size();
     const auto start = Clock::now();
-    // The routes, in order, as (planar patches, deep flips); each later
-    // one runs from scratch only if those before failed, and the phase
+    // Each route runs from scratch only if those before failed; the phase
     // times add up.
-    std::vector<std::pair<bool, bool>> routes;
-    for (const bool deep : {false, true})
-      {
-        if ((deep && options.deep_flips == DeepFlips::never) || (!deep && options.deep_flips == DeepFlips::always))
-          continue;
-        // With deep flips the planar route first: it recovers joint.off,
-        // the paper's route hand.off (doc/recovery.md).
-        for (const bool planar : deep ? std::vector<bool>{true, false} : std::vector<bool>{false, true})
-          if ((planar || options.planar_patches != PlanarPatches::always) &&
-              (!planar || options.planar_patches != PlanarPatches::never))
-            routes.emplace_back(planar, deep);
-      }
+    const std::vector<std::pair<bool, bool>> routes = routes_to_try(options);
     std::unique_ptr<Run> run;
     // A planar route only helps if some missing triangle lies in a plane:
     // when_needed skips it if the first run, the paper's, found none.
     bool planar_useful = true;
+    // The failure to report: that of the last run that did not merely
+    // stop for the planar route (whose run came before, with deep flips).
+    RecoveryReport failed;
     for (const auto &[planar, deep] : routes)
       {
         if (planar && !planar_useful)
           continue;
         if (run)
           {
+            if (!run->skipped_to_planar || failed.failures.empty())
+              failed = report;
             const auto seconds = report.seconds;
             const std::size_t runs = report.runs;
             report = RecoveryReport{};
@@ -638,6 +657,8 @@ namespace intact
         run = std::make_unique<Run>(Run{surface, options, report, {}, {}, {}, {}, {}, {}});
         run->planar_patches = planar;
         run->deep_flips = deep;
+        report.planar_patches = planar ? 1 : 0;
+        report.deep_flips = deep ? 1 : 0;
         ++report.runs;
         run_pipeline(*run);
         if (report.success)
@@ -645,8 +666,14 @@ namespace intact
         if (report.runs == 1 && !planar && options.planar_patches == PlanarPatches::when_needed)
           planar_useful = run->planar_missing > 0;
       }
-    report.deep_flips = run->deep_flips ? 1 : 0;
-    report.planar_patches = run->planar_patches ? 1 : 0;
+    if (!report.success && run->skipped_to_planar && !failed.failures.empty())
+      {
+        const auto seconds = report.seconds;
+        const std::size_t runs = report.runs;
+        report = std::move(failed);
+        report.seconds = seconds;
+        report.runs = runs;
+      }
     if (report.success)
       {
         number_regions(run->mesh, run->bc, surface, run->tet_region);

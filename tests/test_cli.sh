@@ -52,11 +52,11 @@ grep -q '"planar_patches": 1' part.json || { echo "FAIL: part.json does not say 
 expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
 expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --stats part.json
 expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
-# oblong.off: the paper's route misses 40 or more edges inside planes after
+# oblong.off: the paper's route misses 36 or more edges inside planes after
 # its flips, so by default the planar route runs at once, and finishes.
 expect 3 "no output written" -- "$mesh" "$corpus/cgal/oblong.off" -o oblong.msh --planar-patches never --stats oblong.json
-python3 -c "import json,sys; sys.exit(json.load(open('oblong.json'))['planar_edges_missing_after_flips'] < 40)" ||
-  { echo "FAIL: oblong.json should count 40 or more planar edges missing after flips"; fail=1; }
+python3 -c "import json,sys; sys.exit(json.load(open('oblong.json'))['planar_edges_missing_after_flips'] < 36)" ||
+  { echo "FAIL: oblong.json should count 36 or more planar edges missing after flips"; fail=1; }
 expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/oblong.off" -o oblong.msh --stats oblong.json
 grep -q '"planar_patches": 1' oblong.json || { echo "FAIL: oblong.json does not say planar_patches 1"; fail=1; }
 grep -q '"boundary_steiner_points_remaining": 0' oblong.json || { echo "FAIL: oblong kept boundary Steiner points"; fail=1; }

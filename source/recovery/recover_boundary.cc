@@ -314,7 +314,7 @@ namespace intact
 
     /// Planar edges missing after the paper's flips from which the paper's
     /// route is skipped for the planar one (PlanarPatches::when_needed).
-    constexpr std::size_t planar_route_at = 40;
+    constexpr std::size_t planar_route_at = 36;
 
     /// Step 4: Steiner points on the edges, then on the triangles still missing.
     bool
@@ -335,7 +335,8 @@ namespace intact
       // So many edges missing inside planes that the paper's route, which
       // puts Steiner points in them, has never finished on the corpus
       // (the most it finished with is 34, pipe.off; the planar route's
-      // models start at 40): straight to the planar route, which would
+      // models start at 37, dragknob.off, since the flips from both
+      // ends, at 40 before): straight to the planar route, which would
       // otherwise run after a slow failure (oblong.off: 11.7 s).
       if (!run.planar_patches && run.options.planar_patches == PlanarPatches::when_needed &&
           run.report.planar_edges_missing_after_flips >= planar_route_at && run.planar_missing > 0)

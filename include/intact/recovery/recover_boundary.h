@@ -28,7 +28,7 @@ namespace intact
     /// Only if the paper's route cannot finish: the whole recovery is run
     /// again with patches.  Where both finish, the paper's route meshes
     /// boxes and cubes better (one interior point at the centre, not one
-    /// per patch).  With 40 or more edges inside planes missing after the
+    /// per patch).  With 36 or more edges inside planes missing after the
     /// paper's flips, its route stops there and the planar one runs: it
     /// has never finished so on the corpus (doc/recovery.md).
     when_needed,

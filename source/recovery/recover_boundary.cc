@@ -639,6 +639,13 @@ namespace intact
     // The failure to report: that of the last run that did not merely
     // stop for the planar route (whose run came before, with deep flips).
     RecoveryReport failed;
+    // Another run's report in place of this one, with the phase times and
+    // the count of runs kept.
+    auto replace_report = [&report](RecoveryReport next) {
+      next.seconds = std::move(report.seconds);
+      next.runs = report.runs;
+      report = std::move(next);
+    };
     for (const auto &[planar, deep] : routes)
       {
         if (planar && !planar_useful)
@@ -647,13 +654,10 @@ namespace intact
           {
             if (!run->skipped_to_planar || failed.failures.empty())
               failed = report;
-            const auto seconds = report.seconds;
-            const std::size_t runs = report.runs;
-            report = RecoveryReport{};
-            report.input_vertices = surface.points.size();
-            report.input_triangles = surface.triangles.size();
-            report.seconds = seconds;
-            report.runs = runs;
+            RecoveryReport fresh;
+            fresh.input_vertices = surface.points.size();
+            fresh.input_triangles = surface.triangles.size();
+            replace_report(std::move(fresh));
           }
         run = std::make_unique<Run>(Run{surface, options, report, {}, {}, {}, {}, {}, {}});
         run->planar_patches = planar;
@@ -668,13 +672,7 @@ namespace intact
           planar_useful = run->planar_missing > 0;
       }
     if (!report.success && run->skipped_to_planar && !failed.failures.empty())
-      {
-        const auto seconds = report.seconds;
-        const std::size_t runs = report.runs;
-        report = std::move(failed);
-        report.seconds = seconds;
-        report.runs = runs;
-      }
+      replace_report(std::move(failed));
     if (report.success)
       {
         number_regions(run->mesh, run->bc, surface, run->tet_region);

@@ -11,13 +11,6 @@ namespace intact
 {
   namespace
   {
-    /// Local edge of t joining global vertices a and b (which it holds).
-    unsigned int
-    edge_of(const TetMesh &mesh, const TetId t, const VertexId a, const VertexId b)
-    {
-      return local_edge(mesh.local_index(t, a), mesh.local_index(t, b));
-    }
-
     /// One 2-3 flip on a face a-b-p of the ring, or the removal of a
     /// blocking edge a-p or b-p one level deeper; false, with the mesh
     /// unchanged, if neither works.
@@ -73,7 +66,7 @@ namespace intact
             if (t == invalid_tet)
               return find_edge_tet(mesh, a, b, scratch) == invalid_tet;
           }
-        const unsigned int e = edge_of(mesh, t, a, b);
+        const unsigned int e = local_edge(mesh.local_index(t, a), mesh.local_index(t, b));
         if (is_edge_constrained(mesh, t, e))
           return false;
         if (remove_edge(mesh, t, e).status == FlipStatus::done)

@@ -30,6 +30,7 @@ add_library(intact SHARED
   recovery/remove_edge_recursively.cc
   recovery/find_missing_constraints.cc
   recovery/recover_edge_by_flips.cc
+  recovery/recover_edge_by_volume_point.cc
   recovery/recover_face_by_flips.cc
   recovery/recover_edge_in_plane.cc
   recovery/recover_segment.cc

@@ -37,18 +37,24 @@ expect 1 "unknown output format" -- "$mesh" "$meshes/twisted_tower.off" -o x.vtk
 expect 1 "takes when-needed, always or never" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --planar-patches sometimes
 expect 1 "takes on or off" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --plane-flips maybe
 expect 1 "takes when-needed, always or never" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --deep-flips sometimes
-# part.off (CAD): the paper's route alone, with plain flips, leaves Steiner
-# points in its planes and fails honestly; with deep flips the paper's
-# route finishes; with planar patches it is recovered, and by default
-# (plane flips) too.
-expect 3 "no output written" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --plane-flips off --deep-flips never --stats part.json
+expect 1 "takes on or off" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --volume-points maybe
+# part.off (CAD): the paper's route alone, with plain flips and no volume
+# points, leaves Steiner points in its planes and fails honestly; with deep
+# flips the paper's route finishes; with planar patches it is recovered;
+# with volume points (the default) the paper's route finishes at once.
+expect 3 "no output written" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --plane-flips off --deep-flips never --volume-points off --stats part.json
 no_file part.msh
 grep -q '"planar_patches": 0' part.json || { echo "FAIL: part.json does not say planar_patches 0"; fail=1; }
-expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --plane-flips off --deep-flips always --stats part.json
+grep -q '"volume_points": 0' part.json || { echo "FAIL: part.json does not say volume_points 0"; fail=1; }
+expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --plane-flips off --deep-flips always --volume-points off --stats part.json
 grep -q '"deep_flips": 1' part.json || { echo "FAIL: part.json does not say deep_flips 1"; fail=1; }
 expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
-expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --plane-flips off --stats part.json
+expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --plane-flips off --volume-points off --stats part.json
 grep -q '"planar_patches": 1' part.json || { echo "FAIL: part.json does not say planar_patches 1"; fail=1; }
+expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
+expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --deep-flips never --stats part.json
+python3 -c "import json,sys; d=json.load(open('part.json')); sys.exit(not (d['volume_points'] > 0 and d['runs'] == 1 and d['planar_patches'] == 0))" ||
+  { echo "FAIL: part.json should say volume points > 0 in one run of the paper's route"; fail=1; }
 expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
 expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --stats part.json
 expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh

@@ -52,7 +52,10 @@ namespace
     // Recovered once a stuck edge is also flipped from its other end, and
     // failures run again with deep flips (remove_edge_recursively(),
     // session 9): hand.off by the first, joint.off by the second.
-    "cgal/hand.off", "cgal/joint.off"};
+    "cgal/hand.off", "cgal/joint.off",
+    // Recovered once flips are tried again around one interior point near
+    // each stuck edge (recover_edge_by_volume_point(), session 10).
+    "cgal/anchor.off"};
 
   /// Worst dihedral angles (degrees) that `refine_mesh()` reaches today on
   /// some models, where TetGen -pYq1.4 gets 3.1, 6.7, 6.4 and 7.5 (doc/quality.md):

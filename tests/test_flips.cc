@@ -12,6 +12,8 @@
 #include <intact/recovery/flip_32.h>
 #include <intact/recovery/remove_edge.h>
 #include <intact/recovery/remove_edge_recursively.h>
+#include <intact/recovery/recover_edge_by_flips.h>
+#include <intact/recovery/recover_edge_by_volume_point.h>
 #include <intact/mesh/find_simplex.h>
 
 #include <boost/test/unit_test.hpp>
@@ -363,4 +365,61 @@ BOOST_AUTO_TEST_CASE(recursive_removal_takes_edges_that_one_removal_cannot)
   BOOST_TEST(refused > 10);
   require_valid(mesh);
   BOOST_TEST(testing::euler_characteristic(mesh) == 1);
+}
+
+BOOST_AUTO_TEST_CASE(volume_points_recover_edges_that_flips_cannot)
+{
+  // Random segments across a perturbed grid: many are stuck for flips
+  // (rings that no n -> 2n - 4 step can triangulate).  One interior point
+  // near a stuck segment, then flips, recovers some; a failed try leaves
+  // the mesh as it was, and a success keeps the segments recovered before.
+  std::vector<Point3> points = testing::grid_points(6, 6, 6);
+  std::mt19937 g(7);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  for (auto &p : points)
+    for (double &x : p)
+      x += jitter(g);
+  DelaunayResult d = delaunay_tetrahedralize(points);
+  TetMesh &mesh = d.mesh;
+  InsertWorkspace workspace;
+  std::vector<TetId> scratch;
+  std::vector<std::array<VertexId, 2>> kept;
+  int stuck = 0, recovered = 0;
+  for (int trial = 0; trial < 400; ++trial)
+    {
+      const VertexId u = g() % points.size(), v = g() % points.size();
+      if (u == v || find_edge_tet(mesh, u, v, scratch) != invalid_tet)
+        continue;
+      const EdgeRecovery flips = recover_edge_by_flips(mesh, u, v, 200);
+      if (flips.status == EdgeRecovery::Status::recovered)
+        {
+          kept.push_back({u, v});
+          continue;
+        }
+      if (flips.status != EdgeRecovery::Status::stuck)
+        continue;
+      ++stuck;
+      const MeshImage before(mesh);
+      const std::size_t n_vertices = mesh.n_vertices();
+      const VolumePointRecovery r = recover_edge_by_volume_point(mesh, u, v, {}, workspace);
+      if (!r.recovered)
+        {
+          BOOST_REQUIRE((MeshImage(mesh) == before));
+          BOOST_REQUIRE(mesh.n_vertices() == n_vertices);
+          continue;
+        }
+      ++recovered;
+      BOOST_REQUIRE(mesh.n_vertices() == n_vertices + 1);
+      BOOST_REQUIRE(r.point == n_vertices);
+      BOOST_REQUIRE(find_edge_tet(mesh, u, v, scratch) != invalid_tet);
+      require_valid(mesh);
+      for (const auto &e : kept)
+        BOOST_REQUIRE(find_edge_tet(mesh, e[0], e[1], scratch) != invalid_tet);
+      kept.push_back({u, v});
+    }
+  BOOST_TEST_MESSAGE("stuck " << stuck << ", recovered by a volume point " << recovered);
+  BOOST_TEST(stuck > 10);
+  BOOST_TEST(recovered > 0);
+  BOOST_TEST(recovered < stuck);
+  require_valid(mesh);
 }

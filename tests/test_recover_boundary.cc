@@ -108,20 +108,28 @@ BOOST_AUTO_TEST_CASE(corpus_models)
 BOOST_AUTO_TEST_CASE(twisted_tower)
 {
   const SurfaceMesh s = read_off(std::string(INTACT_MESHES_DIR) + "/twisted_tower.off");
-  for (const SteinerOrder order : {SteinerOrder::paper, SteinerOrder::random})
-    {
-      RecoveryOptions options;
-      options.steiner_order = order;
-      const BoundaryRecovery r = recover_boundary(s, options);
-      BOOST_TEST_MESSAGE(r.report.to_json());
-      BOOST_TEST_REQUIRE(r.report.success);
-      testing::check_recovered_mesh(s, r.mesh);
-      BOOST_TEST(r.report.steiner_points_on_edges > 0u);
-      // Each Steiner point ended inside, or left the mesh (collapsed).
-      BOOST_TEST(r.report.interior_points + r.report.collapsed_points <=
-                 r.report.steiner_points_on_edges + r.report.steiner_points_on_faces);
-      BOOST_TEST(r.report.interior_points > 0u);
-    }
+  for (const bool volume_points : {false, true})
+    for (const SteinerOrder order : {SteinerOrder::paper, SteinerOrder::random})
+      BOOST_TEST_CONTEXT("volume points " << volume_points << ", order " << int(order))
+      {
+        RecoveryOptions options;
+        options.steiner_order = order;
+        options.volume_points = volume_points;
+        const BoundaryRecovery r = recover_boundary(s, options);
+        BOOST_TEST_MESSAGE(r.report.to_json());
+        BOOST_TEST_REQUIRE(r.report.success);
+        testing::check_recovered_mesh(s, r.mesh);
+        BOOST_TEST(r.report.steiner_points_on_edges > 0u);
+        // Each Steiner point ended inside, or left the mesh (collapsed),
+        // and each volume point stayed inside.
+        BOOST_TEST(r.report.interior_points + r.report.collapsed_points <=
+                   r.report.steiner_points_on_edges + r.report.steiner_points_on_faces + r.report.volume_points);
+        BOOST_TEST(r.report.interior_points > 0u);
+        if (!volume_points)
+          BOOST_TEST(r.report.volume_points == 0u);
+        else
+          BOOST_TEST(r.report.missing_edges_after_volume_points < r.report.missing_edges_after_flips);
+      }
 }
 
 // Nested shells: two regions by default, a hollow with a hole point, and a

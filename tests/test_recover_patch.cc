@@ -252,6 +252,7 @@ BOOST_AUTO_TEST_CASE(a_cube_keeps_the_papers_route_unless_asked)
   s.tags.assign(s.triangles.size(), 0);
   RecoveryOptions paper_options;
   paper_options.plane_flips = false;
+  paper_options.volume_points = false; // else one interior point takes the diagonals, and no face is left for patches
   const BoundaryRecovery paper = recover_boundary(s, paper_options);
   BOOST_TEST_REQUIRE(paper.report.success, paper.report.to_json());
   BOOST_TEST(paper.report.planar_patches == 0u);

@@ -56,9 +56,9 @@ namespace
   }
 
   VolumeMesh
-  recovered(const SurfaceMesh &s)
+  recovered(const SurfaceMesh &s, const RecoveryOptions &options = {})
   {
-    BoundaryRecovery r = recover_boundary(s);
+    BoundaryRecovery r = recover_boundary(s, options);
     BOOST_REQUIRE(r.report.success);
     return r.mesh;
   }
@@ -154,7 +154,11 @@ BOOST_AUTO_TEST_CASE(nested_regions_keep_their_volumes)
 BOOST_AUTO_TEST_CASE(twisted_tower_quality_rises)
 {
   const SurfaceMesh s = read_off(INTACT_MESHES_DIR "/twisted_tower.off");
-  VolumeMesh m = recovered(s);
+  // The paper's recovery, whose Steiner points leave slivers: with volume
+  // points the tower starts near 17 degrees, and there is nothing to repair.
+  RecoveryOptions paper;
+  paper.volume_points = false;
+  VolumeMesh m = recovered(s, paper);
   const QualityStatistics before = measure_quality(m.points, m.tets);
   const MeshRefinementReport r = refine_mesh(s, m);
   testing::check_recovered_mesh(s, m);

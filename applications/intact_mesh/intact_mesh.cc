@@ -62,6 +62,10 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
                         flips in that plane, each made possible by at most
                         one new interior point per side, before any Steiner
                         point goes into the plane
+  --volume-points on|off
+                        on (default): an edge flips leave missing is tried
+                        with one interior Steiner point near it, then flips,
+                        before points go on the edge
   --hole X,Y,Z          a point inside a cell to leave empty (repeatable)
   --region X,Y,Z,ID     the region holding the point gets id ID (>= 1) as its
                         physical volume / material id; regions not named
@@ -118,6 +122,15 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
     return v == "always" ? When::always : v == "never" ? When::never : When::when_needed;
   }
 
+  /// on or off, for the options of that form.
+  bool
+  parse_on_off(const std::string &option, const std::string &v)
+  {
+    if (v != "on" && v != "off")
+      throw std::invalid_argument(option + " takes on or off, not '" + v + "'");
+    return v == "on";
+  }
+
   bool
   parse(int argc, char **argv, Arguments &a, std::string &error)
   {
@@ -152,12 +165,9 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
             else if (arg == "--deep-flips")
               a.options.deep_flips = parse_when<intact::DeepFlips>(arg, value());
             else if (arg == "--plane-flips")
-              {
-                const std::string v = value();
-                if (v != "on" && v != "off")
-                  throw std::invalid_argument("--plane-flips takes on or off, not '" + v + "'");
-                a.options.plane_flips = v == "on";
-              }
+              a.options.plane_flips = parse_on_off(arg, value());
+            else if (arg == "--volume-points")
+              a.options.volume_points = parse_on_off(arg, value());
             else if (arg == "--hole")
               {
                 const std::string v = value();
@@ -230,7 +240,8 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
     std::fprintf(stderr,
                  "intact-mesh: %s\n"
                  "  input              %zu vertices, %zu triangles\n"
-                 "  missing            edges %zu -> %zu after flips, faces %zu -> %zu after flips\n"
+                 "  missing            edges %zu -> %zu after flips -> %zu after %zu volume points,\n"
+                 "                     faces %zu -> %zu after flips -> %zu\n"
                  "  Steiner points     %zu on edges (max %zu per edge), %zu on faces (max %zu per face)\n"
                  "  suppression        %zu iterations, %zu locked, relocated %zu by Laplacian, %zu by LP\n"
                  "  locked points      %zu face swaps, %zu collapsed onto a neighbour, %zu attempt(s)\n"
@@ -238,8 +249,9 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                  "  output             %zu tets, %zu points (%zu interior), %zu regions\n"
                  "  time               %.3f s\n",
                  r.success ? "boundary recovered" : "FAILED", r.input_vertices, r.input_triangles,
-                 r.missing_edges_after_delaunay, r.missing_edges_after_flips, r.missing_faces_after_delaunay,
-                 r.missing_faces_after_flips, r.steiner_points_on_edges, r.max_steiner_per_edge,
+                 r.missing_edges_after_delaunay, r.missing_edges_after_flips, r.missing_edges_after_volume_points,
+                 r.volume_points, r.missing_faces_after_delaunay, r.missing_faces_after_flips,
+                 r.missing_faces_after_volume_points, r.steiner_points_on_edges, r.max_steiner_per_edge,
                  r.steiner_points_on_faces, r.max_steiner_per_face, r.suppression_iterations, r.locked_points,
                  r.relocations_laplacian, r.relocations_lp, r.face_swaps, r.collapsed_points, r.suppression_attempts,
                  r.boundary_steiner_points_remaining, r.tets, r.points,

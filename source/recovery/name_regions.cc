@@ -9,25 +9,6 @@
 
 namespace intact
 {
-  namespace
-  {
-    /// True when @p p lies on the closed triangle @p t (exact).
-    bool
-    on_triangle(const SurfaceMesh &surface, const std::array<VertexId, 3> &t, const Point3 &p)
-    {
-      const Point3 &a = surface.points[t[0]], &b = surface.points[t[1]], &c = surface.points[t[2]];
-      if (orient3d(a, b, c, p) != 0)
-        return false;
-      const unsigned int drop = non_degenerate_drop(a, b, c);
-      if (drop > 2)
-        return false; // a degenerate triangle bounds nothing (validation refuses them)
-      const Point3 A = drop_coordinate(a, drop), B = drop_coordinate(b, drop), C = drop_coordinate(c, drop),
-                   P = drop_coordinate(p, drop);
-      const int s1 = orient2d(A, B, P), s2 = orient2d(B, C, P), s3 = orient2d(C, A, P);
-      return (s1 >= 0 && s2 >= 0 && s3 >= 0) || (s1 <= 0 && s2 <= 0 && s3 <= 0);
-    }
-  } // namespace
-
   void
   name_regions(VolumeMesh &mesh, const SurfaceMesh &surface, const std::vector<RegionMarker> &points)
   {
@@ -43,7 +24,8 @@ namespace intact
         if (r.id < 1)
           throw RegionMarkerError(i, r.point, "gives the id " + std::to_string(r.id) + ": region ids start at 1");
         for (std::size_t k = 0; k < surface.triangles.size(); ++k)
-          if (on_triangle(surface, surface.triangles[k], r.point))
+          if (const auto &t = surface.triangles[k];
+              on_closed_triangle(surface.points[t[0]], surface.points[t[1]], surface.points[t[2]], r.point))
             throw RegionMarkerError(i, r.point, "lies on input triangle " + std::to_string(k) + ": it names no single region");
         const MeshLocation where = locator.locate(r.point);
         if (!where.inside)

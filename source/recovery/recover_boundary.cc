@@ -7,6 +7,7 @@
 #include <intact/recovery/name_regions.h>
 #include <intact/recovery/recover_boundary.h>
 #include <intact/recovery/recover_edge_by_flips.h>
+#include <intact/recovery/recover_edge_by_volume_point.h>
 #include <intact/recovery/recover_edge_in_plane.h>
 #include <intact/recovery/recover_face_by_flips.h>
 #include <intact/recovery/equal_weight_point.h>
@@ -54,6 +55,8 @@ namespace intact
       /// Triangles missing after flips that lie in a planar region: a run
       /// without patches that fails is worth repeating with them only then.
       std::size_t planar_missing = 0;
+      /// Of the edges missing after the flips (before volume points), those inside planes.
+      std::size_t planar_edges_missing_after_flips = 0;
       /// The suppression order of this attempt.
       SteinerOrder order = SteinerOrder::paper;
       std::uint32_t seed = 1;
@@ -131,6 +134,23 @@ namespace intact
       return orient3d(p[t[0]], p[t[1]], p[t[2]], p[apex]) == 0;
     }
 
+    /// Step 3, beyond the paper: one interior point near each edge the
+    /// flips left missing (recover_edge_by_volume_point()).
+    void
+    recover_by_volume_points(Run &run, const MissingConstraints &m0)
+    {
+      std::vector<std::array<Point3, 3>> forbidden;
+      for (const std::size_t k : m0.missing_triangles)
+        {
+          const auto &t = run.surface.triangles[k];
+          forbidden.push_back({run.surface.points[t[0]], run.surface.points[t[1]], run.surface.points[t[2]]});
+        }
+      for (const auto &e : m0.missing_edges)
+        if (find_edge_tet(run.mesh, e[0], e[1], run.scratch) == invalid_tet)
+          run.report.volume_points +=
+            recover_edge_by_volume_point(run.mesh, e[0], e[1], forbidden, run.workspace).recovered ? 1 : 0;
+    }
+
     /// Steps 2-3: Delaunay of the points, then flips.
     void
     delaunay_and_flips(Run &run)
@@ -176,14 +196,30 @@ namespace intact
         for (const auto &e : m0.missing_edges)
           if (find_edge_tet(run.mesh, e[0], e[1], run.scratch) == invalid_tet)
             recover_edge_by_flips(run.mesh, e[0], e[1], 200, true);
+      const auto recover_faces = [&] {
+        for (const std::size_t k : m0.missing_triangles)
+          if (const auto &t = run.surface.triangles[k]; find_face(run.mesh, t[0], t[1], t[2], run.scratch) == invalid_face)
+            recover_face_by_flips(run.mesh, t[0], t[1], t[2]);
+      };
+      recover_faces();
+      // The paper's Table 2 counts, before the volume points.
+      for (const auto &e : m0.missing_edges)
+        if (find_edge_tet(run.mesh, e[0], e[1], run.scratch) == invalid_tet)
+          {
+            ++run.report.missing_edges_after_flips;
+            run.planar_edges_missing_after_flips += is_planar_edge(run, run.bc.edge_index(e[0], e[1])) ? 1 : 0;
+          }
       for (const std::size_t k : m0.missing_triangles)
+        if (const auto &t = run.surface.triangles[k]; find_face(run.mesh, t[0], t[1], t[2], run.scratch) == invalid_face)
+          ++run.report.missing_faces_after_flips;
+      if (run.options.volume_points && run.report.missing_edges_after_flips > 0)
         {
-          const auto &t = run.surface.triangles[k];
-          recover_face_by_flips(run.mesh, t[0], t[1], t[2]);
+          recover_by_volume_points(run, m0);
+          recover_faces();
         }
       run.after_flips = find_missing_constraints(run.mesh, run.surface, true);
-      run.report.missing_edges_after_flips = run.after_flips.missing_edges.size();
-      run.report.missing_faces_after_flips = run.after_flips.missing_triangles.size();
+      run.report.missing_edges_after_volume_points = run.after_flips.missing_edges.size();
+      run.report.missing_faces_after_volume_points = run.after_flips.missing_triangles.size();
       run.phase_done("flips");
     }
 
@@ -330,8 +366,7 @@ namespace intact
         }
       for (const std::size_t k : run.after_flips.missing_triangles)
         run.planar_missing += in_planar_region(run, {k}) ? 1 : 0;
-      for (const auto &e : run.after_flips.missing_edges)
-        run.report.planar_edges_missing_after_flips += is_planar_edge(run, bc.edge_index(e[0], e[1])) ? 1 : 0;
+      run.report.planar_edges_missing_after_flips = run.planar_edges_missing_after_flips;
       // So many edges missing inside planes that the paper's route, which
       // puts Steiner points in them, has never finished on the corpus
       // (the most it finished with is 34, pipe.off; the planar route's
@@ -702,6 +737,8 @@ namespace intact
       {"missing_faces_after_delaunay", missing_faces_after_delaunay},
       {"missing_edges_after_flips", missing_edges_after_flips},
       {"missing_faces_after_flips", missing_faces_after_flips},
+      {"missing_edges_after_volume_points", missing_edges_after_volume_points},
+      {"missing_faces_after_volume_points", missing_faces_after_volume_points},
       {"steiner_points_on_edges", steiner_points_on_edges},
       {"steiner_points_on_faces", steiner_points_on_faces},
       {"max_steiner_per_edge", max_steiner_per_edge},
@@ -718,6 +755,7 @@ namespace intact
       {"cavity_points", cavity_points},
       {"planar_patches", planar_patches},
       {"deep_flips", deep_flips},
+      {"volume_points", volume_points},
       {"runs", runs},
       {"suppression_attempts", suppression_attempts},
       {"boundary_steiner_points_remaining", boundary_steiner_points_remaining},

@@ -5,7 +5,7 @@
 #include <intact/recovery/remove_edge.h>
 #include <intact/recovery/remove_edge_recursively.h>
 
-#include "mesh/orient_replacing.h"
+#include "recovery/segment_crossing.h"
 
 #include <algorithm>
 
@@ -13,41 +13,6 @@ namespace intact
 {
   namespace
   {
-    /// Where the segment leaves u: a real tet of u's star and the signs of v
-    /// against its three faces through u (all >= 0: v is in the tet's cone).
-    struct Crossing
-    {
-      TetId tet = invalid_tet;
-      unsigned int face = 0; // opposite u
-      int sign[4] = {0, 0, 0, 0};
-      unsigned int n_zero = 0;
-    };
-
-    Crossing
-    find_crossing(const TetMesh &mesh, const VertexId u, const VertexId v, const std::vector<TetId> &star)
-    {
-      for (const TetId t : star)
-        {
-          if (mesh.is_ghost(t))
-            continue;
-          Crossing c;
-          c.tet = t;
-          c.face = mesh.local_index(t, u);
-          bool inside = true;
-          for (unsigned int j = 0; j < 4 && inside; ++j)
-            {
-              if (j == c.face)
-                continue;
-              c.sign[j] = internal::orient_replacing(mesh, t, j, mesh.point(v));
-              inside = c.sign[j] >= 0;
-              c.n_zero += c.sign[j] == 0;
-            }
-          if (inside)
-            return c;
-        }
-      return {};
-    }
-
     /**
      * Tries to remove the edge of t between its local vertices a and b,
      * directly, else recursively (remove_edge_recursively()), whose flips
@@ -89,7 +54,7 @@ namespace intact
               result.reason = "gave up after " + std::to_string(max_flips) + " flips";
               return result;
             }
-          const Crossing c = find_crossing(mesh, u, v, star);
+          const internal::Crossing c = internal::find_crossing(mesh, u, v, star);
           if (c.tet == invalid_tet)
             {
               result.reason = "the segment leaves the convex hull";

@@ -31,4 +31,20 @@ namespace intact
       ++drop;
     return drop;
   }
+
+  /// True when @p p lies on the closed triangle (a, b, c), exactly; a
+  /// degenerate triangle holds no point (input validation refuses them).
+  inline bool
+  on_closed_triangle(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &p)
+  {
+    if (orient3d(a, b, c, p) != 0)
+      return false;
+    const unsigned int drop = non_degenerate_drop(a, b, c);
+    if (drop > 2)
+      return false;
+    const Point3 A = drop_coordinate(a, drop), B = drop_coordinate(b, drop), C = drop_coordinate(c, drop),
+                 P = drop_coordinate(p, drop);
+    const int s1 = orient2d(A, B, P), s2 = orient2d(B, C, P), s3 = orient2d(C, A, P);
+    return (s1 >= 0 && s2 >= 0 && s3 >= 0) || (s1 <= 0 && s2 <= 0 && s3 <= 0);
+  }
 } // namespace intact

@@ -62,6 +62,13 @@ namespace intact
      * plane.  Off: that route has the paper's flips and the patches only.
      */
     bool plane_flips = true;
+    /**
+     * Step 3, beyond the paper: an edge that flips leave missing is tried
+     * with one Steiner point inside the volume near it, then flips again
+     * (recover_edge_by_volume_point()), before Step 4 puts points on it.
+     * Such points need no suppression.
+     */
+    bool volume_points = true;
     SteinerOrder steiner_order = SteinerOrder::paper;
     std::uint32_t random_seed = 1;
     RelocationOptions relocation;
@@ -94,6 +101,8 @@ namespace intact
     std::size_t input_vertices = 0, input_triangles = 0;
     std::size_t missing_edges_after_delaunay = 0, missing_faces_after_delaunay = 0;
     std::size_t missing_edges_after_flips = 0, missing_faces_after_flips = 0;
+    /// What is left for Step 4 after the volume points (RecoveryOptions::volume_points).
+    std::size_t missing_edges_after_volume_points = 0, missing_faces_after_volume_points = 0;
     std::size_t steiner_points_on_edges = 0, steiner_points_on_faces = 0;
     std::size_t max_steiner_per_edge = 0, max_steiner_per_face = 0;
     std::size_t suppression_iterations = 0, locked_points = 0;
@@ -119,7 +128,10 @@ namespace intact
     std::size_t interior_points = 0, tets = 0, points = 0, regions = 0;
     /// Interior points that flip_in_plane() added to recover edges in planes.
     std::size_t plane_flip_points = 0;
-    /// Of missing_edges_after_flips, those whose two triangles are coplanar.
+    /// Edges that recover_edge_by_volume_point() recovered, each with one interior point.
+    std::size_t volume_points = 0;
+    /// Of missing_edges_after_flips (before the volume points), those whose
+    /// two triangles are coplanar.
     std::size_t planar_edges_missing_after_flips = 0;
     /// Wall seconds per phase, and "total".
     std::map<std::string, double> seconds;

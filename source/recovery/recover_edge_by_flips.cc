@@ -100,6 +100,7 @@ namespace intact
           ++result.n_flips;
         }
     }
+
   } // namespace
 
   EdgeRecovery
@@ -107,7 +108,9 @@ namespace intact
                         const bool deep)
   {
     // A walk stuck at u's end may go through from v's: the first crossings
-    // differ (hand.off is recovered so, doc/recovery.md).
+    // differ (hand.off is recovered so, doc/recovery.md).  Flipping further
+    // along the segment as well (TetGen's "full search") left more edges
+    // missing on the corpus (hammer.obj 459 instead of 353), and was dropped.
     EdgeRecovery r = recover_edge_from(mesh, u, v, max_flips, deep);
     if (r.status == EdgeRecovery::Status::stuck)
       {

@@ -27,7 +27,7 @@ namespace intact
     /// Tets crossed by the segment, counted from each end, whose centroids are tried.
     unsigned int tets_per_end = 3;
     /// Flips per recovery attempt after a point is inserted.
-    unsigned int max_flips = 200;
+    unsigned int max_flips = 24;
   };
 
   /// What recover_edge_by_volume_point() did.

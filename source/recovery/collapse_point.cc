@@ -66,14 +66,14 @@ namespace intact
     /// The cone from w over the cavity's boundary faces that do not hold w,
     /// if every tet is strictly positive and it fills the cavity exactly.
     bool
-    cone_from(TetMesh &mesh, const std::set<TetId> &cavity, const std::vector<FaceRef> &outside, const VertexId w,
-              std::vector<std::array<VertexId, 4>> &fresh, double &worst)
+    cone_from(TetMesh &mesh, const std::set<TetId> &cavity, const std::vector<std::pair<TetId, unsigned int>> &boundary,
+              const std::vector<FaceRef> &outside, const VertexId w, std::vector<std::array<VertexId, 4>> &fresh,
+              double &worst)
     {
       fresh.clear();
       worst = 1;
-      std::vector<TetId> scratch;
       std::set<VertexId> joined;
-      for (const auto &[t, f] : boundary_of(mesh, cavity))
+      for (const auto &[t, f] : boundary)
         {
           const auto &fv = tet_numbering::face_vertex[f];
           const std::array<VertexId, 4> v{mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2]), w};
@@ -88,15 +88,17 @@ namespace intact
         }
       if (!cavity_pairs_up(mesh, fresh, outside))
         return false;
-      // A new edge (w, x) must not exist already outside the cavity.
+      // A new edge (w, x) must not exist already outside the cavity: w's
+      // neighbours through tets outside it, unless a cavity tet has the edge too.
+      std::vector<TetId> star;
+      collect_vertex_star(mesh, w, star);
+      std::set<VertexId> inside, outside_neighbours;
+      for (const TetId t : star)
+        for (const VertexId x : mesh.tet(t))
+          (cavity.count(t) ? inside : outside_neighbours).insert(x);
       for (const VertexId x : joined)
-        {
-          bool inside = false;
-          for (const TetId t : cavity)
-            inside = inside || (mesh.has_vertex(t, x) && mesh.has_vertex(t, w));
-          if (!inside && find_edge_tet(mesh, w, x, scratch) != invalid_tet)
-            return false;
-        }
+        if (outside_neighbours.count(x) && !inside.count(x))
+          return false;
       return true;
     }
   } // namespace
@@ -122,8 +124,9 @@ namespace intact
         std::vector<std::array<VertexId, 3>> faces;
         std::vector<std::array<VertexId, 2>> edges;
         record_cavity(mesh, tets, outside, faces, edges);
+        const auto boundary = boundary_of(mesh, cavity);
         std::set<VertexId> candidates;
-        for (const auto &[t, f] : boundary_of(mesh, cavity))
+        for (const auto &[t, f] : boundary)
           for (const unsigned int i : tet_numbering::face_vertex[f])
             candidates.insert(mesh.vertex(t, i));
         std::vector<std::array<VertexId, 4>> fresh, best;
@@ -131,7 +134,7 @@ namespace intact
           {
             double worst = 0;
             // Not tets that are flat in floating point (see relocate_suppressed.h).
-            if (cone_from(mesh, cavity, outside, w, fresh, worst) && worst > result.min_quality &&
+            if (cone_from(mesh, cavity, boundary, outside, w, fresh, worst) && worst > result.min_quality &&
                 worst >= min_relocated_quality)
               {
                 result.done = true;

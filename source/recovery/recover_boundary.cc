@@ -13,10 +13,12 @@
 #include <intact/recovery/equal_weight_point.h>
 #include <intact/recovery/facet_pieces.h>
 #include <intact/recovery/recover_facet.h>
+#include <intact/recovery/collapse_point.h>
 #include <intact/recovery/coplanar_patches.h>
 #include <intact/recovery/recover_patch_by_cavity.h>
 #include <intact/recovery/recover_segment.h>
 #include <intact/recovery/relocate_suppressed.h>
+#include <intact/relocation/star.h>
 #include <intact/recovery/remove_exterior.h>
 #include <intact/recovery/suppress_steiner_point.h>
 
@@ -57,6 +59,8 @@ namespace intact
       std::size_t planar_missing = 0;
       /// Of the edges missing after the flips (before volume points), those inside planes.
       std::size_t planar_edges_missing_after_flips = 0;
+      /// The interior points recover_edge_by_volume_point() left.
+      std::vector<VertexId> volume_point_ids;
       /// The suppression order of this attempt.
       SteinerOrder order = SteinerOrder::paper;
       std::uint32_t seed = 1;
@@ -147,8 +151,26 @@ namespace intact
         }
       for (const auto &e : m0.missing_edges)
         if (find_edge_tet(run.mesh, e[0], e[1], run.scratch) == invalid_tet)
-          run.report.volume_points +=
-            recover_edge_by_volume_point(run.mesh, e[0], e[1], forbidden, run.workspace).recovered ? 1 : 0;
+          if (const auto r = recover_edge_by_volume_point(run.mesh, e[0], e[1], forbidden, run.workspace); r.recovered)
+            run.volume_point_ids.push_back(r.point);
+      run.report.volume_points = run.volume_point_ids.size();
+    }
+
+    /**
+     * Once the boundary is recovered, a volume point whose edge no longer
+     * needs it is collapsed onto a neighbour where that does not lower the
+     * worst quality of its star (as TetGen removes its volume Steiner
+     * points): on a box, two points left where one does (cube.off).
+     */
+    void
+    remove_volume_points(Run &run)
+    {
+      for (const VertexId v : run.volume_point_ids)
+        if (run.mesh.vertex_tet(v) != invalid_tet)
+          {
+            const double worst = min_quality(star_boundary(run.mesh, v, run.scratch), run.mesh.point(v));
+            run.report.volume_points_removed += collapse_point(run.mesh, v, 0, worst).done ? 1 : 0;
+          }
     }
 
     /// Steps 2-3: Delaunay of the points, then flips.
@@ -558,9 +580,11 @@ namespace intact
           r.suppression_attempts = attempt + 1;
           r.suppression_iterations = r.locked_points = r.relocations_laplacian = r.relocations_lp = 0;
           r.face_swaps = r.collapsed_points = r.remeshed_points = r.equal_weight_points = 0;
+          r.volume_points_removed = 0;
           r.boundary_steiner_points_remaining = 0;
           r.failures.clear();
           suppress_steiner_points(run);
+          remove_volume_points(run);
           verify(run);
           run.phase_done("verification");
           // Another order rescues a few stuck points (rotor.off: 2), never
@@ -756,6 +780,7 @@ namespace intact
       {"planar_patches", planar_patches},
       {"deep_flips", deep_flips},
       {"volume_points", volume_points},
+      {"volume_points_removed", volume_points_removed},
       {"runs", runs},
       {"suppression_attempts", suppression_attempts},
       {"boundary_steiner_points_remaining", boundary_steiner_points_remaining},

@@ -130,6 +130,8 @@ namespace intact
     std::size_t plane_flip_points = 0;
     /// Edges that recover_edge_by_volume_point() recovered, each with one interior point.
     std::size_t volume_points = 0;
+    /// Of those, the points collapsed onto a neighbour once the boundary was recovered.
+    std::size_t volume_points_removed = 0;
     /// Of missing_edges_after_flips (before the volume points), those whose
     /// two triangles are coplanar.
     std::size_t planar_edges_missing_after_flips = 0;

@@ -267,3 +267,26 @@ BOOST_AUTO_TEST_CASE(a_cube_keeps_the_papers_route_unless_asked)
   BOOST_TEST(patches.report.faces_recovered_by_cavity == patches.report.missing_faces_after_flips);
   check_recovered_mesh(s, patches.mesh);
 }
+
+BOOST_AUTO_TEST_CASE(a_cube_keeps_no_volume_point_it_does_not_need)
+{
+  // The same cube: its two missing diagonals are recovered each with one
+  // interior point and flips (Step 3, volume points); once the boundary is
+  // complete both points are collapsed onto a neighbour, leaving a mesh of
+  // the eight corners alone, as TetGen's.
+  SurfaceMesh s;
+  s.points = {{-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}, {1, -1, -1}, {-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}, {1, -1, 1}};
+  s.triangles = {{0, 1, 3}, {3, 1, 2}, {0, 4, 1}, {1, 4, 5}, {3, 2, 7}, {7, 2, 6},
+                 {4, 0, 3}, {7, 4, 3}, {6, 4, 7}, {6, 5, 4}, {1, 5, 6}, {2, 1, 6}};
+  s.tags.assign(s.triangles.size(), 0);
+  const BoundaryRecovery r = recover_boundary(s);
+  BOOST_TEST_REQUIRE(r.report.success, r.report.to_json());
+  BOOST_TEST(r.report.missing_edges_after_flips > 0u);
+  BOOST_TEST(r.report.missing_edges_after_volume_points == 0u);
+  BOOST_TEST(r.report.volume_points > 0u);
+  BOOST_TEST(r.report.volume_points_removed == r.report.volume_points);
+  BOOST_TEST(r.report.steiner_points_on_edges == 0u);
+  BOOST_TEST(r.report.interior_points == 0u);
+  BOOST_TEST(r.mesh.points.size() == 8u);
+  check_recovered_mesh(s, r.mesh);
+}

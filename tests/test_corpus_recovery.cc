@@ -152,3 +152,24 @@ BOOST_AUTO_TEST_CASE(tetgen_test_drafts)
     }
   BOOST_TEST(n >= 20u);
 }
+
+// The comparison of doc/quality.md, at TetGen's -q1.4: helmet.off's worst
+// tet was a cap on two boundary faces whose sharp angle (1.05 degrees) lay
+// at a boundary edge, where the cap held a sliver of the edge's 137
+// degrees.  The cavity opened at that edge takes a point (session 10):
+// 2.69 degrees, TetGen 2.25; 1.05 without it.
+BOOST_AUTO_TEST_CASE(helmet_cap_at_a_boundary_edge)
+{
+  const std::string name = "cgal/helmet.off";
+  const SurfaceMesh s = read_surface(corpus + "/" + name);
+  const BoundaryRecovery r = recover_boundary(s);
+  BOOST_TEST_REQUIRE(r.report.success);
+  VolumeMesh mesh = r.mesh;
+  MeshRefinementOptions options;
+  options.refinement.radius_edge_bound = 1.4;
+  refine_mesh(s, mesh, options);
+  testing::check_recovered_mesh(s, mesh);
+  const QualityStatistics q = measure_quality(mesh.points, mesh.tets);
+  BOOST_TEST_MESSAGE(name << ": dihedral min " << q.dihedral_min);
+  BOOST_TEST(q.dihedral_min > 2.25);
+}

@@ -83,8 +83,10 @@ namespace intact
             continue;
           for (unsigned int k = i + 1; k < j; ++k)
             {
+              // A candidate that can beat neither this cell's best nor the
+              // quality to beat changes nothing: its tets are not evaluated.
               const double sub = std::min(best[i * n + k], best[k * n + j]);
-              if (sub == invalid)
+              if (sub == invalid || !(sub > best[i * n + j]) || !(sub > min_quality_to_beat))
                 continue;
               const double q = std::min(sub, pair_on(mesh, r, flip_order, i, k, j, measure).quality);
               if (q > best[i * n + j])

@@ -326,7 +326,8 @@ namespace intact
             const SharpEdge sharp = sharpest_cavity_edge(mesh, cavity);
             if (sharp.bound + 1e-9 >= worst_angle(mesh, cavity))
               {
-                const CavityPoint c = best_cavity_point(mesh, cavity, 0, solver, 96, true);
+                // The bound was just checked: not again inside.
+                const CavityPoint c = best_cavity_point(mesh, cavity, 0, solver, 96, false);
                 if (!c.cavity.empty() && c.min_dihedral > 2 * worst_angle(mesh, c.cavity))
                   return insert_in_cavity(mesh, c.cavity, c.point);
                 break;

@@ -409,6 +409,7 @@ BOOST_AUTO_TEST_CASE(volume_points_recover_edges_that_flips_cannot)
           continue;
         }
       ++recovered;
+      BOOST_REQUIRE(r.tries >= 1u);
       BOOST_REQUIRE(mesh.n_vertices() == n_vertices + 1);
       BOOST_REQUIRE(r.point == n_vertices);
       BOOST_REQUIRE(find_edge_tet(mesh, u, v, scratch) != invalid_tet);

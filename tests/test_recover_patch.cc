@@ -77,6 +77,18 @@ namespace
       return in;
     }
   };
+
+  /// CGAL's cube.off, whose face diagonals Delaunay and flips partly miss.
+  SurfaceMesh
+  cgal_cube()
+  {
+    SurfaceMesh s;
+    s.points = {{-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}, {1, -1, -1}, {-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}, {1, -1, 1}};
+    s.triangles = {{0, 1, 3}, {3, 1, 2}, {0, 4, 1}, {1, 4, 5}, {3, 2, 7}, {7, 2, 6},
+                   {4, 0, 3}, {7, 4, 3}, {6, 4, 7}, {6, 5, 4}, {1, 5, 6}, {2, 1, 6}};
+    s.tags.assign(s.triangles.size(), 0);
+    return s;
+  }
 } // namespace
 
 BOOST_AUTO_TEST_CASE(a_fan_the_delaunay_mesh_misses_is_recovered)
@@ -244,12 +256,7 @@ BOOST_AUTO_TEST_CASE(an_elliptic_cylinder_with_fan_caps_is_recovered)
 
 BOOST_AUTO_TEST_CASE(a_cube_keeps_the_papers_route_unless_asked)
 {
-  // CGAL's cube.off, whose face diagonals Delaunay and flips partly miss.
-  SurfaceMesh s;
-  s.points = {{-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}, {1, -1, -1}, {-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}, {1, -1, 1}};
-  s.triangles = {{0, 1, 3}, {3, 1, 2}, {0, 4, 1}, {1, 4, 5}, {3, 2, 7}, {7, 2, 6},
-                 {4, 0, 3}, {7, 4, 3}, {6, 4, 7}, {6, 5, 4}, {1, 5, 6}, {2, 1, 6}};
-  s.tags.assign(s.triangles.size(), 0);
+  const SurfaceMesh s = cgal_cube();
   RecoveryOptions paper_options;
   paper_options.plane_flips = false;
   paper_options.volume_points = false; // else one interior point takes the diagonals, and no face is left for patches
@@ -274,11 +281,7 @@ BOOST_AUTO_TEST_CASE(a_cube_keeps_no_volume_point_it_does_not_need)
   // interior point and flips (Step 3, volume points); once the boundary is
   // complete both points are collapsed onto a neighbour, leaving a mesh of
   // the eight corners alone, as TetGen's.
-  SurfaceMesh s;
-  s.points = {{-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}, {1, -1, -1}, {-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}, {1, -1, 1}};
-  s.triangles = {{0, 1, 3}, {3, 1, 2}, {0, 4, 1}, {1, 4, 5}, {3, 2, 7}, {7, 2, 6},
-                 {4, 0, 3}, {7, 4, 3}, {6, 4, 7}, {6, 5, 4}, {1, 5, 6}, {2, 1, 6}};
-  s.tags.assign(s.triangles.size(), 0);
+  const SurfaceMesh s = cgal_cube();
   const BoundaryRecovery r = recover_boundary(s);
   BOOST_TEST_REQUIRE(r.report.success, r.report.to_json());
   BOOST_TEST(r.report.missing_edges_after_flips > 0u);

@@ -53,12 +53,18 @@ namespace intact
     // the candidates alternate between the two ends, nearest first.
     const auto from_u = internal::walk_segment(mesh, u, v, limits.tets_per_end),
                from_v = internal::walk_segment(mesh, v, u, limits.tets_per_end);
+    // A short segment's two walks meet: each tet once (a rolled-back try
+    // would fail the same way again).
+    std::vector<TetId> seen;
     std::vector<Point3> candidates;
     for (std::size_t i = 0; i < std::max(from_u.size(), from_v.size()); ++i)
       for (const auto *side : {&from_u, &from_v})
-        if (i < side->size())
-          if (const auto c = centroid_inside(mesh, (*side)[i].first))
-            candidates.push_back(*c);
+        if (i < side->size() && std::find(seen.begin(), seen.end(), (*side)[i].first) == seen.end())
+          {
+            seen.push_back((*side)[i].first);
+            if (const auto c = centroid_inside(mesh, (*side)[i].first))
+              candidates.push_back(*c);
+          }
     const bool respected = workspace.respect_constraints;
     workspace.respect_constraints = true;
     for (const auto &c : candidates)

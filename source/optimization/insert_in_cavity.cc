@@ -324,11 +324,13 @@ namespace intact
         for (unsigned int k = 0; k < 4 && cavity.size() <= 96; ++k)
           {
             const SharpEdge sharp = sharpest_cavity_edge(mesh, cavity);
-            if (sharp.bound + 1e-9 >= worst_angle(mesh, cavity))
+            const double worst = worst_angle(mesh, cavity);
+            if (sharp.bound + 1e-9 >= worst)
               {
-                // The bound was just checked: not again inside.
+                // The bound was just checked: not again inside.  With no
+                // layer added, the point's cavity is this one.
                 const CavityPoint c = best_cavity_point(mesh, cavity, 0, solver, 96, false);
-                if (!c.cavity.empty() && c.min_dihedral > 2 * worst_angle(mesh, c.cavity))
+                if (!c.cavity.empty() && c.min_dihedral > 2 * worst)
                   return insert_in_cavity(mesh, c.cavity, c.point);
                 break;
               }

@@ -55,6 +55,7 @@ add_library(intact SHARED
   optimization/smooth_vertex.cc
   optimization/improve_by_flips.cc
   optimization/insert_in_cavity.cc
+  optimization/relocate_in_cavity.cc
   optimization/mesh_changes.cc
   optimization/optimize_mesh.cc
   refinement/refine_mesh.cc

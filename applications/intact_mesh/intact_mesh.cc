@@ -442,6 +442,8 @@ main(int argc, char **argv)
             << "  \"optimization_flips_23\": " << refinement.optimization.flips_23 << ",\n"
             << "  \"optimization_smoothed\": " << refinement.optimization.smoothed << ",\n"
             << "  \"optimization_insertions\": " << refinement.optimization.inserted << ",\n"
+            << "  \"optimization_collapsed\": " << refinement.optimization.collapsed << ",\n"
+            << "  \"optimization_cavity_relocations\": " << refinement.optimization.relocated_in_cavity << ",\n"
             << quality.json_fields() << "\n}\n";
         });
       if (result.report.success)

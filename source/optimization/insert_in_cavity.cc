@@ -7,6 +7,7 @@
 #include <intact/relocation/relocate_point.h>
 
 #include "mesh/orient_replacing.h"
+#include "optimization/cavity_edges.h"
 #include "optimization/tet_angle.h"
 
 #include <algorithm>
@@ -167,79 +168,10 @@ namespace intact
     }
   } // namespace
 
-  namespace
-  {
-    /// A boundary edge of a cavity and half its interior angle there: no
-    /// cone from one point over the cavity's boundary does better there.
-    struct SharpEdge
-    {
-      VertexId a = invalid_vertex, b = invalid_vertex;
-      double bound = 180;
-    };
-
-    SharpEdge
-    sharpest_cavity_edge(const TetMesh &mesh, const std::vector<TetId> &cavity)
-    {
-      // Per edge of the cavity's tets, the sum of their dihedral angles at it:
-      // 360 degrees inside the cavity, its interior angle on its boundary.
-      std::vector<std::pair<std::uint64_t, double>> sums;
-      sums.reserve(6 * cavity.size());
-      for (const TetId t : cavity)
-        {
-          const VertexId *v = mesh.vertices(t);
-          const auto angles = dihedral_angles(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
-          for (unsigned int e = 0; e < 6; ++e)
-            {
-              // dihedral_angles() lists the edges in tet_numbering's order.
-              const VertexId a = v[tet_numbering::edge_vertex[e][0]], b = v[tet_numbering::edge_vertex[e][1]];
-              sums.emplace_back((std::uint64_t(std::min(a, b)) << 32) | std::max(a, b), angles[e]);
-            }
-        }
-      std::sort(sums.begin(), sums.end());
-      SharpEdge sharpest;
-      for (std::size_t i = 0; i < sums.size();)
-        {
-          double sum = 0;
-          std::size_t j = i;
-          for (; j < sums.size() && sums[j].first == sums[i].first; ++j)
-            sum += sums[j].second;
-          if (0.5 * sum < sharpest.bound)
-            sharpest = {VertexId(sums[i].first >> 32), VertexId(sums[i].first & 0xFFFFFFFFu), 0.5 * sum};
-          i = j;
-        }
-      return sharpest;
-    }
-
-    /// Adds to @p cavity the real tets around edge a-b that its tets reach
-    /// across unconstrained faces through a-b; returns how many.
-    std::size_t
-    add_edge_star(const TetMesh &mesh, std::vector<TetId> &cavity, const VertexId a, const VertexId b)
-    {
-      std::size_t added = 0;
-      for (std::size_t i = 0; i < cavity.size(); ++i) // the new tets are walked on too
-        {
-          const TetId t = cavity[i];
-          if (!mesh.has_vertex(t, a) || !mesh.has_vertex(t, b))
-            continue;
-          for (unsigned int f = 0; f < 4; ++f)
-            {
-              const VertexId w = mesh.vertex(t, f);
-              const TetId u = tet_of(mesh.neighbor(t, f));
-              if (w == a || w == b || is_face_constrained(mesh, make_face(t, f)) || mesh.is_ghost(u) ||
-                  std::find(cavity.begin(), cavity.end(), u) != cavity.end())
-                continue;
-              cavity.push_back(u);
-              ++added;
-            }
-        }
-      return added;
-    }
-  } // namespace
-
   double
   cone_dihedral_bound(const TetMesh &mesh, const std::vector<TetId> &cavity)
   {
-    return sharpest_cavity_edge(mesh, cavity).bound;
+    return internal::sharpest_cavity_edge(mesh, cavity).bound;
   }
 
   CavityPoint
@@ -323,7 +255,7 @@ namespace intact
         std::vector<TetId> cavity = ring.tets;
         for (unsigned int k = 0; k < 4 && cavity.size() <= 96; ++k)
           {
-            const SharpEdge sharp = sharpest_cavity_edge(mesh, cavity);
+            const internal::SharpEdge sharp = internal::sharpest_cavity_edge(mesh, cavity);
             const double worst = worst_angle(mesh, cavity);
             if (sharp.bound + 1e-9 >= worst)
               {
@@ -334,7 +266,7 @@ namespace intact
                   return insert_in_cavity(mesh, c.cavity, c.point);
                 break;
               }
-            if (add_edge_star(mesh, cavity, sharp.a, sharp.b) == 0)
+            if (internal::add_edge_star(mesh, cavity, sharp.a, sharp.b) == 0)
               break;
           }
       }

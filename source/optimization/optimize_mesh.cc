@@ -3,6 +3,7 @@
 #include <intact/optimization/insert_in_cavity.h>
 #include <intact/optimization/mesh_changes.h>
 #include <intact/optimization/optimize_mesh.h>
+#include <intact/optimization/relocate_in_cavity.h>
 #include <intact/optimization/smooth_vertex.h>
 #include <intact/recovery/collapse_point.h>
 #include <intact/recovery/relocate_suppressed.h>
@@ -83,24 +84,33 @@ namespace intact
      * has no better position): it leaves, if the cone that fills its star
      * from a neighbour is better than the star.  Not the points refinement
      * placed for a size: beside big boundary faces they are poor by
-     * necessity (tests/test_refinement.cc).  Only points set in @p active.
+     * necessity (tests/test_refinement.cc).  A point that cannot leave is
+     * moved into its star grown by a layer or two, re-meshed as its cone
+     * (relocate_in_cavity()).  Only points set in @p active; counts the
+     * points collapsed and moved.
      */
-    std::size_t
+    std::array<std::size_t, 2>
     collapse_trapped_points(DomainMesh &domain, const OptimizationOptions &options, const std::vector<char> &active,
-                            std::vector<TetId> &scratch)
+                            std::vector<TetId> &scratch, FeasibleRegionSolver &solver)
     {
-      std::size_t collapsed = 0;
+      std::array<std::size_t, 2> done{0, 0};
       for (const VertexId v : free_vertices_of_poor_tets(domain, options.collapse_bound, active))
         {
-          if ((v >= domain.n_recovered && !options.collapse_refinement_points) ||
-              domain.mesh.vertex_tet(v) == invalid_tet)
+          if (domain.mesh.vertex_tet(v) == invalid_tet)
             continue;
-          // A free vertex is on no ghost: the ghosts' faces are input triangles.
-          const double worst = min_quality(star_boundary(domain.mesh, v, scratch), domain.mesh.point(v));
-          if (collapse_point(domain.mesh, v, 0, worst).done)
-            ++collapsed;
+          if (v < domain.n_recovered || options.collapse_refinement_points)
+            {
+              // A free vertex is on no ghost: the ghosts' faces are input triangles.
+              const double worst = min_quality(star_boundary(domain.mesh, v, scratch), domain.mesh.point(v));
+              if (collapse_point(domain.mesh, v, 0, worst).done)
+                {
+                  ++done[0];
+                  continue;
+                }
+            }
+          done[1] += relocate_in_cavity(domain.mesh, v, solver, scratch) ? 1 : 0;
         }
-      return collapsed;
+      return done;
     }
   } // namespace
 
@@ -160,10 +170,13 @@ namespace intact
           return n;
         });
         report.smoothed += moved;
+        std::array<std::size_t, 2> trapped{0, 0};
         const std::size_t collapsed = run(collapse_step, [&](const std::vector<char> &active) {
-          return collapse_trapped_points(domain, options, active, scratch);
+          trapped = collapse_trapped_points(domain, options, active, scratch, solver);
+          return trapped[0] + trapped[1];
         });
-        report.collapsed += collapsed;
+        report.collapsed += trapped[0];
+        report.relocated_in_cavity += trapped[1];
         moved += collapsed;
         if (moved == 0 && inserted == 0 && flips.edge_removals == 0 && flips.flips_23 == 0)
           break;

@@ -33,6 +33,8 @@ namespace intact
     std::size_t inserted = 0;
     /// Free vertices removed by collapse_point() because no position helped them.
     std::size_t collapsed = 0;
+    /// Free vertices moved into a grown cavity instead (relocate_in_cavity()).
+    std::size_t relocated_in_cavity = 0;
   };
 
   /**

@@ -38,18 +38,25 @@ expect 1 "takes when-needed, always or never" -- "$mesh" "$meshes/twisted_tower.
 expect 1 "takes on or off" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --plane-flips maybe
 expect 1 "takes when-needed, always or never" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --deep-flips sometimes
 expect 1 "takes on or off" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --volume-points maybe
-# part.off (CAD): the paper's route alone, with plain flips and no volume
-# points, leaves Steiner points in its planes and fails honestly; with deep
-# flips the paper's route finishes; with planar patches it is recovered;
-# with volume points (the default) the paper's route finishes at once.
-expect 3 "no output written" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --plane-flips off --deep-flips never --volume-points off --stats part.json
+expect 1 "takes on or off" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --flip-eligibility maybe
+# part.off (CAD): the paper's route alone, with the paper's plain flips and
+# no volume points, leaves Steiner points in its planes and fails honestly;
+# with deep flips the paper's route finishes; with planar patches it is
+# recovered; with volume points, or with flips that never make a face the
+# edge passes through, the paper's route finishes at once.
+paper_flips=(--planar-patches never --plane-flips off --deep-flips never --volume-points off)
+expect 3 "no output written" -- "$mesh" "$corpus/cgal/part.off" -o part.msh "${paper_flips[@]}" --flip-eligibility off --stats part.json
 no_file part.msh
 grep -q '"planar_patches": 0' part.json || { echo "FAIL: part.json does not say planar_patches 0"; fail=1; }
 grep -q '"volume_points": 0' part.json || { echo "FAIL: part.json does not say volume_points 0"; fail=1; }
-expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --plane-flips off --deep-flips always --volume-points off --stats part.json
+expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh "${paper_flips[@]}" --stats part.json
+python3 -c "import json,sys; d=json.load(open('part.json')); sys.exit(not (d['runs'] == 1 and d['deep_flips'] == 0 and d['volume_points'] == 0))" ||
+  { echo "FAIL: part.json should say one run of plain flips without volume points"; fail=1; }
+expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
+expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --plane-flips off --deep-flips always --volume-points off --flip-eligibility off --stats part.json
 grep -q '"deep_flips": 1' part.json || { echo "FAIL: part.json does not say deep_flips 1"; fail=1; }
 expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
-expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --plane-flips off --volume-points off --stats part.json
+expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --plane-flips off --volume-points off --flip-eligibility off --stats part.json
 grep -q '"planar_patches": 1' part.json || { echo "FAIL: part.json does not say planar_patches 1"; fail=1; }
 expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
 expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --deep-flips never --stats part.json

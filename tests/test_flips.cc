@@ -5,6 +5,7 @@
  */
 #define BOOST_TEST_MODULE flips
 #include <intact/delaunay/delaunay_tetrahedralize.h>
+#include <intact/geometry/predicates.h>
 #include <intact/mesh/build_from_tets.h>
 #include <intact/mesh/check_validity.h>
 #include <intact/mesh/constraints.h>
@@ -14,6 +15,7 @@
 #include <intact/recovery/remove_edge_recursively.h>
 #include <intact/recovery/recover_edge_by_flips.h>
 #include <intact/recovery/recover_edge_by_volume_point.h>
+#include <intact/mesh/edge_ring.h>
 #include <intact/mesh/find_simplex.h>
 
 #include <boost/test/unit_test.hpp>
@@ -22,6 +24,7 @@
 
 #include <algorithm>
 #include <random>
+#include <set>
 
 using namespace intact;
 
@@ -49,6 +52,16 @@ namespace
     const ValidityReport r = check_validity(mesh, {.convex_hull = convex_hull});
     BOOST_TEST_INFO(r.summary());
     BOOST_REQUIRE(r.valid());
+  }
+
+  /// The vertices of face @p f of @p t, sorted.
+  std::array<VertexId, 3>
+  sorted_face(const TetMesh &mesh, TetId t, unsigned int f)
+  {
+    const auto &fv = tet_numbering::face_vertex[f];
+    std::array<VertexId, 3> v = {mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2])};
+    std::sort(v.begin(), v.end());
+    return v;
   }
 
   /// Local edge of @p t joining vertices a and b.
@@ -423,4 +436,100 @@ BOOST_AUTO_TEST_CASE(volume_points_recover_edges_that_flips_cannot)
   BOOST_TEST(recovered > 0);
   BOOST_TEST(recovered < stuck);
   require_valid(mesh);
+}
+
+BOOST_AUTO_TEST_CASE(edge_removal_keeps_a_segment_clear)
+{
+  // Random edges of a random mesh removed with a random segment to keep
+  // clear: no face the removal makes may be one the segment passes
+  // through, and some removals that would make one are refused.
+  DelaunayResult d = delaunay_tetrahedralize(testing::random_points(300, 11));
+  TetMesh &mesh = d.mesh;
+  std::mt19937 g(12);
+  int done = 0, refused_for_the_segment = 0;
+  for (int trial = 0; trial < 3000; ++trial)
+    {
+      const TetId t = std::uniform_int_distribution<TetId>(0, TetId(mesh.n_tet_slots() - 1))(g);
+      if (mesh.is_deleted(t) || mesh.is_ghost(t))
+        continue;
+      const unsigned int e = g() % 6;
+      // A segment through the middle of the edge, so that it matters.
+      const Point3 &a = mesh.point(mesh.vertex(t, tet_numbering::edge_vertex[e][0]));
+      const Point3 &b = mesh.point(mesh.vertex(t, tet_numbering::edge_vertex[e][1]));
+      const Point3 m = {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2};
+      std::uniform_real_distribution<double> offset(-0.3, 0.3);
+      const Point3 o = {offset(g), offset(g), offset(g)};
+      const std::array<Point3, 2> s = {Point3{m[0] + o[0], m[1] + o[1], m[2] + o[2]},
+                                       Point3{m[0] - o[0], m[1] - o[1], m[2] - o[2]}};
+      const MeshImage before(mesh);
+      // The faces of the edge's star: the removal may keep those.
+      EdgeRing ring;
+      if (collect_edge_ring(mesh, t, e, ring) != EdgeRingStatus::complete)
+        continue;
+      std::set<std::array<VertexId, 3>> old_faces;
+      for (const TetId x : ring.tets)
+        for (unsigned int f = 0; f < 4; ++f)
+          old_faces.insert(sorted_face(mesh, x, f));
+      const EdgeRemovalResult r = remove_edge(mesh, t, e, -1.0, 16, false, QualityMeasure::gamma, &s);
+      if (r.status != FlipStatus::done)
+        {
+          BOOST_REQUIRE((MeshImage(mesh) == before));
+          mesh.begin_journal();
+          refused_for_the_segment += remove_edge(mesh, t, e).status == FlipStatus::done;
+          mesh.rollback();
+          continue;
+        }
+      ++done;
+      for (const TetId n : r.tets)
+        for (unsigned int f = 0; f < 4; ++f)
+          {
+            const auto &fv = tet_numbering::face_vertex[f];
+            if (old_faces.count(sorted_face(mesh, n, f)))
+              continue;
+            BOOST_REQUIRE(!segment_passes_through_triangle(s[0], s[1], mesh.point(mesh.vertex(n, fv[0])),
+                                                           mesh.point(mesh.vertex(n, fv[1])),
+                                                           mesh.point(mesh.vertex(n, fv[2]))));
+          }
+      require_valid(mesh);
+    }
+  BOOST_TEST_MESSAGE("done " << done << ", refused only for the segment " << refused_for_the_segment);
+  BOOST_TEST(done > 10);
+  BOOST_TEST(refused_for_the_segment > 10);
+}
+
+BOOST_AUTO_TEST_CASE(flip_eligibility_recovers_more_segments)
+{
+  // The same random segments across two copies of a perturbed grid, by
+  // the paper's flips and by flips that never make a face the segment
+  // passes through: the second recover more, and keep every segment
+  // recovered before (they are marked constrained).
+  std::vector<Point3> points = testing::grid_points(6, 6, 6);
+  std::mt19937 g(3);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  for (auto &p : points)
+    for (double &x : p)
+      x += jitter(g);
+  DelaunayResult paper = delaunay_tetrahedralize(points), eligible = delaunay_tetrahedralize(points);
+  std::vector<TetId> scratch;
+  int by_paper = 0, by_eligible = 0;
+  std::vector<std::array<VertexId, 2>> kept;
+  for (int trial = 0; trial < 300; ++trial)
+    {
+      const VertexId u = g() % points.size(), v = g() % points.size();
+      if (u == v || find_edge_tet(paper.mesh, u, v, scratch) != invalid_tet ||
+          find_edge_tet(eligible.mesh, u, v, scratch) != invalid_tet)
+        continue;
+      by_paper += recover_edge_by_flips(paper.mesh, u, v, 200, 0, false).status == EdgeRecovery::Status::recovered;
+      if (recover_edge_by_flips(eligible.mesh, u, v, 200, 0, true).status == EdgeRecovery::Status::recovered)
+        {
+          ++by_eligible;
+          kept.push_back({u, v});
+        }
+      for (const auto &e : kept)
+        BOOST_REQUIRE(find_edge_tet(eligible.mesh, e[0], e[1], scratch) != invalid_tet);
+    }
+  BOOST_TEST_MESSAGE("recovered: paper's flips " << by_paper << ", eligible flips " << by_eligible);
+  BOOST_TEST(by_eligible > by_paper);
+  require_valid(paper.mesh);
+  require_valid(eligible.mesh);
 }

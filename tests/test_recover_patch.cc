@@ -222,18 +222,31 @@ BOOST_AUTO_TEST_CASE(an_elliptic_cylinder_with_fan_caps_is_recovered)
       s.triangles.push_back({k, top + k1, top + k});
     }
   s.tags.assign(s.triangles.size(), 0);
-  // The paper's route alone leaves Steiner points in the caps: it fails, honestly.
+  // The paper's route alone, with the paper's plain flips, leaves Steiner
+  // points in the caps: it fails, honestly.
   RecoveryOptions never;
   never.planar_patches = PlanarPatches::never;
   never.plane_flips = false;
+  never.flip_eligibility = false;
+  never.deep_flips = DeepFlips::never;
   const BoundaryRecovery without = recover_boundary(s, never);
   BOOST_TEST(!without.report.success);
   BOOST_TEST(!without.report.failures.empty());
   BOOST_TEST(without.mesh.tets.empty());
   BOOST_TEST(without.report.planar_patches == 0u);
-  // Without plane flips the recovery runs again with planar patches, and finishes.
+  // Deep flips, raised one depth at a time for the edges still missing,
+  // finish it without patches.
+  never.deep_flips = DeepFlips::when_needed;
+  const BoundaryRecovery deep = recover_boundary(s, never);
+  BOOST_TEST_REQUIRE(deep.report.success, deep.report.to_json());
+  BOOST_TEST(deep.report.planar_patches == 0u);
+  BOOST_TEST(deep.report.deep_flips == 1u);
+  // With the paper's plain flips and no plane flips the recovery runs
+  // again with planar patches, and finishes.
   RecoveryOptions no_plane_flips;
   no_plane_flips.plane_flips = false;
+  no_plane_flips.flip_eligibility = false;
+  no_plane_flips.deep_flips = DeepFlips::never;
   const BoundaryRecovery r = recover_boundary(s, no_plane_flips);
   BOOST_TEST_REQUIRE(r.report.success, r.report.to_json());
   BOOST_TEST(r.report.planar_patches == 1u);

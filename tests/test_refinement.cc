@@ -155,9 +155,11 @@ BOOST_AUTO_TEST_CASE(twisted_tower_quality_rises)
 {
   const SurfaceMesh s = read_off(INTACT_MESHES_DIR "/twisted_tower.off");
   // The paper's recovery, whose Steiner points leave slivers: with volume
-  // points the tower starts near 17 degrees, and there is nothing to repair.
+  // points, or flips that keep the segments clear, the tower starts near 9
+  // to 17 degrees, and there is little to repair.
   RecoveryOptions paper;
   paper.volume_points = false;
+  paper.flip_eligibility = false;
   VolumeMesh m = recovered(s, paper);
   const QualityStatistics before = measure_quality(m.points, m.tets);
   const MeshRefinementReport r = refine_mesh(s, m);

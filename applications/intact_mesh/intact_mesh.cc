@@ -66,6 +66,10 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
                         on (default): an edge flips leave missing is tried
                         with one interior Steiner point near it, then flips,
                         before points go on the edge
+  --flip-eligibility on|off
+                        on (default): a flip recovering an edge may not make
+                        a face that the edge passes through (TetGen's rule);
+                        off: the paper's flips
   --hole X,Y,Z          a point inside a cell to leave empty (repeatable)
   --region X,Y,Z,ID     the region holding the point gets id ID (>= 1) as its
                         physical volume / material id; regions not named
@@ -168,6 +172,8 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
               a.options.plane_flips = parse_on_off(arg, value());
             else if (arg == "--volume-points")
               a.options.volume_points = parse_on_off(arg, value());
+            else if (arg == "--flip-eligibility")
+              a.options.flip_eligibility = parse_on_off(arg, value());
             else if (arg == "--hole")
               {
                 const std::string v = value();

@@ -149,9 +149,12 @@ namespace intact
           const auto &t = run.surface.triangles[k];
           forbidden.push_back({run.surface.points[t[0]], run.surface.points[t[1]], run.surface.points[t[2]]});
         }
+      VolumePointLimits limits;
+      limits.flip_eligibility = run.options.flip_eligibility;
       for (const auto &e : m0.missing_edges)
         if (find_edge_tet(run.mesh, e[0], e[1], run.scratch) == invalid_tet)
-          if (const auto r = recover_edge_by_volume_point(run.mesh, e[0], e[1], forbidden, run.workspace); r.recovered)
+          if (const auto r = recover_edge_by_volume_point(run.mesh, e[0], e[1], forbidden, run.workspace, limits);
+              r.recovered)
             run.volume_point_ids.push_back(r.point);
       run.report.volume_points = run.volume_point_ids.size();
     }
@@ -171,6 +174,34 @@ namespace intact
             const double worst = min_quality(star_boundary(run.mesh, v, run.scratch), run.mesh.point(v));
             run.report.volume_points_removed += collapse_point(run.mesh, v, 0, worst).done ? 1 : 0;
           }
+    }
+
+    /**
+     * The deep flips of Step 2 (remove_edge_recursively()), for the edges
+     * the plain flips leave missing: one pass at each depth 1, 2, ...,
+     * max_flip_depth, each over the edges the pass before left, as TetGen
+     * raises its flip link level only for the segments still missing.  A
+     * deeper search costs more per edge, so it is spent only where the
+     * shallower one failed (hammer.obj, doc/recovery.md: 171 edges left by
+     * the plain flips, 165, 49 and 20 after the passes of depth 1, 2, 3).
+     */
+    void
+    recover_edges_by_deep_flips(Run &run, const MissingConstraints &m0)
+    {
+      constexpr unsigned int max_flip_depth = 3;
+      std::vector<std::array<VertexId, 2>> left;
+      for (const auto &e : m0.missing_edges)
+        if (find_edge_tet(run.mesh, e[0], e[1], run.scratch) == invalid_tet)
+          left.push_back(e);
+      for (unsigned int depth = 1; depth <= max_flip_depth && !left.empty(); ++depth)
+        {
+          std::size_t kept = 0;
+          for (const auto &e : left)
+            if (recover_edge_by_flips(run.mesh, e[0], e[1], 200, depth, run.options.flip_eligibility).status !=
+                EdgeRecovery::Status::recovered)
+              left[kept++] = e;
+          left.resize(kept);
+        }
     }
 
     /// Steps 2-3: Delaunay of the points, then flips.
@@ -203,21 +234,20 @@ namespace intact
           const auto &t = run.surface.triangles[run.bc.edge_facets[k].front()];
           const Point3 &apex = run.surface.points[t[0] + t[1] + t[2] - e[0] - e[1]];
           const bool in_plane_first = planar && plane_flips;
-          if (!in_plane_first && recover_edge_by_flips(run.mesh, e[0], e[1]).status == EdgeRecovery::Status::recovered)
+          const bool eligibility = run.options.flip_eligibility;
+          if (!in_plane_first && recover_edge_by_flips(run.mesh, e[0], e[1], 200, 0, eligibility).status ==
+                                     EdgeRecovery::Status::recovered)
             continue;
           const EdgeRecovery r = recover_edge_in_plane(run.mesh, e[0], e[1], 256, plane_flips ? &solver : nullptr,
                                                        planar ? &apex : nullptr);
           run.report.plane_flip_points += r.new_points;
           if (in_plane_first && r.status != EdgeRecovery::Status::recovered)
-            recover_edge_by_flips(run.mesh, e[0], e[1]);
+            recover_edge_by_flips(run.mesh, e[0], e[1], 200, 0, eligibility);
         }
-      // Deeper flips for what is left (remove_edge_recursively()): after
-      // the first pass, so that edges the plain flips recover take the
-      // same flips as without.
+      // Deeper flips for what is left: after the first pass, so that edges
+      // the plain flips recover take the same flips as without.
       if (run.deep_flips)
-        for (const auto &e : m0.missing_edges)
-          if (find_edge_tet(run.mesh, e[0], e[1], run.scratch) == invalid_tet)
-            recover_edge_by_flips(run.mesh, e[0], e[1], 200, true);
+        recover_edges_by_deep_flips(run, m0);
       const auto recover_faces = [&] {
         for (const std::size_t k : m0.missing_triangles)
           if (const auto &t = run.surface.triangles[k]; find_face(run.mesh, t[0], t[1], t[2], run.scratch) == invalid_face)
@@ -256,7 +286,8 @@ namespace intact
           run.progress("edge recovery", i, missing.size());
           const std::uint32_t e = missing[i];
           const SegmentRecovery r =
-            recover_segment(run.mesh, bc.edges[e][0], bc.edges[e][1], run.workspace, run.options.max_steiner_per_edge);
+            recover_segment(run.mesh, bc.edges[e][0], bc.edges[e][1], run.workspace, run.options.max_steiner_per_edge,
+                            run.options.flip_eligibility);
           if (!r.recovered)
             {
               run.report.failures.push_back("input edge " + std::to_string(bc.edges[e][0]) + "-" +

@@ -75,7 +75,8 @@ namespace intact
         mesh.begin_journal();
         const VertexId s = mesh.add_vertex(c);
         if (insert_point(mesh, s, mesh.vertex_tet(u), workspace).status == InsertResult::Status::inserted &&
-            recover_edge_by_flips(mesh, u, v, limits.max_flips).status == EdgeRecovery::Status::recovered)
+            recover_edge_by_flips(mesh, u, v, limits.max_flips, 0, limits.flip_eligibility).status ==
+                EdgeRecovery::Status::recovered)
           {
             mesh.end_journal();
             result.recovered = true;

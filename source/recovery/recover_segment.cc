@@ -5,7 +5,7 @@ namespace intact
 {
   SegmentRecovery
   recover_segment(TetMesh &mesh, const VertexId u, const VertexId v, InsertWorkspace &workspace,
-                  const unsigned int max_steiner)
+                  const unsigned int max_steiner, const bool flip_eligibility)
   {
     SegmentRecovery result;
     result.chain = {u, v};
@@ -15,7 +15,7 @@ namespace intact
     for (std::size_t i = 0; i + 1 < result.chain.size();)
       {
         const VertexId a = result.chain[i], b = result.chain[i + 1];
-        const EdgeRecovery r = recover_edge_by_flips(mesh, a, b);
+        const EdgeRecovery r = recover_edge_by_flips(mesh, a, b, 200, 0, flip_eligibility);
         result.n_flips += r.n_flips;
         if (r.status == EdgeRecovery::Status::recovered)
           {

@@ -37,7 +37,8 @@ namespace intact
 
   EdgeRemovalResult
   remove_edge(TetMesh &mesh, const TetId t, const unsigned int edge, const double min_quality_to_beat,
-              const unsigned int max_ring, const bool mesh_may_be_folded, const QualityMeasure measure)
+              const unsigned int max_ring, const bool mesh_may_be_folded, const QualityMeasure measure,
+              const std::array<Point3, 2> *keep_clear)
   {
     EdgeRing r;
     EdgeRemovalResult result;
@@ -72,6 +73,24 @@ namespace intact
         exists[i * n + j] = find_edge_tet(mesh, r.ring[i], r.ring[j], scratch) != invalid_tet;
       return exists[i * n + j] == 1;
     };
+    // With a segment to keep clear, a ring triangle or a face over a
+    // diagonal that the segment passes through makes its pair invalid.
+    std::vector<signed char> pierced(keep_clear ? n * n : 0, -1);
+    auto passes = [&](VertexId a, VertexId b, VertexId c) {
+      return segment_passes_through_triangle((*keep_clear)[0], (*keep_clear)[1], mesh.point(a), mesh.point(b),
+                                             mesh.point(c));
+    };
+    auto diagonal_pierced = [&](unsigned int i, unsigned int j) {
+      if (j == i + 1 || (i == 0 && j == n - 1))
+        return false; // a side of the ring: its faces are there already
+      if (pierced[i * n + j] < 0)
+        pierced[i * n + j] = passes(r.ring[i], r.ring[j], r.u) || passes(r.ring[i], r.ring[j], r.v);
+      return pierced[i * n + j] == 1;
+    };
+    auto clear_of_segment = [&](unsigned int i, unsigned int k, unsigned int j) {
+      return !keep_clear || (!diagonal_pierced(i, k) && !diagonal_pierced(k, j) && !diagonal_pierced(i, j) &&
+                             !passes(r.ring[i], r.ring[k], r.ring[j]));
+    };
     std::vector<unsigned int> choice(n * n, 0);
     for (unsigned int i = 0; i + 1 < n; ++i)
       best[i * n + i + 1] = std::numeric_limits<double>::infinity();
@@ -86,7 +105,8 @@ namespace intact
               // A candidate that can beat neither this cell's best nor the
               // quality to beat changes nothing: its tets are not evaluated.
               const double sub = std::min(best[i * n + k], best[k * n + j]);
-              if (sub == invalid || !(sub > best[i * n + j]) || !(sub > min_quality_to_beat))
+              if (sub == invalid || !(sub > best[i * n + j]) || !(sub > min_quality_to_beat) ||
+                  !clear_of_segment(i, k, j))
                 continue;
               const double q = std::min(sub, pair_on(mesh, r, flip_order, i, k, j, measure).quality);
               if (q > best[i * n + j])

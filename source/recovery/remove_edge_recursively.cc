@@ -1,3 +1,4 @@
+#include <intact/geometry/predicates.h>
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/edge_ring.h>
 #include <intact/mesh/find_simplex.h>
@@ -11,6 +12,18 @@ namespace intact
 {
   namespace
   {
+    /// Whether the 2-3 flip of face u-v-ring[i] (new edge before-after)
+    /// makes a face that segment s passes through.
+    bool
+    makes_pierced_face(const TetMesh &mesh, const std::array<Point3, 2> &s, const VertexId before,
+                       const VertexId after, const EdgeRing &ring, const std::size_t i)
+    {
+      for (const VertexId x : {ring.u, ring.v, ring.ring[i]})
+        if (segment_passes_through_triangle(s[0], s[1], mesh.point(before), mesh.point(after), mesh.point(x)))
+          return true;
+      return false;
+    }
+
     /// One 2-3 flip on a face a-b-p of the ring, or the removal of a
     /// blocking edge a-p or b-p one level deeper; false, with the mesh
     /// unchanged, if neither works.
@@ -22,7 +35,10 @@ namespace intact
       for (std::size_t i = 0; i < n; ++i)
         {
           const TetId t = ring.tets[i];
-          const FaceRef f = make_face(t, mesh.local_index(t, ring.ring[(i + n - 1) % n]));
+          const VertexId before = ring.ring[(i + n - 1) % n], after = ring.ring[(i + 1) % n];
+          if (limits.keep_clear && makes_pierced_face(mesh, *limits.keep_clear, before, after, ring, i))
+            continue;
+          const FaceRef f = make_face(t, mesh.local_index(t, before));
           if (flip_23(mesh, f).status == FlipStatus::done)
             {
               --limits.flip_budget;
@@ -69,7 +85,8 @@ namespace intact
         const unsigned int e = local_edge(mesh.local_index(t, a), mesh.local_index(t, b));
         if (is_edge_constrained(mesh, t, e))
           return false;
-        if (remove_edge(mesh, t, e).status == FlipStatus::done)
+        if (remove_edge(mesh, t, e, -1.0, 16, false, QualityMeasure::gamma, limits.keep_clear).status ==
+            FlipStatus::done)
           {
             --limits.flip_budget;
             return true;

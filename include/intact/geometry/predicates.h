@@ -78,4 +78,21 @@ namespace intact
   /// True when the three points lie on one line (exactly).
   bool
   collinear(const Point3 &a, const Point3 &b, const Point3 &c);
+
+  /**
+   * True when segment @p s - @p t passes through the closed triangle
+   * (@p a, @p b, @p c) from one side of its plane to the other: s and t
+   * strictly on opposite sides, and the segment's line meets the triangle
+   * (its interior, an edge or a vertex).  A segment that ends on the
+   * triangle's plane, or lies in it, does not pass through.
+   */
+  inline bool
+  segment_passes_through_triangle(const Point3 &s, const Point3 &t, const Point3 &a, const Point3 &b,
+                                  const Point3 &c)
+  {
+    if (orient3d(a, b, c, s) * orient3d(a, b, c, t) >= 0)
+      return false;
+    const int s1 = orient3d(s, t, a, b), s2 = orient3d(s, t, b, c), s3 = orient3d(s, t, c, a);
+    return (s1 >= 0 && s2 >= 0 && s3 >= 0) || (s1 <= 0 && s2 <= 0 && s3 <= 0);
+  }
 } // namespace intact

@@ -69,6 +69,14 @@ namespace intact
      * Such points need no suppression.
      */
     bool volume_points = true;
+    /**
+     * Step 2, beyond the paper: a flip made while recovering an edge may
+     * not make a face that the edge's segment passes through (TetGen's flip
+     * eligibility), so that no flip adds to what the segment crosses.  Off:
+     * the paper's flips, which may (hammer.obj: 353 edges left by the
+     * plain flips instead of 171, doc/recovery.md).
+     */
+    bool flip_eligibility = true;
     SteinerOrder steiner_order = SteinerOrder::paper;
     std::uint32_t random_seed = 1;
     RelocationOptions relocation;

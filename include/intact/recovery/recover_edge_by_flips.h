@@ -41,13 +41,20 @@ namespace intact
    * Stops after @p max_flips flips or when no flip is possible, leaving the
    * mesh valid either way.
    *
-   * With @p deep, an edge that edge removal cannot remove at once is
-   * removed by remove_edge_recursively(), whose flips are rolled back
-   * (TetMesh's journal) when it fails.
+   * With @p depth > 0, an edge that edge removal cannot remove at once is
+   * removed by remove_edge_recursively() with max_level depth - 1, whose
+   * flips are rolled back (TetMesh's journal) when it fails.
+   *
+   * With @p eligibility, no flip makes a face that the segment passes
+   * through (remove_edge()'s keep_clear, and the same test before each 2-3
+   * flip of the recursion): each flip then takes something from what the
+   * segment crosses and adds nothing, so the walk cannot undo its own
+   * progress.
    *
    * @pre u and v are used vertices of a mesh closed by ghosts; the segment
    * lies inside the convex hull.
    */
   EdgeRecovery
-  recover_edge_by_flips(TetMesh &mesh, VertexId u, VertexId v, unsigned int max_flips = 200, bool deep = false);
+  recover_edge_by_flips(TetMesh &mesh, VertexId u, VertexId v, unsigned int max_flips = 200,
+                        unsigned int depth = 0, bool eligibility = true);
 } // namespace intact

@@ -28,6 +28,8 @@ namespace intact
     unsigned int tets_per_end = 3;
     /// Flips per recovery attempt after a point is inserted.
     unsigned int max_flips = 24;
+    /// recover_edge_by_flips()'s eligibility.
+    bool flip_eligibility = true;
   };
 
   /// What recover_edge_by_volume_point() did.

@@ -43,5 +43,6 @@ namespace intact
    * @p max_steiner Steiner points; the mesh is valid either way.
    */
   SegmentRecovery
-  recover_segment(TetMesh &mesh, VertexId u, VertexId v, InsertWorkspace &workspace, unsigned int max_steiner = 64);
+  recover_segment(TetMesh &mesh, VertexId u, VertexId v, InsertWorkspace &workspace, unsigned int max_steiner = 64,
+                  bool flip_eligibility = true);
 } // namespace intact

@@ -9,6 +9,7 @@
 #include <intact/mesh/tet_mesh.h>
 #include <intact/recovery/flip_status.h>
 
+#include <array>
 #include <vector>
 
 namespace intact
@@ -46,9 +47,14 @@ namespace intact
    *   tets (§4): ring diagonals that are already mesh edges, and new tets
    *   that would not pair up with the outside, are then refused.  In an embedded mesh they cannot exist, and looking costs
    *   a star search per diagonal.
+   * @param keep_clear  A segment being recovered (Step 2): triangulations
+   *   that make a face the segment passes through are refused, so that a
+   *   flip never adds to what the segment crosses (TetGen's flip
+   *   eligibility).  When the segment's end is on the ring, the fan of
+   *   triangles from it makes no such face.
    */
   EdgeRemovalResult
   remove_edge(TetMesh &mesh, TetId t, unsigned int edge, double min_quality_to_beat = -1.0,
               unsigned int max_ring = 16, bool mesh_may_be_folded = false,
-              QualityMeasure measure = QualityMeasure::gamma);
+              QualityMeasure measure = QualityMeasure::gamma, const std::array<Point3, 2> *keep_clear = nullptr);
 } // namespace intact

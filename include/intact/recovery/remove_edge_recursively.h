@@ -18,6 +18,8 @@
 
 #include <intact/mesh/tet_mesh.h>
 
+#include <array>
+
 namespace intact
 {
   /// How far remove_edge_recursively() may go.
@@ -29,6 +31,9 @@ namespace intact
     unsigned int flip_budget = 64;
     /// Edges tried in all, across the levels (failed tries cost no flip).
     unsigned int try_budget = 64;
+    /// A segment being recovered, or null: no flip may make a face it
+    /// passes through (remove_edge()'s keep_clear).
+    const std::array<Point3, 2> *keep_clear = nullptr;
   };
 
   /**

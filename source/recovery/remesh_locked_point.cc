@@ -157,6 +157,11 @@ namespace intact
       options.deep_flips = DeepFlips::never;
       options.planar_patches = PlanarPatches::never;
       options.suppression_retries = 0;
+      // A cavity that needs many Steiner points is hopeless here: the ones
+      // that finish on the corpus took at most 5 on edges and 11 on faces,
+      // and a failing one spent 1.8 s suppressing 141 (part.off).
+      options.max_steiner_per_edge = 4;
+      options.max_steiner_per_facet = 16;
       BoundaryRecovery r;
       try
         {

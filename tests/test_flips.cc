@@ -54,6 +54,20 @@ namespace
     BOOST_REQUIRE(r.valid());
   }
 
+  /// A 6 x 6 x 6 grid whose coordinates are moved by up to 0.05 (from @p g):
+  /// rings that no single n -> 2n - 4 step can triangulate, but no
+  /// cospherical points.
+  std::vector<Point3>
+  perturbed_grid(std::mt19937 &g)
+  {
+    std::vector<Point3> points = testing::grid_points(6, 6, 6);
+    std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+    for (auto &p : points)
+      for (double &x : p)
+        x += jitter(g);
+    return points;
+  }
+
   /// The vertices of face @p f of @p t, sorted.
   std::array<VertexId, 3>
   sorted_face(const TetMesh &mesh, TetId t, unsigned int f)
@@ -386,12 +400,8 @@ BOOST_AUTO_TEST_CASE(volume_points_recover_edges_that_flips_cannot)
   // (rings that no n -> 2n - 4 step can triangulate).  One interior point
   // near a stuck segment, then flips, recovers some; a failed try leaves
   // the mesh as it was, and a success keeps the segments recovered before.
-  std::vector<Point3> points = testing::grid_points(6, 6, 6);
   std::mt19937 g(7);
-  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
-  for (auto &p : points)
-    for (double &x : p)
-      x += jitter(g);
+  const std::vector<Point3> points = perturbed_grid(g);
   DelaunayResult d = delaunay_tetrahedralize(points);
   TetMesh &mesh = d.mesh;
   InsertWorkspace workspace;
@@ -503,12 +513,8 @@ BOOST_AUTO_TEST_CASE(flip_eligibility_recovers_more_segments)
   // the paper's flips and by flips that never make a face the segment
   // passes through: the second recover more, and keep every segment
   // recovered before (they are marked constrained).
-  std::vector<Point3> points = testing::grid_points(6, 6, 6);
   std::mt19937 g(3);
-  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
-  for (auto &p : points)
-    for (double &x : p)
-      x += jitter(g);
+  const std::vector<Point3> points = perturbed_grid(g);
   DelaunayResult paper = delaunay_tetrahedralize(points), eligible = delaunay_tetrahedralize(points);
   std::vector<TetId> scratch;
   int by_paper = 0, by_eligible = 0;

@@ -157,15 +157,6 @@ namespace intact
               cavity.push_back(u);
           }
     }
-
-    double
-    worst_angle(const TetMesh &mesh, const std::vector<TetId> &tets)
-    {
-      double worst = 180;
-      for (const TetId u : tets)
-        worst = std::min(worst, internal::tet_min_dihedral(mesh, u));
-      return worst;
-    }
   } // namespace
 
   double
@@ -185,7 +176,7 @@ namespace intact
     if (cavity.size() > max_tets)
       return best;
     // A margin for rounding: the bound is a sum of computed angles.
-    if (only_if_better && cone_dihedral_bound(mesh, cavity) + 1e-9 < worst_angle(mesh, cavity))
+    if (only_if_better && cone_dihedral_bound(mesh, cavity) + 1e-9 < internal::worst_min_dihedral(mesh, cavity))
       return best;
     const std::vector<FaceRef> boundary = cavity_boundary(mesh, cavity);
     if (boundary.empty())
@@ -219,7 +210,7 @@ namespace intact
     for (unsigned int layers = 1; layers <= 3; ++layers)
       {
         const CavityPoint c = best_cavity_point(mesh, {t}, layers, solver, 96, true);
-        if (!c.cavity.empty() && c.min_dihedral > worst_angle(mesh, c.cavity))
+        if (!c.cavity.empty() && c.min_dihedral > internal::worst_min_dihedral(mesh, c.cavity))
           return insert_in_cavity(mesh, c.cavity, c.point);
       }
     // A flat cap on two nearly coplanar boundary faces has an inner edge
@@ -245,7 +236,7 @@ namespace intact
         for (unsigned int layers = 0; layers <= 1; ++layers)
           {
             const CavityPoint c = best_cavity_point(mesh, ring.tets, layers, solver, 96, true);
-            if (!c.cavity.empty() && c.min_dihedral > worst_angle(mesh, c.cavity))
+            if (!c.cavity.empty() && c.min_dihedral > internal::worst_min_dihedral(mesh, c.cavity))
               return insert_in_cavity(mesh, c.cavity, c.point);
           }
         // The ring opened at its sharpest edges, whole stars at a time, until
@@ -256,7 +247,7 @@ namespace intact
         for (unsigned int k = 0; k < 4 && cavity.size() <= 96; ++k)
           {
             const internal::SharpEdge sharp = internal::sharpest_cavity_edge(mesh, cavity);
-            const double worst = worst_angle(mesh, cavity);
+            const double worst = internal::worst_min_dihedral(mesh, cavity);
             if (sharp.bound + 1e-9 >= worst)
               {
                 // The bound was just checked: not again inside.  With no

@@ -7,18 +7,6 @@
 
 namespace intact
 {
-  namespace
-  {
-    double
-    worst_angle(const TetMesh &mesh, const std::vector<TetId> &tets)
-    {
-      double worst = 180;
-      for (const TetId t : tets)
-        worst = std::min(worst, internal::tet_min_dihedral(mesh, t));
-      return worst;
-    }
-  } // namespace
-
   bool
   relocate_in_cavity(TetMesh &mesh, const VertexId v, FeasibleRegionSolver &solver, std::vector<TetId> &scratch)
   {
@@ -35,7 +23,7 @@ namespace intact
     for (unsigned int k = 0; k < 6 && cavity.size() <= 96; ++k)
       {
         const internal::SharpEdge sharp = internal::sharpest_cavity_edge(mesh, cavity);
-        const double worst = worst_angle(mesh, cavity);
+        const double worst = internal::worst_min_dihedral(mesh, cavity);
         if (sharp.bound + 1e-9 >= worst)
           {
             const CavityPoint c = best_cavity_point(mesh, cavity, 0, solver, 96, false);

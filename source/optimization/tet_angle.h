@@ -8,8 +8,10 @@
 #include <intact/geometry/quality.h>
 #include <intact/mesh/tet_mesh.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace intact::internal
 {
@@ -18,6 +20,16 @@ namespace intact::internal
   {
     const VertexId *v = mesh.vertices(t);
     return min_dihedral_angle(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
+  }
+
+  /// The smallest dihedral angle (degrees) over @p tets; 180 for none.
+  inline double
+  worst_min_dihedral(const TetMesh &mesh, const std::vector<TetId> &tets)
+  {
+    double worst = 180;
+    for (const TetId t : tets)
+      worst = std::min(worst, tet_min_dihedral(mesh, t));
+    return worst;
   }
 
   /// Has tet @p t a dihedral angle below the angle of cosine @p cos_bound (has_dihedral_below())?

@@ -60,7 +60,7 @@ namespace intact
       /// Of the edges missing after the flips (before volume points), those inside planes.
       std::size_t planar_edges_missing_after_flips = 0;
       /// The interior points recover_edge_by_volume_point() left.
-      std::vector<VertexId> volume_point_ids;
+      std::vector<VertexId> volume_point_ids{};
       /// The suppression order of this attempt.
       SteinerOrder order = SteinerOrder::paper;
       std::uint32_t seed = 1;

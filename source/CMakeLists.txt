@@ -96,6 +96,14 @@ target_link_libraries(intact PRIVATE CGAL::CGAL ${GLPK_LIBRARY} $<BUILD_INTERFAC
 # In Release the core calls nothing of deal.II (its Assert is compiled out),
 # so the loader need not map deal.II, Trilinos and PETSc at start-up.
 target_link_options(intact PRIVATE -Wl,--as-needed)
+# Nor search deal.II's MPI and HDF5 directories for its own libraries (GLPK,
+# GMP, the C++ runtime are all in system directories): the run path that
+# deal.II's targets bring made the loader probe 179 missing files at every
+# start, about 1.5 ms of a 10 ms run on the small corpus models.  Debug
+# builds call deal.II's Assert, so they keep it.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  set_target_properties(intact PROPERTIES SKIP_BUILD_RPATH TRUE)
+endif()
 set_target_properties(intact PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
 # The hand-off to deal.II is a library of its own: its headers include

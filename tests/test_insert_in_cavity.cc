@@ -5,11 +5,19 @@
 #include <intact/mesh/build_from_tets.h>
 #include <intact/mesh/check_validity.h>
 #include <intact/mesh/constraints.h>
+#include <intact/delaunay/delaunay_tetrahedralize.h>
+#include <intact/geometry/quality.h>
+#include <intact/mesh/vertex_star.h>
 #include <intact/optimization/insert_in_cavity.h>
+#include <intact/optimization/relocate_in_cavity.h>
 
 #include <boost/test/unit_test.hpp>
 
+#include "test_support.h"
+
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 using namespace intact;
 
@@ -140,4 +148,73 @@ BOOST_AUTO_TEST_CASE(cone_bound_is_half_the_sharpest_boundary_angle)
   // refused before any LP, and the mesh is untouched.
   const CavityPoint refused = best_cavity_point(one, {0}, 0, solver, 96, true);
   BOOST_TEST(refused.cavity.empty());
+}
+
+namespace
+{
+  /// Every real tet's vertices, in slot order: what "unchanged" compares.
+  std::vector<std::array<VertexId, 4>>
+  tets_of(const TetMesh &mesh)
+  {
+    std::vector<std::array<VertexId, 4>> tets;
+    for (const TetId t : real_tets(mesh))
+      tets.push_back(mesh.tet(t));
+    return tets;
+  }
+
+  double
+  mesh_worst_angle(const TetMesh &mesh)
+  {
+    double worst = 180;
+    for (const TetId t : real_tets(mesh))
+      worst = std::min(worst, min_dihedral_angle(mesh.point(mesh.vertex(t, 0)), mesh.point(mesh.vertex(t, 1)),
+                                                 mesh.point(mesh.vertex(t, 2)), mesh.point(mesh.vertex(t, 3))));
+    return worst;
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(a_trapped_vertex_moves_into_its_opened_star_or_nothing_changes)
+{
+  // Interior vertices of a random Delaunay mesh pushed almost onto a
+  // neighbour, so that their stars hold slivers: relocate_in_cavity()
+  // either moves the vertex, keeps the mesh valid and raises the worst
+  // angle of what it re-meshed (so the mesh's worst cannot fall below
+  // what it was), or changes nothing.
+  DelaunayResult d = delaunay_tetrahedralize(testing::random_points(200, 21));
+  TetMesh &mesh = d.mesh;
+  FeasibleRegionSolver solver;
+  std::vector<TetId> star, scratch;
+  std::mt19937 g(22);
+  int moved = 0, refused = 0;
+  for (int trial = 0; trial < 300; ++trial)
+    {
+      const VertexId v = g() % mesh.n_vertices();
+      star.clear();
+      collect_vertex_star(mesh, v, star);
+      if (std::any_of(star.begin(), star.end(), [&](TetId t) { return mesh.is_ghost(t); }))
+        continue; // a hull vertex
+      const VertexId w = mesh.vertex(star[0], (mesh.local_index(star[0], v) + 1) % 4);
+      const Point3 p = mesh.point(v), q = mesh.point(w);
+      mesh.set_point(v, {p[0] + 0.9 * (q[0] - p[0]), p[1] + 0.9 * (q[1] - p[1]), p[2] + 0.9 * (q[2] - p[2])});
+      if (!check_validity(mesh).valid())
+        {
+          mesh.set_point(v, p);
+          continue;
+        }
+      const auto before = tets_of(mesh);
+      const double worst_before = mesh_worst_angle(mesh);
+      if (!relocate_in_cavity(mesh, v, solver, scratch))
+        {
+          ++refused;
+          BOOST_REQUIRE((tets_of(mesh) == before));
+          continue;
+        }
+      ++moved;
+      const ValidityReport r = check_validity(mesh);
+      BOOST_REQUIRE_MESSAGE(r.valid(), r.summary());
+      BOOST_REQUIRE(mesh.vertex_tet(v) != invalid_tet);
+      BOOST_REQUIRE(mesh_worst_angle(mesh) >= worst_before);
+    }
+  BOOST_TEST_MESSAGE("moved " << moved << ", refused " << refused);
+  BOOST_TEST(moved > 5);
 }

@@ -54,6 +54,7 @@ add_library(intact SHARED
   refinement/refine_interior.cc
   optimization/smooth_vertex.cc
   optimization/improve_by_flips.cc
+  optimization/polish_by_flips.cc
   optimization/insert_in_cavity.cc
   optimization/relocate_in_cavity.cc
   optimization/mesh_changes.cc

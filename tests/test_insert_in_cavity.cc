@@ -8,7 +8,9 @@
 #include <intact/delaunay/delaunay_tetrahedralize.h>
 #include <intact/geometry/quality.h>
 #include <intact/mesh/vertex_star.h>
+#include <intact/mesh/find_simplex.h>
 #include <intact/optimization/insert_in_cavity.h>
+#include <intact/optimization/polish_by_flips.h>
 #include <intact/optimization/relocate_in_cavity.h>
 
 #include <boost/test/unit_test.hpp>
@@ -217,4 +219,41 @@ BOOST_AUTO_TEST_CASE(a_trapped_vertex_moves_into_its_opened_star_or_nothing_chan
     }
   BOOST_TEST_MESSAGE("moved " << moved << ", refused " << refused);
   BOOST_TEST(moved > 5);
+}
+
+BOOST_AUTO_TEST_CASE(polish_raises_the_mean_gamma_and_keeps_the_worst_angle)
+{
+  // A random Delaunay mesh has many poor tets that 3-2 and 4-4 flips can
+  // improve: the polish sweep must keep the mesh valid, never lower its
+  // worst dihedral angle, raise its mean gamma, and keep the constrained
+  // edges of a few tets.
+  DelaunayResult d = delaunay_tetrahedralize(testing::random_points(400, 31));
+  TetMesh &mesh = d.mesh;
+  auto mean_gamma = [&] {
+    double sum = 0;
+    const std::vector<TetId> tets = real_tets(mesh);
+    for (const TetId t : tets)
+      sum += gamma_quality(mesh.point(mesh.vertex(t, 0)), mesh.point(mesh.vertex(t, 1)),
+                           mesh.point(mesh.vertex(t, 2)), mesh.point(mesh.vertex(t, 3)));
+    return sum / tets.size();
+  };
+  std::vector<std::array<VertexId, 2>> constrained;
+  std::vector<TetId> scratch;
+  for (const TetId t : real_tets(mesh))
+    if (t % 50 == 0)
+      {
+        const VertexId a = mesh.vertex(t, 0), b = mesh.vertex(t, 1);
+        BOOST_REQUIRE(mark_edge_constrained(mesh, a, b, scratch));
+        constrained.push_back({a, b});
+      }
+  const double worst_before = mesh_worst_angle(mesh), mean_before = mean_gamma();
+  const std::size_t flips = polish_by_flips(mesh);
+  BOOST_TEST_MESSAGE("polish: " << flips << " flips, mean gamma " << mean_before << " -> " << mean_gamma());
+  BOOST_TEST(flips > 10u);
+  const ValidityReport r = check_validity(mesh);
+  BOOST_TEST_REQUIRE(r.valid(), r.summary());
+  BOOST_TEST(mesh_worst_angle(mesh) >= worst_before);
+  BOOST_TEST(mean_gamma() > mean_before);
+  for (const auto &e : constrained)
+    BOOST_TEST(find_edge_tet(mesh, e[0], e[1], scratch) != invalid_tet);
 }

@@ -450,6 +450,7 @@ main(int argc, char **argv)
             << "  \"optimization_insertions\": " << refinement.optimization.inserted << ",\n"
             << "  \"optimization_collapsed\": " << refinement.optimization.collapsed << ",\n"
             << "  \"optimization_cavity_relocations\": " << refinement.optimization.relocated_in_cavity << ",\n"
+            << "  \"optimization_polish_flips\": " << refinement.optimization.polish_flips << ",\n"
             << quality.json_fields() << "\n}\n";
         });
       if (result.report.success)

@@ -3,6 +3,7 @@
 #include <intact/optimization/insert_in_cavity.h>
 #include <intact/optimization/mesh_changes.h>
 #include <intact/optimization/optimize_mesh.h>
+#include <intact/optimization/polish_by_flips.h>
 #include <intact/optimization/relocate_in_cavity.h>
 #include <intact/optimization/smooth_vertex.h>
 #include <intact/recovery/collapse_point.h>
@@ -181,6 +182,8 @@ namespace intact
         if (moved == 0 && inserted == 0 && flips.edge_removals == 0 && flips.flips_23 == 0)
           break;
       }
+    if (options.polish)
+      report.polish_flips = polish_by_flips(domain.mesh);
     return report;
   }
 } // namespace intact

@@ -24,6 +24,8 @@ namespace intact
     bool collapse_refinement_points = true;
     /// Rounds of (flips, smoothing); a round that changes nothing ends early.
     unsigned int rounds = 4;
+    /// A last sweep of 3-2 and 4-4 flips for the mean gamma (polish_by_flips()).
+    bool polish = true;
   };
 
   struct OptimizationReport
@@ -35,6 +37,8 @@ namespace intact
     std::size_t collapsed = 0;
     /// Free vertices moved into a grown cavity instead (relocate_in_cavity()).
     std::size_t relocated_in_cavity = 0;
+    /// Flips of the last sweep for the mean gamma (polish_by_flips()).
+    std::size_t polish_flips = 0;
   };
 
   /**

@@ -100,8 +100,8 @@ target_link_options(intact PRIVATE -Wl,--as-needed)
 # Nor search deal.II's MPI and HDF5 directories for its own libraries (GLPK,
 # GMP, the C++ runtime are all in system directories): the run path that
 # deal.II's targets bring made the loader probe 179 missing files at every
-# start, about 1.5 ms of a 10 ms run on the small corpus models.  Debug
-# builds call deal.II's Assert, so they keep it.
+# start (77 without it; intact-mesh --help 7.44 ms -> 7.13 ms, perf stat
+# -r 100).  Debug builds call deal.II's Assert, so they keep it.
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   set_target_properties(intact PROPERTIES SKIP_BUILD_RPATH TRUE)
 endif()

@@ -4,10 +4,12 @@
  * (paper Step 8, beyond smoothing).
  *
  * Smoothing moves a vertex inside the region that sees its own star.  A
- * vertex that an earlier insertion put between two nearly parallel
- * boundary sheets (a thin shell: helmet.off) can have a star whose region
- * is a sliver, so that no position in it is good, while the star grown by
- * a layer of neighbours, re-meshed as one cone from the vertex, has room.
+ * vertex that an earlier insertion put just above a boundary face can have
+ * a star whose region holds no good position (helmet.off: 0.375 degrees
+ * after smoothing), and its star grown by a layer of neighbours may not do
+ * better either (there, no cone over it could beat 0.54 degrees).  The
+ * star opened at its sharpest edges, re-meshed as one cone from the
+ * vertex, has room (2.26 degrees, doc/quality.md).
  */
 #pragma once
 

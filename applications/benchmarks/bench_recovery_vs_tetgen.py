@@ -19,6 +19,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 
@@ -55,13 +56,29 @@ def obj_to_off(path, out):
 
 
 def run(command, timeout):
+    """Wall seconds and exit code of @p command ("timeout" if it was killed).
+
+    The wait blocks, and a timer thread kills the child on time out.
+    subprocess.run(timeout=...) would poll with sleeps of 0.5, 1, 2, 4, 8 ms
+    and so on, which here rounded a 9 ms run up to 16 ms: for the small
+    models the tools' times were mostly the poll's.
+    """
     start = time.perf_counter()
+    child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    expired = threading.Event()
+
+    def kill():
+        expired.set()
+        child.kill()
+
+    timer = threading.Timer(timeout, kill)
+    timer.start()
     try:
-        done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=timeout)
-        code = done.returncode
-    except subprocess.TimeoutExpired:
-        code = "timeout"
-    return time.perf_counter() - start, code
+        code = child.wait()
+    finally:
+        timer.cancel()
+    seconds = time.perf_counter() - start
+    return seconds, "timeout" if expired.is_set() else code
 
 
 def first_count(path):

@@ -28,6 +28,19 @@ for key in gamma_min gamma_avg edge_ratio_min edge_ratio_avg radius_ratio_min ra
 done
 grep -q '"refinement_points": [1-9]' refined.json || { echo "FAIL: no refinement points reported"; fail=1; }
 grep -q '<svg' refined.svg || { echo "FAIL: no plot"; fail=1; }
+# --min-dihedral: slivers below the angle are refined too, so a larger angle
+# inserts more points; the optimisation reports its steps' times.
+points() { sed -n 's/.*"refinement_points": \([0-9]*\).*/\1/p' "$1"; }
+for angle in 0 20; do
+  expect 0 "refinement" -- "$mesh" "$meshes/twisted_tower.off" -o sliver$angle.msh --refine --quality 1.4 --size 0.5 \
+    --min-dihedral $angle --stats sliver$angle.json
+done
+[ "$(points sliver20.json)" -gt "$(points sliver0.json)" ] ||
+  { echo "FAIL: --min-dihedral 20 inserted $(points sliver20.json) points, 0 inserted $(points sliver0.json)"; fail=1; }
+for step in flips insertion smoothing collapse polish; do
+  grep -q "\"optimization: $step\": [0-9]" sliver20.json || { echo "FAIL: no time for the optimisation's $step"; fail=1; }
+done
+expect 1 "from 0 to below 60" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --refine --min-dihedral 75
 expect 1 "takes a number" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --refine --size big
 expect 1 "positive length" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --refine --size -1
 expect 0 "usage" -- "$mesh" --help

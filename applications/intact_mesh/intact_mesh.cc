@@ -79,6 +79,8 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
   --refine              add interior points (Delaunay refinement) and
                         optimise (flips, smoothing); the boundary is kept
   --quality R           with --refine: radius-edge bound (default 1.5)
+  --min-dihedral D      with --refine: a tet whose smallest dihedral angle is below D
+                        degrees is refined too (default 10; 0 turns it off)
   --size H              with --refine: target edge length (default: graded
                         from the boundary edges)
   --plot FILE.svg       draw the dihedral-angle distribution
@@ -206,6 +208,12 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                 a.refinement.refinement.radius_edge_bound = parse_number(arg, value());
                 if (!(a.refinement.refinement.radius_edge_bound >= 1.0))
                   throw std::invalid_argument("--quality must be at least 1 (a radius-edge bound)");
+              }
+            else if (arg == "--min-dihedral")
+              {
+                a.refinement.refinement.sliver_bound = parse_number(arg, value());
+                if (!(a.refinement.refinement.sliver_bound >= 0.0 && a.refinement.refinement.sliver_bound < 60.0))
+                  throw std::invalid_argument("--min-dihedral takes an angle in degrees from 0 to below 60");
               }
             else if (arg == "--size")
               {
@@ -413,6 +421,13 @@ main(int argc, char **argv)
       auto &seconds = result.report.seconds;
       seconds["refinement"] = refinement.seconds_refinement;
       seconds["optimization"] = refinement.seconds_optimization;
+      // Its steps, summed over the rounds (part of "optimization", not added to the total).
+      const intact::OptimizationReport &o = refinement.optimization;
+      seconds["optimization: flips"] = o.seconds_flips;
+      seconds["optimization: insertion"] = o.seconds_insertion;
+      seconds["optimization: smoothing"] = o.seconds_smoothing;
+      seconds["optimization: collapse"] = o.seconds_collapse;
+      seconds["optimization: polish"] = o.seconds_polish;
       seconds["total"] += refinement.seconds_refinement + refinement.seconds_optimization;
       result.report.tets = result.mesh.tets.size();
       result.report.points = result.mesh.points.size();

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <set>
 
 namespace intact
@@ -132,7 +133,10 @@ namespace intact
       t.assign(domain.mesh.n_vertices(), 1);
     MeshChanges changes;
     // Runs @p step: clears its worklist, and sets what it changed in every one.
+    std::array<double *, n_steps> seconds{&report.seconds_flips, &report.seconds_insertion,
+                                           &report.seconds_smoothing, &report.seconds_collapse};
     auto run = [&](const Step step, const auto &work) {
+      const auto start = std::chrono::steady_clock::now();
       changes.snapshot(domain.mesh);
       const std::size_t done = work(touched[step]);
       std::fill(touched[step].begin(), touched[step].end(), 0);
@@ -147,6 +151,7 @@ namespace intact
                 t[v] |= changed[v];
             }
         }
+      *seconds[step] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return done;
     };
     for (unsigned int round = 0; round < options.rounds; ++round)
@@ -183,7 +188,11 @@ namespace intact
           break;
       }
     if (options.polish)
-      report.polish_flips = polish_by_flips(domain.mesh);
+      {
+        const auto start = std::chrono::steady_clock::now();
+        report.polish_flips = polish_by_flips(domain.mesh);
+        report.seconds_polish = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      }
     return report;
   }
 } // namespace intact

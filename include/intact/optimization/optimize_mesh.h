@@ -39,6 +39,11 @@ namespace intact
     std::size_t relocated_in_cavity = 0;
     /// Flips of the last sweep for the mean gamma (polish_by_flips()).
     std::size_t polish_flips = 0;
+    /// Wall seconds spent in each step over all rounds: flips, insertion,
+    /// smoothing, collapse and relocation, and the last polish.  They show
+    /// where a model's optimisation time goes (doc/quality.md).
+    double seconds_flips = 0, seconds_insertion = 0, seconds_smoothing = 0, seconds_collapse = 0,
+           seconds_polish = 0;
   };
 
   /**

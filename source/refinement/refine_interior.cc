@@ -161,14 +161,19 @@ namespace intact
         if (v[fv[0]] == infinite_vertex || v[fv[1]] == infinite_vertex || v[fv[2]] == infinite_vertex)
           return false;
         const Point3 &a = mesh_.point(v[fv[0]]), &b = mesh_.point(v[fv[1]]), &c = mesh_.point(v[fv[2]]);
-        // Inside the face's diametral ball p makes a tet on the face, which
-        // is only a problem if that tet is flat (TetGen would split the
-        // face).  Its radius-edge ratio is not asked: where the size field
-        // is finer than the boundary triangles, every point near them
-        // makes tets of poor ratio on them, and refusing those would stop
-        // the refinement at the first layer.
         if (!encroaches(a, b, c, p))
           return false;
+        // Without a size, the size is graded from the boundary edges, and
+        // a point in a face's diametral ball is nearer the face than that
+        // size: TetGen's rule (-Y: no face is split, the point is refused).
+        // On boot.obj it leaves 35,249 points instead of 40,703 and raises
+        // the worst angle from 0.995 to 3.78 degrees (doc/quality.md).
+        if (options_.size == 0)
+          return true;
+        // With a size finer than the boundary triangles every point near
+        // them is in some diametral ball, and refusing them all would stop
+        // the refinement at the first layer: such a point makes a tet on
+        // the face, which is only refused if it is flat.
         const double angle = signed_volume(a, b, c, p) > 0 ? min_dihedral_angle(a, b, c, p)
                                                            : min_dihedral_angle(a, c, b, p);
         return !(angle >= std::max(5.0, options_.sliver_bound));

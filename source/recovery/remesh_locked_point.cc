@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -175,8 +176,16 @@ namespace intact
         return false;
       // The fresh mesh may join four nearly coplanar vertices of the
       // cavity's boundary (CAD faces): the optimisation of issue 6 opens
-      // such caps by inserting a point into them.
-      refine_mesh(surface, r.mesh);
+      // such caps by inserting a point into them.  One round of it, with
+      // no refinement and no polish, is enough for that; the rest was
+      // most of the cost (part.off 0.42 s -> 0.23 s, the corpus's other
+      // models the same) and is the outer --refine's job.
+      MeshRefinementOptions open_caps;
+      open_caps.refinement.radius_edge_bound = std::numeric_limits<double>::infinity();
+      open_caps.refinement.sliver_bound = 0;
+      open_caps.optimization.rounds = 1;
+      open_caps.optimization.polish = false;
+      refine_mesh(surface, r.mesh, open_caps);
       double old_volume = 0, new_volume = 0;
       for (const TetId t : cavity)
         {

@@ -402,8 +402,9 @@ namespace intact
     }
 
     /// Planar edges missing after the paper's flips from which the paper's
-    /// route is skipped for the planar one (PlanarPatches::when_needed).
-    constexpr std::size_t planar_route_at = 36;
+    /// route is skipped for the planar one (PlanarPatches::when_needed;
+    /// 36 until session 12).
+    constexpr std::size_t planar_route_at = 3;
 
     /// Step 4: Steiner points on the edges, then on the triangles still missing.
     bool
@@ -420,12 +421,18 @@ namespace intact
       for (const std::size_t k : run.after_flips.missing_triangles)
         run.planar_missing += in_planar_region(run, {k}) ? 1 : 0;
       run.report.planar_edges_missing_after_flips = run.planar_edges_missing_after_flips;
-      // So many edges missing inside planes that the paper's route, which
-      // puts Steiner points in them, has never finished on the corpus
-      // (the most it finished with is 34, pipe.off; the planar route's
-      // models start at 37, dragknob.off, since the flips from both
-      // ends, at 40 before): straight to the planar route, which would
-      // otherwise run after a slow failure (oblong.off: 11.7 s).
+      // Edges missing inside planes: the paper's route puts Steiner points
+      // in them, which must then leave a flat neighbourhood, and where it
+      // fails it fails slowly.  With the paper's flips alone
+      // (--planar-patches never --deep-flips never) the boxes, mpi_triang
+      // and part miss 2 and finish; P 8, anchor_dense 18, triceratops 26,
+      // pipe 34 and spool 51 finish too, but so does the planar route,
+      // and after --refine both beat TetGen's worst angle and mean gamma
+      // there (pipe's mean gamma 0.106 -> 0.084, TetGen 0.065; doc/quality.md);
+      // rotor 13, handle 26, dragknob 40 and joint 85 fail after 0.35 to
+      // 1.2 s.  So from 3 straight to the planar route.  The boxes keep
+      // the paper's route, which meshes them with 6 tets where patches
+      // leave interior points.
       if (!run.planar_patches && run.options.planar_patches == PlanarPatches::when_needed &&
           run.report.planar_edges_missing_after_flips >= planar_route_at && run.planar_missing > 0)
         {

@@ -404,7 +404,7 @@ namespace intact
     /// Planar edges missing after the paper's flips from which the paper's
     /// route is skipped for the planar one (PlanarPatches::when_needed;
     /// 36 until session 12).
-    constexpr std::size_t planar_route_at = 3;
+    constexpr std::size_t planar_route_at = 9;
 
     /// Step 4: Steiner points on the edges, then on the triangles still missing.
     bool
@@ -425,14 +425,15 @@ namespace intact
       // in them, which must then leave a flat neighbourhood, and where it
       // fails it fails slowly.  With the paper's flips alone
       // (--planar-patches never --deep-flips never) the boxes, mpi_triang
-      // and part miss 2 and finish; P 8, anchor_dense 18, triceratops 26,
-      // pipe 34 and spool 51 finish too, but so does the planar route,
-      // and after --refine both beat TetGen's worst angle and mean gamma
-      // there (pipe's mean gamma 0.106 -> 0.084, TetGen 0.065; doc/quality.md);
-      // rotor 13, handle 26, dragknob 40 and joint 85 fail after 0.35 to
-      // 1.2 s.  So from 3 straight to the planar route.  The boxes keep
-      // the paper's route, which meshes them with 6 tets where patches
-      // leave interior points.
+      // and part miss 2 and finish, and P 8; rotor 13, handle 26, dragknob
+      // 40 and joint 85 fail after 0.35 to 1.2 s.  anchor_dense 18,
+      // triceratops 26, pipe 34 and spool 51 finish too, but so does the
+      // planar route, and after --refine both beat TetGen's worst angle
+      // and mean gamma there (pipe's mean gamma 0.106 -> 0.084, TetGen
+      // 0.065; doc/quality.md).  So from 9 straight to the planar route.
+      // Below, the paper's route meshes better: the boxes with 6 tets
+      // where patches leave interior points, P refined to 11.3 degrees
+      // against 6.7.  Still a threshold read off this corpus.
       if (!run.planar_patches && run.options.planar_patches == PlanarPatches::when_needed &&
           run.report.planar_edges_missing_after_flips >= planar_route_at && run.planar_missing > 0)
         {

@@ -165,7 +165,8 @@ namespace intact
           return false;
         // Without a size, the size is graded from the boundary edges, and
         // a point in a face's diametral ball is nearer the face than that
-        // size: TetGen's rule (-Y: no face is split, the point is refused).
+        // size: Delaunay refinement's encroachment rule, where the face
+        // may not be split, refuses the point.
         // On boot.obj it leaves 35,249 points instead of 40,703 and raises
         // the worst angle from 0.995 to 3.78 degrees (doc/quality.md).
         if (options_.size == 0)

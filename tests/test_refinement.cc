@@ -5,6 +5,7 @@
 #define BOOST_TEST_MODULE refinement
 #include <intact/geometry/mesh_quality.h>
 #include <intact/io/read_off.h>
+#include <intact/refinement/refine_interior.h>
 #include <intact/refinement/refine_mesh.h>
 
 #include "mesh_properties.h"
@@ -94,6 +95,28 @@ namespace
     return true;
   }
 } // namespace
+
+// Without a size the size is graded from the boundary edges, and a point
+// in the diametral ball of a nearby boundary triangle is nearer it than
+// that: the refinement refuses it.  In a slab thinner than its triangles
+// every point is in such a ball, so nothing goes in; with a size finer
+// than the triangles points are needed near them, and they do go in.
+BOOST_AUTO_TEST_CASE(graded_refinement_keeps_out_of_diametral_balls)
+{
+  const SurfaceMesh s = box({0, 0, 0}, {1, 1, 0.3});
+  const VolumeMesh m = recovered(s);
+  DomainMesh graded = make_domain_mesh(s, m);
+  const RefinementReport r = refine_interior(graded, {});
+  DomainMesh sized = make_domain_mesh(s, m);
+  RefinementOptions fine;
+  fine.size = 0.1;
+  const RefinementReport q = refine_interior(sized, fine);
+  BOOST_TEST_MESSAGE("slab: graded " << r.inserted << " points, " << r.rejected_boundary
+                                     << " refused near the boundary; size 0.1: " << q.inserted << " points");
+  BOOST_TEST(r.rejected_boundary > 0u);
+  BOOST_TEST(r.inserted == 0u);
+  BOOST_TEST(q.inserted > 100u);
+}
 
 BOOST_AUTO_TEST_CASE(cube_refined_to_a_size_keeps_its_boundary)
 {

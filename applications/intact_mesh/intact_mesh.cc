@@ -420,10 +420,6 @@ main(int argc, char **argv)
         };
       try
         {
-          { auto &o = args.refinement.optimization; // EXPERIMENT-HOOK
-            if (const char *e = std::getenv("OPT_ROUNDS")) o.rounds = std::atoi(e);
-            if (const char *e = std::getenv("OPT_BOUND")) o.dihedral_bound = std::atof(e);
-            if (const char *e = std::getenv("OPT_CBOUND")) o.collapse_bound = std::atof(e); }
           refinement = intact::refine_mesh(surface, result.mesh, args.refinement);
         }
       catch (const intact::Error &e)

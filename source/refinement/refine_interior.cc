@@ -166,13 +166,13 @@ namespace intact
         // Without a size, the size is graded from the boundary edges, and
         // a point in a face's diametral ball is nearer the face than that
         // size: Delaunay refinement's encroachment rule, where the face
-        // may not be split, refuses the point.  Only the faces of the tet
-        // holding it and of that tet's neighbours are asked: checking
+        // may not be split, refuses the point.  On boot.obj this leaves
+        // 35,249 points instead of 40,703 and raises the worst angle from
+        // 0.995 to 3.78 degrees (doc/quality.md).  Only the faces of the
+        // tet holding it and of that tet's neighbours are asked: checking
         // every constrained face the point's cavity reaches (tried in
         // session 12) refused so many points near the boundary that five
         // models fell below TetGen (helmet 5.50 -> 1.37 degrees).
-        // On boot.obj it leaves 35,249 points instead of 40,703 and raises
-        // the worst angle from 0.995 to 3.78 degrees (doc/quality.md).
         if (options_.size == 0)
           return true;
         // With a size finer than the boundary triangles every point near

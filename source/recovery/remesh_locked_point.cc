@@ -7,11 +7,11 @@
 #include <intact/recovery/relink_cavity.h>
 #include <intact/recovery/relocate_suppressed.h>
 #include <intact/recovery/remesh_locked_point.h>
-#include <intact/refinement/refine_mesh.h>
+#include <intact/optimization/optimize_mesh.h>
+#include <intact/refinement/domain_mesh.h>
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -180,12 +180,12 @@ namespace intact
       // no refinement and no polish, is enough for that; the rest was
       // most of the cost (part.off 0.42 s -> 0.23 s, the corpus's other
       // models the same) and is the outer --refine's job.
-      MeshRefinementOptions open_caps;
-      open_caps.refinement.radius_edge_bound = std::numeric_limits<double>::infinity();
-      open_caps.refinement.sliver_bound = 0;
-      open_caps.optimization.rounds = 1;
-      open_caps.optimization.polish = false;
-      refine_mesh(surface, r.mesh, open_caps);
+      DomainMesh domain = make_domain_mesh(surface, r.mesh);
+      OptimizationOptions open_caps;
+      open_caps.rounds = 1;
+      open_caps.polish = false;
+      optimize_mesh(domain, open_caps);
+      r.mesh = extract_volume_mesh(domain);
       double old_volume = 0, new_volume = 0;
       for (const TetId t : cavity)
         {

@@ -1,13 +1,32 @@
 add_subdirectory(benchmarks)
 
-add_executable(intact-mesh intact_mesh/intact_mesh.cc)
-target_link_libraries(intact-mesh PRIVATE intact ${CMAKE_DL_LIBS})
-add_dependencies(intact-mesh intact_gmsh) # opened at run time for .msh input
+# The two tools link the core, GLPK, GMP and the C++ runtime statically in
+# Release (source/CMakeLists.txt), as a position-dependent executable: the
+# loader then maps libc and libm only.  On this VM each shared library
+# costs a few tenths of a millisecond to map and relocate, and the twelve
+# the shared build loads made intact-mesh --help take 7.5-8.0 ms against
+# 3.4-5.0 ms static (perf stat -r 300, three rounds; tetgen -h 5.5-7.7 ms).
+# That start-up is most of the time on small models, and people mesh many
+# small components from scripts.  Debian's libglpk.a is not
+# position-independent, hence -no-pie.  The Gmsh reader, opened at run time,
+# brings the shared runtime with it; no exception crosses that boundary.
+foreach(_tool intact-mesh intact-check)
+  string(REPLACE "-" "_" _dir ${_tool})
+  add_executable(${_tool} ${_dir}/${_dir}.cc)
+  if(INTACT_STATIC_TOOLS)
+    target_link_libraries(${_tool} PRIVATE intact_static)
+    target_link_options(${_tool} PRIVATE -no-pie -static-libstdc++ -static-libgcc)
+    # Where dlopen() finds libintact_gmsh.so: no shared library of ours is
+    # linked, so CMake would give the tool no run path of its own.
+    set_target_properties(${_tool} PROPERTIES POSITION_INDEPENDENT_CODE OFF
+      BUILD_RPATH ${PROJECT_BINARY_DIR}/source
+      INSTALL_RPATH "\$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+  else()
+    target_link_libraries(${_tool} PRIVATE intact ${CMAKE_DL_LIBS})
+  endif()
+  add_dependencies(${_tool} intact_gmsh) # opened at run time for .msh input
+endforeach()
 install(TARGETS intact-mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-
-add_executable(intact-check intact_check/intact_check.cc)
-target_link_libraries(intact-check PRIVATE intact ${CMAKE_DL_LIBS})
-add_dependencies(intact-check intact_gmsh)
 install(TARGETS intact-check RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_include_directories(intact-mesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(intact-check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,8 @@
 # One folder per pipeline step; each mirrors include/intact/<module>/.
-add_library(intact SHARED
+# Compiled once, position-independent, into the shared library that users
+# link and, in Release, into the static one the command-line tools link
+# (applications/CMakeLists.txt says why).
+add_library(intact_objects OBJECT
   base/exceptions.cc
   geometry/predicates.cc
   mesh/tet_mesh.cc
@@ -83,13 +86,19 @@ add_library(intact SHARED
   io/write_vtu.cc
   io/write_quality_plot.cc
 )
+set_target_properties(intact_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(intact_objects PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(intact_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${GLPK_INCLUDE_DIR})
+target_compile_features(intact_objects PUBLIC cxx_std_20)
+target_compile_options(intact_objects PRIVATE -Wall -Wextra -fno-semantic-interposition)
+target_link_libraries(intact_objects PRIVATE CGAL::CGAL intact_dealii_private)
+
+add_library(intact SHARED $<TARGET_OBJECTS:intact_objects>)
 add_library(intact::intact ALIAS intact)
 target_include_directories(intact PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(intact PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${GLPK_INCLUDE_DIR})
 target_compile_features(intact PUBLIC cxx_std_20)
-target_compile_options(intact PRIVATE -Wall -Wextra -fno-semantic-interposition)
 target_link_libraries(intact PRIVATE CGAL::CGAL ${GLPK_LIBRARY} $<BUILD_INTERFACE:intact_dealii_private>)
 # Not CGAL_USE_SSE2_MAX: in CGAL 5.5 it makes side_of_oriented_sphere return
 # +1 for exactly cospherical points (tests/test_predicates.cc, regression
@@ -106,6 +115,33 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   set_target_properties(intact PROPERTIES SKIP_BUILD_RPATH TRUE)
 endif()
 set_target_properties(intact PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+
+# The same objects as an archive, for the release command-line tools, with
+# the archives of everything the core loads (GLPK and what it needs, GMP).
+# Debug builds call deal.II's Assert, which is only a shared library, so the
+# tools link the shared core there.  Without one of the archives the tools
+# link the shared core too (INTACT_STATIC_TOOLS says which was chosen).
+set(INTACT_STATIC_TOOLS OFF)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  set(_intact_archives)
+  set(INTACT_STATIC_TOOLS ON)
+  foreach(_name glpk colamd amd suitesparseconfig z ltdl gmp)
+    find_library(INTACT_ARCHIVE_${_name} lib${_name}.a)
+    if(INTACT_ARCHIVE_${_name})
+      list(APPEND _intact_archives ${INTACT_ARCHIVE_${_name}})
+    else()
+      set(INTACT_STATIC_TOOLS OFF)
+      message(STATUS "lib${_name}.a not found: the tools link the shared core")
+    endif()
+  endforeach()
+  if(INTACT_STATIC_TOOLS)
+    add_library(intact_static STATIC $<TARGET_OBJECTS:intact_objects>)
+    target_include_directories(intact_static PUBLIC ${PROJECT_SOURCE_DIR}/include)
+    target_compile_features(intact_static PUBLIC cxx_std_20)
+    target_link_libraries(intact_static INTERFACE ${_intact_archives} ${CMAKE_DL_LIBS} m)
+  endif()
+endif()
+set(INTACT_STATIC_TOOLS ${INTACT_STATIC_TOOLS} PARENT_SCOPE)
 
 # The hand-off to deal.II is a library of its own: its headers include
 # deal.II, which the core's never do; installed as intact::intact_dealii.
@@ -126,3 +162,5 @@ add_library(intact_gmsh SHARED gmsh/read_gmsh_surface.cc)
 target_link_libraries(intact_gmsh PUBLIC intact PRIVATE ${GMSH_LIBRARY})
 target_include_directories(intact_gmsh PRIVATE ${GMSH_INCLUDE_DIR})
 target_compile_options(intact_gmsh PRIVATE -Wall -Wextra)
+# The static tools open it without libintact loaded: it finds its own.
+set_target_properties(intact_gmsh PROPERTIES INSTALL_RPATH "$ORIGIN")

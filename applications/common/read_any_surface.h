@@ -17,7 +17,7 @@ namespace intact::tools
   {
     if (path.size() < 4 || path.compare(path.size() - 4, 4, ".msh") != 0)
       return read_surface(path);
-    using Reader = void (*)(const std::string &, SurfaceMesh &);
+    using Reader = bool (*)(const std::string &, SurfaceMesh &, std::size_t &, std::string &);
     static Reader reader = nullptr;
     if (reader == nullptr)
       {
@@ -29,7 +29,10 @@ namespace intact::tools
                                                 "not loadable (") + dlerror() + ")");
       }
     SurfaceMesh surface;
-    reader(path, surface);
+    std::size_t line = 0;
+    std::string problem;
+    if (!reader(path, surface, line, problem))
+      throw InputError(path, line, problem);
     return surface;
   }
 } // namespace intact::tools

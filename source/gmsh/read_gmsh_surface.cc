@@ -117,8 +117,24 @@ namespace intact
   }
 } // namespace intact
 
-extern "C" void
-intact_gmsh_read_surface(const std::string &path, intact::SurfaceMesh &surface)
+extern "C" bool
+intact_gmsh_read_surface(const std::string &path, intact::SurfaceMesh &surface, std::size_t &line,
+                         std::string &problem)
 {
-  surface = intact::read_gmsh_surface(path);
+  try
+    {
+      surface = intact::read_gmsh_surface(path);
+      return true;
+    }
+  catch (const intact::InputError &e)
+    {
+      line    = e.line;
+      problem = e.problem;
+    }
+  catch (const std::exception &e)
+    {
+      line    = 0;
+      problem = e.what();
+    }
+  return false;
 }

@@ -25,3 +25,20 @@ execute_process(COMMAND ${WORK_DIR}/build/consumer_dealii RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "the deal.II consumer failed")
 endif()
+# The installed tool, from the prefix alone: an OFF input, then its own .msh
+# output read back as input, which opens the installed Gmsh reader through
+# the tool's run path (the release tools link the core statically).
+set(tool ${prefix}/${CMAKE_INSTALL_BINDIR}/intact-mesh)
+if(NOT EXISTS ${tool})
+  set(tool ${prefix}/bin/intact-mesh)
+endif()
+execute_process(COMMAND ${tool} ${SOURCE_DIR}/../../meshes/twisted_tower.off -o ${WORK_DIR}/tower.msh -q
+                RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "the installed intact-mesh failed on twisted_tower.off (${rc})")
+endif()
+execute_process(COMMAND ${tool} ${WORK_DIR}/tower.msh -o ${WORK_DIR}/tower_again.msh -q
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "the installed intact-mesh failed to read its own .msh (${rc}): ${err}")
+endif()

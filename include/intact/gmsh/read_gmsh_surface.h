@@ -27,6 +27,13 @@ namespace intact
   read_gmsh_surface(const std::string &path);
 } // namespace intact
 
-/// read_gmsh_surface() under a name dlsym() can find; exceptions pass through.
-extern "C" void
-intact_gmsh_read_surface(const std::string &path, intact::SurfaceMesh &surface);
+/**
+ * read_gmsh_surface() under a name dlsym() can find.  No exception crosses
+ * it: the release tools link the core and the C++ runtime statically
+ * (applications/CMakeLists.txt), so this library, which brings the shared
+ * ones, has a runtime of its own.  A failure returns false with the
+ * InputError's line and problem (or another exception's what()).
+ */
+extern "C" bool
+intact_gmsh_read_surface(const std::string &path, intact::SurfaceMesh &surface, std::size_t &line,
+                         std::string &problem);

@@ -173,3 +173,32 @@ BOOST_AUTO_TEST_CASE(helmet_cap_at_a_boundary_edge)
   BOOST_TEST_MESSAGE(name << ": dihedral min " << q.dihedral_min);
   BOOST_TEST(q.dihedral_min > 2.25);
 }
+
+// A poor tet of three boundary vertices has a free vertex for smoothing to
+// move, so a point goes into it only below insertion_bound_free_vertex (5
+// degrees by default); a tet of four gets one below the full bound (20).
+// Insertion up to the full bound on helmet.off makes more insertions, and
+// both meshes keep the boundary (hammer.obj: 25,960 insertions tried with
+// the full bound, 8,136 with 5 degrees; doc/quality.md, session 13).
+BOOST_AUTO_TEST_CASE(insertion_into_tets_with_a_free_vertex_has_its_own_bound)
+{
+  const std::string name = "cgal/helmet.off";
+  const SurfaceMesh s = read_surface(corpus + "/" + name);
+  const BoundaryRecovery r = recover_boundary(s);
+  BOOST_TEST_REQUIRE(r.report.success);
+  std::size_t inserted[2];
+  for (const int full : {0, 1})
+    {
+      VolumeMesh mesh = r.mesh;
+      MeshRefinementOptions options;
+      options.refinement.radius_edge_bound = 1.4;
+      if (full)
+        options.optimization.insertion_bound_free_vertex = options.optimization.dihedral_bound;
+      inserted[full] = refine_mesh(s, mesh, options).optimization.inserted;
+      testing::check_recovered_mesh(s, mesh);
+    }
+  BOOST_TEST_MESSAGE(name << ": " << inserted[0] << " insertions with the default bound, " << inserted[1]
+                          << " up to the full bound");
+  BOOST_TEST(OptimizationOptions{}.insertion_bound_free_vertex < OptimizationOptions{}.dihedral_bound);
+  BOOST_TEST(inserted[1] > inserted[0]);
+}

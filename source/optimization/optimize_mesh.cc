@@ -46,15 +46,19 @@ namespace intact
 
     /**
      * Poor tets of three or four boundary vertices: little or nothing to
-     * smooth, so a point goes in (remove_by_insertion()).  Only tets with
-     * a vertex set in @p active; the number of points put in.
+     * smooth, so a point goes in (remove_by_insertion()).  A tet of four is
+     * poor below @p bound, a tet of three, whose free vertex the smoothing
+     * moves, only below @p bound_free.  Only tets with a vertex set in
+     * @p active; the number of points put in.
      */
     std::size_t
-    insert_in_poor_boundary_tets(DomainMesh &domain, const double bound, const std::vector<char> &active,
-                                 FeasibleRegionSolver &solver, std::set<std::array<VertexId, 4>> &refused)
+    insert_in_poor_boundary_tets(DomainMesh &domain, const double bound, const double bound_free,
+                                 const std::vector<char> &active, FeasibleRegionSolver &solver,
+                                 std::set<std::array<VertexId, 4>> &refused)
     {
       std::size_t inserted = 0;
       const double cos_bound = internal::cosine_of_degrees(bound);
+      const double cos_bound_free = internal::cosine_of_degrees(std::min(bound, bound_free));
       const TetId n_slots = static_cast<TetId>(domain.mesh.n_tet_slots());
       for (TetId t = 0; t < n_slots; ++t)
         {
@@ -64,7 +68,7 @@ namespace intact
           const VertexId *v = mesh.vertices(t);
           const unsigned int fixed =
             (v[0] < domain.n_fixed) + (v[1] < domain.n_fixed) + (v[2] < domain.n_fixed) + (v[3] < domain.n_fixed);
-          if (fixed < 3 || !internal::tet_dihedral_below(mesh, t, cos_bound))
+          if (fixed < 3 || !internal::tet_dihedral_below(mesh, t, fixed == 4 ? cos_bound : cos_bound_free))
             continue;
           // A tet of fixed vertices whose cavities admitted no point is
           // not tried again while it exists unchanged: the LPs on grown
@@ -165,7 +169,8 @@ namespace intact
         report.edge_removals += flips.edge_removals;
         report.flips_23 += flips.flips_23;
         const std::size_t inserted = run(insertion_step, [&](const std::vector<char> &active) {
-          return insert_in_poor_boundary_tets(domain, options.dihedral_bound, active, solver, refused);
+          return insert_in_poor_boundary_tets(domain, options.dihedral_bound, options.insertion_bound_free_vertex, active,
+                                              solver, refused);
         });
         domain.vertex_size.resize(domain.mesh.n_vertices(), 0.0);
         report.inserted += inserted;

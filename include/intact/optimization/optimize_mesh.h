@@ -15,6 +15,12 @@ namespace intact
   {
     /// Tets whose smallest dihedral angle is below this (degrees) are worked on.
     double dihedral_bound = 20.0;
+    /// A point goes into a poor tet of four boundary vertices below
+    /// dihedral_bound, but into one of three only below this (degrees): its
+    /// free vertex can be smoothed instead, and the LPs of the insertions
+    /// tried on such tets were the optimisation's largest cost (hammer.obj:
+    /// 25,960 tries, 6,196 insertions; doc/quality.md, session 13).
+    double insertion_bound_free_vertex = 5.0;
     /// An interior point the recovery left (id in [n_fixed, n_recovered)) in
     /// a tet whose smallest dihedral angle stays below this (degrees) after
     /// smoothing may be removed (collapse_point()).
@@ -48,7 +54,8 @@ namespace intact
 
   /**
    * Alternates improve_by_flips(), remove_by_insertion() on the tets below
-   * the bound with three or four fixed vertices, and smooth_vertex() on every
+   * the bound with four fixed vertices (below insertion_bound_free_vertex
+   * with three), and smooth_vertex() on every
    * free vertex (id >= n_fixed) of a tet below the bound, in id order;
    * a recovery point still in a tet below collapse_bound then collapses
    * onto a neighbour if that raises its star's worst gamma-quality.  The boundary

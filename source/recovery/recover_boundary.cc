@@ -52,7 +52,10 @@ namespace intact
       bool planar_patches = false;
       /// Whether Step 3 removes blocking edges recursively (RecoveryOptions::deep_flips).
       bool deep_flips = false;
-      /// The run stopped after its flips for the planar route (planar_route_at).
+      /// The run stops after its flips for the planar route (planar_route_at):
+      /// decided after the flips, done before the Steiner points.
+      bool skip_to_planar = false;
+      /// The run stopped after its flips for the planar route.
       bool skipped_to_planar = false;
       /// Triangles missing after flips that lie in a planar region: a run
       /// without patches that fails is worth repeating with them only then.
@@ -204,6 +207,25 @@ namespace intact
         }
     }
 
+    /// Is the patch part of a planar region of the surface: more than one
+    /// triangle, or one with a coplanar neighbour?  Elsewhere (scans,
+    /// organic shapes) recover_facet() does better.
+    bool
+    in_planar_region(const Run &run, const std::vector<std::size_t> &patch)
+    {
+      if (patch.size() > 1)
+        return true;
+      for (const std::uint32_t e : run.bc.facet_edges[patch.front()])
+        if (is_planar_edge(run, e))
+          return true;
+      return false;
+    }
+
+    /// Planar edges missing after the paper's flips from which the paper's
+    /// route is skipped for the planar one (PlanarPatches::when_needed;
+    /// 36 until session 12).
+    constexpr std::size_t planar_route_at = 9;
+
     /// Steps 2-3: Delaunay of the points, then flips.
     void
     delaunay_and_flips(Run &run)
@@ -261,10 +283,19 @@ namespace intact
             ++run.report.missing_edges_after_flips;
             run.planar_edges_missing_after_flips += is_planar_edge(run, run.bc.edge_index(e[0], e[1])) ? 1 : 0;
           }
+      bool planar_missing = false;
       for (const std::size_t k : m0.missing_triangles)
         if (const auto &t = run.surface.triangles[k]; find_face(run.mesh, t[0], t[1], t[2], run.scratch) == invalid_face)
-          ++run.report.missing_faces_after_flips;
-      if (run.options.volume_points && run.report.missing_edges_after_flips > 0)
+          {
+            ++run.report.missing_faces_after_flips;
+            planar_missing = planar_missing || in_planar_region(run, {k});
+          }
+      // A paper's run that will stop for the planar route (Step 4) stops
+      // before the volume points: on joint.off they were nearly half of a
+      // run whose mesh was then thrown away (doc/recovery.md, session 13).
+      run.skip_to_planar = !run.planar_patches && run.options.planar_patches == PlanarPatches::when_needed &&
+                           run.planar_edges_missing_after_flips >= planar_route_at && planar_missing;
+      if (run.options.volume_points && run.report.missing_edges_after_flips > 0 && !run.skip_to_planar)
         {
           recover_by_volume_points(run, m0);
           recover_faces();
@@ -301,20 +332,6 @@ namespace intact
             bc.add_steiner(r.chain[j], SteinerKind::edge, e);
           run.report.max_steiner_per_edge = std::max(run.report.max_steiner_per_edge, r.chain.size() - 2);
         }
-    }
-
-    /// Is the patch part of a planar region of the surface: more than one
-    /// triangle, or one with a coplanar neighbour?  Elsewhere (scans,
-    /// organic shapes) recover_facet() does better.
-    bool
-    in_planar_region(const Run &run, const std::vector<std::size_t> &patch)
-    {
-      if (patch.size() > 1)
-        return true;
-      for (const std::uint32_t e : run.bc.facet_edges[patch.front()])
-        if (is_planar_edge(run, e))
-          return true;
-      return false;
     }
 
     /// One planar patch by its cavity (recover_patch_by_cavity()); false if refused.
@@ -401,11 +418,6 @@ namespace intact
         }
     }
 
-    /// Planar edges missing after the paper's flips from which the paper's
-    /// route is skipped for the planar one (PlanarPatches::when_needed;
-    /// 36 until session 12).
-    constexpr std::size_t planar_route_at = 9;
-
     /// Step 4: Steiner points on the edges, then on the triangles still missing.
     bool
     insert_steiner_points(Run &run)
@@ -434,8 +446,7 @@ namespace intact
       // Below, the paper's route meshes better: the boxes with 6 tets
       // where patches leave interior points, P refined to 11.3 degrees
       // against 6.7.  Still a threshold read off this corpus.
-      if (!run.planar_patches && run.options.planar_patches == PlanarPatches::when_needed &&
-          run.report.planar_edges_missing_after_flips >= planar_route_at && run.planar_missing > 0)
+      if (run.skip_to_planar)
         {
           run.report.failures.push_back(std::to_string(run.report.planar_edges_missing_after_flips) +
                                         " edges inside planes are missing after flips: the planar route");

@@ -110,7 +110,7 @@ namespace
       mesh = build_from_tets(points, tets);
       bc = BoundaryConstraints::from_surface(surface);
       const std::uint32_t ab = bc.edge_index(A, B);
-      bc.chains[ab].assign(chain, chain + 5);
+      bc.set_chain(ab, std::vector<VertexId>(chain, chain + 5));
       for (const VertexId s : {S1, S2, S3})
         bc.add_steiner(s, SteinerKind::edge, ab);
       std::vector<TetId> scratch;

@@ -1,5 +1,7 @@
 #include <intact/recovery/boundary_constraints.h>
 
+#include "base/assert.h"
+
 #include <algorithm>
 
 namespace intact
@@ -8,25 +10,32 @@ namespace intact
   BoundaryConstraints::from_surface(const SurfaceMesh &surface)
   {
     BoundaryConstraints bc;
-    for (const auto &t : surface.triangles)
-      for (unsigned int i = 0; i < 3; ++i)
-        bc.edges.push_back({std::min(t[i], t[(i + 1) % 3]), std::max(t[i], t[(i + 1) % 3])});
-    std::sort(bc.edges.begin(), bc.edges.end());
-    bc.edges.erase(std::unique(bc.edges.begin(), bc.edges.end()), bc.edges.end());
-    bc.edge_facets.resize(bc.edges.size());
-    bc.chains.resize(bc.edges.size());
-    for (std::size_t e = 0; e < bc.edges.size(); ++e)
-      bc.chains[e] = {bc.edges[e][0], bc.edges[e][1]};
-    bc.facet_edges.resize(surface.triangles.size());
-    bc.facet_steiner.resize(surface.triangles.size());
+    // Every triangle side as (smaller vertex, larger vertex, 3 f + i),
+    // sorted once: each run is an edge, its triangles in ascending order.
+    std::vector<std::array<std::uint32_t, 3>> sides;
+    sides.reserve(3 * surface.triangles.size());
     for (std::uint32_t f = 0; f < surface.triangles.size(); ++f)
       for (unsigned int i = 0; i < 3; ++i)
         {
           const auto &t = surface.triangles[f];
-          const std::uint32_t e = bc.edge_index(t[i], t[(i + 1) % 3]);
-          bc.facet_edges[f][i] = e;
-          bc.edge_facets[e].push_back(f);
+          sides.push_back({std::min(t[i], t[(i + 1) % 3]), std::max(t[i], t[(i + 1) % 3]), 3 * f + i});
         }
+    std::sort(sides.begin(), sides.end());
+    bc.facet_edges.resize(surface.triangles.size());
+    bc.facet_steiner.resize(surface.triangles.size());
+    bc.edge_facet_list.reserve(sides.size());
+    for (std::size_t k = 0; k < sides.size(); ++k)
+      {
+        if (k == 0 || sides[k][0] != sides[k - 1][0] || sides[k][1] != sides[k - 1][1])
+          {
+            bc.edges.push_back({sides[k][0], sides[k][1]});
+            bc.edge_facet_start.push_back(static_cast<std::uint32_t>(bc.edge_facet_list.size()));
+          }
+        const std::uint32_t e = static_cast<std::uint32_t>(bc.edges.size() - 1);
+        bc.facet_edges[sides[k][2] / 3][sides[k][2] % 3] = e;
+        bc.edge_facet_list.push_back(sides[k][2] / 3);
+      }
+    bc.edge_facet_start.push_back(static_cast<std::uint32_t>(bc.edge_facet_list.size()));
     return bc;
   }
 
@@ -40,11 +49,34 @@ namespace intact
   }
 
   std::vector<VertexId>
+  BoundaryConstraints::chain(const std::uint32_t e) const
+  {
+    if (const auto it = split_chains.find(e); it != split_chains.end())
+      return it->second;
+    return {edges[e][0], edges[e][1]};
+  }
+
+  void
+  BoundaryConstraints::set_chain(const std::uint32_t e, std::vector<VertexId> points)
+  {
+    Assert(points.size() >= 2, dealii::ExcMessage("a chain has its edge's two vertices at least"));
+    split_chains[e] = std::move(points);
+  }
+
+  void
+  BoundaryConstraints::remove_from_chain(const std::uint32_t e, const VertexId v)
+  {
+    if (const auto it = split_chains.find(e); it != split_chains.end())
+      std::erase(it->second, v);
+  }
+
+  std::vector<VertexId>
   BoundaryConstraints::facet_points(const SurfaceMesh &surface, const std::uint32_t facet) const
   {
     std::vector<VertexId> points(surface.triangles[facet].begin(), surface.triangles[facet].end());
     for (const std::uint32_t e : facet_edges[facet])
-      points.insert(points.end(), chains[e].begin() + 1, chains[e].end() - 1);
+      if (const auto it = split_chains.find(e); it != split_chains.end())
+        points.insert(points.end(), it->second.begin() + 1, it->second.end() - 1);
     points.insert(points.end(), facet_steiner[facet].begin(), facet_steiner[facet].end());
     std::sort(points.begin(), points.end());
     return points;

@@ -33,7 +33,7 @@ namespace intact
     std::vector<VertexId> polygon;
     for (unsigned int j = 0; j < 3; ++j)
       {
-        std::vector<VertexId> chain = bc.chains[bc.facet_edges[facet][j]];
+        std::vector<VertexId> chain = bc.chain(bc.facet_edges[facet][j]);
         if (chain.front() != t[j])
           std::reverse(chain.begin(), chain.end());
         polygon.insert(polygon.end(), chain.begin(), chain.end() - 1);

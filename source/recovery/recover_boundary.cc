@@ -132,7 +132,7 @@ namespace intact
     bool
     is_planar_edge(const Run &run, const std::uint32_t e)
     {
-      const auto &facets = run.bc.edge_facets[e];
+      const auto facets = run.bc.facets_of_edge(e);
       if (facets.size() != 2)
         return false;
       const auto &p = run.surface.points;
@@ -253,7 +253,7 @@ namespace intact
           // its triangles) finds the edges that pierce the plane at e[0].
           const std::uint32_t k = run.bc.edge_index(e[0], e[1]);
           const bool planar = is_planar_edge(run, k);
-          const auto &t = run.surface.triangles[run.bc.edge_facets[k].front()];
+          const auto &t = run.surface.triangles[run.bc.facets_of_edge(k).front()];
           const Point3 &apex = run.surface.points[t[0] + t[1] + t[2] - e[0] - e[1]];
           const bool in_plane_first = planar && plane_flips;
           const bool eligibility = run.options.flip_eligibility;
@@ -325,7 +325,7 @@ namespace intact
                                             std::to_string(bc.edges[e][1]) + " not recovered: " + r.reason);
               continue;
             }
-          bc.chains[e] = r.chain;
+          bc.set_chain(e, r.chain);
           for (std::size_t j = 0; j + 1 < r.chain.size(); ++j)
             mark_edge_constrained(run.mesh, r.chain[j], r.chain[j + 1], run.scratch);
           for (std::size_t j = 1; j + 1 < r.chain.size(); ++j)
@@ -541,7 +541,9 @@ namespace intact
       FeasibleRegionSolver solver;
       std::mt19937 random(run.seed);
       std::vector<VertexId> order;
-      for (const auto &chain : run.bc.chains)
+      // By edge index, as when every edge had a chain (the unsplit ones
+      // gave no point and drew no random number).
+      for (const auto &[e, chain] : run.bc.split_chains)
         for (const VertexId v : edge_suppression_order(chain, run.order, random))
           order.push_back(v);
       suppress_and_relocate(run, order, solver);

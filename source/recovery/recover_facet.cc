@@ -183,8 +183,8 @@ namespace intact
     std::array<std::vector<VertexId>, 3> chains;
     for (unsigned int k = 0; k < 3; ++k)
       {
-        const auto &chain = bc.chains[bc.facet_edges[facet][k]];
-        chains[k].assign(chain.begin(), chain.end());
+        chains[k] = bc.chain(bc.facet_edges[facet][k]);
+        const auto &chain = chains[k];
         const bool forward = chain.front() == tri[k];
         for (std::size_t i = 0; i + 1 < chain.size(); ++i)
           boundary.push_back(forward ? DirectedEdge{chain[i], chain[i + 1]}

@@ -332,7 +332,7 @@ namespace intact
         for (const auto &t : fan.triangles)
           bc.subfaces[make_face_key(t[0], t[1], t[2])] = facet;
       if (p.info.kind == SteinerKind::edge)
-        std::erase(bc.chains[p.info.host], p.s);
+        bc.remove_from_chain(p.info.host, p.s);
       else
         std::erase(bc.facet_steiner[p.info.host], p.s);
       bc.steiner[bc.steiner_of_vertex.at(p.s)].state = SteinerState::suppressed;

@@ -17,6 +17,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <map>
+#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -93,10 +95,15 @@ namespace intact
   {
     /// The distinct input edges, each as (smaller id, larger id), sorted.
     std::vector<std::array<VertexId, 2>> edges;
-    /// The input triangles on each edge (two on a manifold surface).
-    std::vector<std::vector<std::uint32_t>> edge_facets;
-    /// Per input edge, its current chain from edges[i][0] to edges[i][1].
-    std::vector<std::vector<VertexId>> chains;
+    /// The input triangles on each edge (two on a manifold surface), in
+    /// ascending order, as compressed rows: facets_of_edge() reads them.
+    /// Flat arrays, and chains below only for split edges: a vector per
+    /// edge made from_surface() and the copy for a retry cost 75 ms each
+    /// on hammer.obj's 90,240 edges (doc/recovery.md, session 13).
+    std::vector<std::uint32_t> edge_facet_start, edge_facet_list;
+    /// The chains of the edges with Steiner points, end to end, by edge
+    /// index; an edge not here is its own chain.
+    std::map<std::uint32_t, std::vector<VertexId>> split_chains;
     /// Per input triangle, the indices of its three edges (edge k joins
     /// corners k and k+1).
     std::vector<std::array<std::uint32_t, 3>> facet_edges;
@@ -121,6 +128,25 @@ namespace intact
     /// The index of input edge (a, b); edges.size() if it is none.
     std::uint32_t
     edge_index(VertexId a, VertexId b) const;
+
+    /// The input triangles on edge @p e, ascending.
+    std::span<const std::uint32_t>
+    facets_of_edge(std::uint32_t e) const
+    {
+      return {edge_facet_list.data() + edge_facet_start[e], edge_facet_list.data() + edge_facet_start[e + 1]};
+    }
+
+    /// The current chain of edge @p e, end to end.
+    std::vector<VertexId>
+    chain(std::uint32_t e) const;
+
+    /// Makes @p points (from one end of @p e to the other) its chain.
+    void
+    set_chain(std::uint32_t e, std::vector<VertexId> points);
+
+    /// Takes Steiner point @p v out of the chain of @p e.
+    void
+    remove_from_chain(std::uint32_t e, VertexId v);
 
     /// The corners, the points of the three edge chains and the face
     /// Steiner points of triangle @p facet: every vertex its subfaces may use.

@@ -10,44 +10,27 @@
 
 namespace intact::internal
 {
-  namespace
+  std::vector<HalfEdge>
+  sorted_half_edges(const SurfaceMesh &s)
   {
-    /// For every directed edge (a, b) of a triangle: the triangle.  Sorted by (min, max).
-    struct HalfEdge
-    {
-      VertexId low, high;
-      bool forward; // a < b
-      std::uint32_t triangle;
-      bool
-      operator<(const HalfEdge &o) const
-      {
-        return std::tie(low, high, triangle) < std::tie(o.low, o.high, o.triangle);
-      }
-    };
-
-    std::vector<HalfEdge>
-    half_edges(const SurfaceMesh &s)
-    {
-      std::vector<HalfEdge> h;
-      h.reserve(3 * s.triangles.size());
-      for (std::uint32_t k = 0; k < s.triangles.size(); ++k)
-        for (int i = 0; i < 3; ++i)
-          {
-            const VertexId a = s.triangles[k][i], b = s.triangles[k][(i + 1) % 3];
-            h.push_back({std::min(a, b), std::max(a, b), a < b, k});
-          }
-      std::sort(h.begin(), h.end());
-      return h;
-    }
-  } // namespace
+    std::vector<HalfEdge> h;
+    h.reserve(3 * s.triangles.size());
+    for (std::uint32_t k = 0; k < s.triangles.size(); ++k)
+      for (int i = 0; i < 3; ++i)
+        {
+          const VertexId a = s.triangles[k][i], b = s.triangles[k][(i + 1) % 3];
+          h.push_back({std::min(a, b), std::max(a, b), a < b, k});
+        }
+    std::sort(h.begin(), h.end());
+    return h;
+  }
 
   std::vector<std::string>
-  non_manifold_vertices(const SurfaceMesh &s, const std::size_t max, std::size_t &n)
+  non_manifold_vertices(const SurfaceMesh &s, const std::vector<HalfEdge> &h, const std::size_t max, std::size_t &n)
   {
     n = 0;
     // Union-find over the corners (triangle, vertex): two corners of the
     // same vertex join when their triangles share an edge at that vertex.
-    const std::vector<HalfEdge> h = half_edges(s);
     std::vector<std::size_t> parent(3 * s.triangles.size());
     std::iota(parent.begin(), parent.end(), 0);
     const auto corner = [&s](const std::uint32_t k, const VertexId v) {
@@ -116,9 +99,8 @@ namespace intact::internal
   }
 
   std::size_t
-  inconsistently_oriented_edges(const SurfaceMesh &s, std::string &example)
+  inconsistently_oriented_edges(const std::vector<HalfEdge> &h, std::string &example)
   {
-    const std::vector<HalfEdge> h = half_edges(s);
     std::size_t n = 0;
     for (std::size_t i = 0; i < h.size();)
       {

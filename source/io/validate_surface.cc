@@ -108,9 +108,7 @@ namespace intact
           repeats[keys[i].second] = repeats[keys[i - 1].second] < s.triangles.size() ? repeats[keys[i - 1].second]
                                                                                      : keys[i - 1].second;
     }
-    std::vector<std::array<std::size_t, 3>> edges; // a, b (a < b), a triangle
-    edges.reserve(3 * s.triangles.size());
-    std::vector<char> used(s.points.size(), 0);
+    std::vector<char> used(s.points.size(), 0), repeats_a_corner(s.triangles.size(), 0);
     for (std::size_t k = 0; k < s.triangles.size(); ++k)
       {
         const auto &t = s.triangles[k];
@@ -119,6 +117,7 @@ namespace intact
         if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
           {
             error(K::degenerate_triangle, triangle_text(s, k) + " repeats a corner");
+            repeats_a_corner[k] = 1;
             continue;
           }
         if (collinear(s.points[t[0]], s.points[t[1]], s.points[t[2]]))
@@ -126,24 +125,24 @@ namespace intact
                                           ", " + to_string(s.points[t[1]]) + ", " + to_string(s.points[t[2]]));
         if (repeats[k] < s.triangles.size())
           error(K::duplicate_triangle, triangle_text(s, k) + " repeats " + triangle_text(s, repeats[k]));
-        for (unsigned int i = 0; i < 3; ++i)
-          {
-            const auto [a, b] = std::minmax(t[i], t[(i + 1) % 3]);
-            edges.push_back({a, b, k});
-          }
       }
-    std::sort(edges.begin(), edges.end());
-    for (std::size_t i = 0; i < edges.size();)
+    // Edges with one triangle, among those that do not repeat a corner.
+    const std::vector<internal::HalfEdge> sides = internal::sorted_half_edges(s);
+    for (std::size_t i = 0; i < sides.size();)
       {
-        std::size_t j = i + 1;
-        while (j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1])
-          ++j;
-        if (j == i + 1)
+        std::size_t j = i, n = 0, only = 0;
+        for (; j < sides.size() && sides[j].low == sides[i].low && sides[j].high == sides[i].high; ++j)
+          if (!repeats_a_corner[sides[j].triangle])
+            {
+              ++n;
+              only = j;
+            }
+        if (n == 1)
           {
-            const VertexId a = static_cast<VertexId>(edges[i][0]), b = static_cast<VertexId>(edges[i][1]);
+            const VertexId a = sides[only].low, b = sides[only].high;
             error(K::open_edge, "open boundary: edge " + std::to_string(a) + "-" + std::to_string(b) + " from " +
                                   to_string(s.points[a]) + " to " + to_string(s.points[b]) + " belongs to " +
-                                  triangle_text(s, edges[i][2]) + " only");
+                                  triangle_text(s, sides[only].triangle) + " only");
           }
         i = j;
       }
@@ -155,13 +154,13 @@ namespace intact
         v.n_errors += crossing.n_errors - crossing.errors.size();
       }
     std::size_t n_found = 0;
-    for (const std::string &m : internal::non_manifold_vertices(s, max_reported, n_found))
+    for (const std::string &m : internal::non_manifold_vertices(s, sides, max_reported, n_found))
       error(K::non_manifold_vertex, m);
     v.n_errors += n_found - std::min(n_found, max_reported);
     for (const std::string &m : internal::near_duplicate_vertices(s, near_duplicate_tolerance, max_reported, n_found))
       warning(K::near_duplicate_vertex, m);
     std::string example;
-    if (const std::size_t n = internal::inconsistently_oriented_edges(s, example); n > 0)
+    if (const std::size_t n = internal::inconsistently_oriented_edges(sides, example); n > 0)
       warning(K::inconsistent_orientation, "the triangles' orientation is inconsistent across " + std::to_string(n) +
                                              " edge(s), e.g. " + example +
                                              ": ignored, the mesher does not need it (outputs are oriented)");

@@ -98,9 +98,12 @@ namespace intact
   {
     int n_cells = 0;
     const std::vector<int> cell = find_cells(mesh, n_cells);
-    // Order the inner cells by (smallest input triangle on the boundary, side).
-    constexpr std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
-    std::vector<std::uint64_t> key(n_cells, none);
+    // Order the inner cells by (smallest input triangle on the boundary,
+    // side).  The side, two exact predicates, is asked only of the faces
+    // on each cell's smallest triangle, found first.
+    constexpr std::uint32_t no_triangle = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> smallest(n_cells, no_triangle);
+    std::vector<std::vector<FaceRef>> on_smallest(n_cells);
     for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
       if (!mesh.is_deleted(t) && cell[t] > 0)
         for (unsigned int f = 0; f < 4; ++f)
@@ -109,13 +112,26 @@ namespace intact
               const auto &fv = tet_numbering::face_vertex[f];
               const auto it =
                 bc.subfaces.find(make_face_key(mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2])));
-              if (it == bc.subfaces.end())
+              if (it == bc.subfaces.end() || it->second > smallest[cell[t]])
                 continue;
-              const auto &tri = surface.triangles[it->second];
-              const internal::FacetPlane plane(surface.points[tri[0]], surface.points[tri[1]], surface.points[tri[2]]);
-              const std::uint64_t k = 2 * std::uint64_t(it->second) + (plane.side3d(mesh.point(mesh.vertex(t, f))) > 0);
-              key[cell[t]] = std::min(key[cell[t]], k);
+              if (it->second < smallest[cell[t]])
+                {
+                  smallest[cell[t]] = it->second;
+                  on_smallest[cell[t]].clear();
+                }
+              on_smallest[cell[t]].push_back(make_face(t, f));
             }
+    constexpr std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
+    std::vector<std::uint64_t> key(n_cells, none);
+    for (int c = 1; c < n_cells; ++c)
+      for (const FaceRef r : on_smallest[c])
+        {
+          const auto &tri = surface.triangles[smallest[c]];
+          const internal::FacetPlane plane(surface.points[tri[0]], surface.points[tri[1]], surface.points[tri[2]]);
+          const std::uint64_t k =
+            2 * std::uint64_t(smallest[c]) + (plane.side3d(mesh.point(mesh.vertex(tet_of(r), face_of(r)))) > 0);
+          key[c] = std::min(key[c], k);
+        }
     std::vector<int> order;
     for (int c = 1; c < n_cells; ++c)
       order.push_back(c);

@@ -32,10 +32,8 @@ namespace intact
    * face (on both sides) and every present input edge as a constrained edge
    * (in every tet around it), so that later flips keep them.
    *
-   * Vertex ids of the surface are vertex ids of the mesh.  Cost: one pass
-   * over the star of each surface vertex.
-   *
-   * @pre every surface vertex is used by the mesh (vertex_tet() valid).
+   * Vertex ids of the surface are vertex ids of the mesh.  Cost: a sort of
+   * the input's edges and triangles, then one pass over the tets.
    */
   MissingConstraints
   find_missing_constraints(TetMesh &mesh, const SurfaceMesh &surface, bool mark);

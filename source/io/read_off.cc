@@ -58,8 +58,8 @@ namespace intact
     // Never reserve from an unchecked count: the vectors grow as lines come.
     for (long long i = 0; i < n_vertices; ++i)
       {
-        reader.require(line, "vertex " + std::to_string(i) + " of " + std::to_string(n_vertices));
-        std::istringstream s(line);
+        reader.require_lazily(line, [&] { return "vertex " + std::to_string(i) + " of " + std::to_string(n_vertices); });
+        internal::Fields s(line);
         Point3 p;
         for (double &x : p)
           if (!internal::parse(s, x))
@@ -70,8 +70,8 @@ namespace intact
       }
     for (long long f = 0; f < n_faces; ++f)
       {
-        reader.require(line, "facet " + std::to_string(f) + " of " + std::to_string(n_faces));
-        std::istringstream s(line);
+        reader.require_lazily(line, [&] { return "facet " + std::to_string(f) + " of " + std::to_string(n_faces); });
+        internal::Fields s(line);
         long long k = 0;
         if (!internal::parse(s, k) || k < 0)
           reader.fail("facet " + std::to_string(f) + ": expected its vertex count");

@@ -5,7 +5,8 @@ add_subdirectory(benchmarks)
 # loader then maps libc and libm only.  On this VM each shared library
 # costs a few tenths of a millisecond to map and relocate, and the twelve
 # the shared build loads made intact-mesh --help take 7.5-8.0 ms against
-# 3.4-5.0 ms static (perf stat -r 300, three rounds; tetgen -h 5.5-7.7 ms).
+# 3.5-4.0 ms static (perf stat -r 300, three rounds; tetgen -h 5.9-6.2 ms in
+# the same rounds).
 # That start-up is most of the time on small models, and people mesh many
 # small components from scripts.  Debian's libglpk.a is not
 # position-independent, hence -no-pie.  The Gmsh reader, opened at run time,

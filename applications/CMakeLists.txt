@@ -4,7 +4,7 @@ add_subdirectory(benchmarks)
 # Release (source/CMakeLists.txt), as a position-dependent executable: the
 # loader then maps libc and libm only.  On this VM each shared library
 # costs a few tenths of a millisecond to map and relocate, and the twelve
-# the shared build loads made intact-mesh --help take 7.5-8.0 ms against
+# the shared build loads made intact-mesh --help take 7.4-8.0 ms against
 # 3.5-4.0 ms static (perf stat -r 300, three rounds; tetgen -h 5.9-6.2 ms in
 # the same rounds).
 # That start-up is most of the time on small models, and people mesh many

@@ -18,9 +18,9 @@ namespace intact
   {
     /// The vertex index of one f token ("7", "7/2", "7//3", "-1"), 0-based.
     bool
-    vertex_of(const std::string &token, const long long n_vertices, long long &index)
+    vertex_of(const std::string_view token, const long long n_vertices, long long &index)
     {
-      const std::string first = token.substr(0, token.find('/'));
+      const std::string_view first = token.substr(0, token.find('/'));
       long long i = 0;
       const auto [end, error] = std::from_chars(first.data(), first.data() + first.size(), i);
       if (error != std::errc() || end != first.data() + first.size() || i == 0)
@@ -41,9 +41,9 @@ namespace intact
     std::uint32_t n_polygons = 0;
     while (reader.next(line))
       {
-        std::istringstream s(line);
-        std::string keyword;
-        s >> keyword;
+        // In place, as in read_off(): no stream and no string per field.
+        internal::Fields s(line);
+        const std::string_view keyword = s.next();
         if (keyword == "v")
           {
             Point3 p;
@@ -65,14 +65,15 @@ namespace intact
           {
             const auto n = static_cast<long long>(surface.points.size());
             std::vector<VertexId> polygon;
-            for (std::string token; s >> token;)
+            for (std::string_view token = s.next(); !token.empty(); token = s.next())
               {
                 long long index = -1;
                 if (!vertex_of(token, n, index))
-                  reader.fail("face " + std::to_string(n_polygons + 1) + ": '" + token + "' is not a vertex index");
+                  reader.fail("face " + std::to_string(n_polygons + 1) + ": '" + std::string(token) +
+                              "' is not a vertex index");
                 if (index < 0 || index >= n)
-                  reader.fail("face " + std::to_string(n_polygons + 1) + " names vertex " + token + ", outside 1.." +
-                              std::to_string(n) + " (vertices defined so far)");
+                  reader.fail("face " + std::to_string(n_polygons + 1) + " names vertex " + std::string(token) +
+                              ", outside 1.." + std::to_string(n) + " (vertices defined so far)");
                 polygon.push_back(static_cast<VertexId>(index));
               }
             std::string why;

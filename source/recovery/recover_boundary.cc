@@ -55,8 +55,6 @@ namespace intact
       /// The run stops after its flips for the planar route (planar_route_at):
       /// decided after the flips, done before the Steiner points.
       bool skip_to_planar = false;
-      /// The run stopped after its flips for the planar route.
-      bool skipped_to_planar = false;
       /// Triangles missing after flips that lie in a planar region: a run
       /// without patches that fails is worth repeating with them only then.
       std::size_t planar_missing = 0;
@@ -450,7 +448,6 @@ namespace intact
         {
           run.report.failures.push_back(std::to_string(run.report.planar_edges_missing_after_flips) +
                                         " edges inside planes are missing after flips: the planar route");
-          run.skipped_to_planar = true;
           return false;
         }
       recover_edges(run, now);
@@ -763,7 +760,7 @@ namespace intact
           continue;
         if (run)
           {
-            if (!run->skipped_to_planar || failed.failures.empty())
+            if (!run->skip_to_planar || failed.failures.empty())
               failed = report;
             RecoveryReport fresh;
             fresh.input_vertices = surface.points.size();
@@ -782,7 +779,7 @@ namespace intact
         if (report.runs == 1 && !planar && options.planar_patches == PlanarPatches::when_needed)
           planar_useful = run->planar_missing > 0;
       }
-    if (!report.success && run->skipped_to_planar && !failed.failures.empty())
+    if (!report.success && run->skip_to_planar && !failed.failures.empty())
       replace_report(std::move(failed));
     if (report.success)
       {

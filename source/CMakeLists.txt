@@ -14,6 +14,7 @@ add_library(intact_objects OBJECT
   mesh/edge_ring.cc
   mesh/locate_in_mesh.cc
   mesh/pinched_vertices.cc
+  mesh/triangle_sides.cc
   delaunay/spatial_sort.cc
   delaunay/locate_point.cc
   delaunay/insert_point.cc

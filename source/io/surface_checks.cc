@@ -10,23 +10,8 @@
 
 namespace intact::internal
 {
-  std::vector<HalfEdge>
-  sorted_half_edges(const SurfaceMesh &s)
-  {
-    std::vector<HalfEdge> h;
-    h.reserve(3 * s.triangles.size());
-    for (std::uint32_t k = 0; k < s.triangles.size(); ++k)
-      for (int i = 0; i < 3; ++i)
-        {
-          const VertexId a = s.triangles[k][i], b = s.triangles[k][(i + 1) % 3];
-          h.push_back({std::min(a, b), std::max(a, b), a < b, k});
-        }
-    std::sort(h.begin(), h.end());
-    return h;
-  }
-
   std::vector<std::string>
-  non_manifold_vertices(const SurfaceMesh &s, const std::vector<HalfEdge> &h, const std::size_t max, std::size_t &n)
+  non_manifold_vertices(const SurfaceMesh &s, const std::vector<TriangleSide> &h, const std::size_t max, std::size_t &n)
   {
     n = 0;
     // Union-find over the corners (triangle, vertex): two corners of the
@@ -99,7 +84,7 @@ namespace intact::internal
   }
 
   std::size_t
-  inconsistently_oriented_edges(const std::vector<HalfEdge> &h, std::string &example)
+  inconsistently_oriented_edges(const std::vector<TriangleSide> &h, std::string &example)
   {
     std::size_t n = 0;
     for (std::size_t i = 0; i < h.size();)

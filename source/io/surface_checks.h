@@ -6,32 +6,13 @@
 #pragma once
 
 #include <intact/mesh/surface_mesh.h>
+#include <intact/mesh/triangle_sides.h>
 
-#include <cstdint>
 #include <string>
-#include <tuple>
 #include <vector>
 
 namespace intact::internal
 {
-  /// A side of a triangle, undirected, with its direction and triangle.
-  struct HalfEdge
-  {
-    VertexId low, high;
-    bool forward; // the triangle runs low -> high
-    std::uint32_t triangle;
-    bool
-    operator<(const HalfEdge &o) const
-    {
-      return std::tie(low, high, triangle) < std::tie(o.low, o.high, o.triangle);
-    }
-  };
-
-  /// Every side of every triangle, sorted by (low, high, triangle): one
-  /// sort serves the open-edge, fan and orientation checks.
-  std::vector<HalfEdge>
-  sorted_half_edges(const SurfaceMesh &s);
-
   /**
    * Vertices where the triangles around meet in more than one fan although
    * every edge there has two triangles (two solids touching at a point, a
@@ -39,7 +20,7 @@ namespace intact::internal
    * interfaces) nothing is said.  Up to @p max messages; @p n counts all.
    */
   std::vector<std::string>
-  non_manifold_vertices(const SurfaceMesh &s, const std::vector<HalfEdge> &h, std::size_t max, std::size_t &n);
+  non_manifold_vertices(const SurfaceMesh &s, const std::vector<TriangleSide> &h, std::size_t max, std::size_t &n);
 
   /**
    * Pairs of distinct vertices closer than @p relative times the diagonal
@@ -54,5 +35,5 @@ namespace intact::internal
    * same direction (inconsistent orientation), and one of them in @p example.
    */
   std::size_t
-  inconsistently_oriented_edges(const std::vector<HalfEdge> &h, std::string &example);
+  inconsistently_oriented_edges(const std::vector<TriangleSide> &h, std::string &example);
 } // namespace intact::internal

@@ -127,7 +127,7 @@ namespace intact
           error(K::duplicate_triangle, triangle_text(s, k) + " repeats " + triangle_text(s, repeats[k]));
       }
     // Edges with one triangle, among those that do not repeat a corner.
-    const std::vector<internal::HalfEdge> sides = internal::sorted_half_edges(s);
+    const std::vector<TriangleSide> sides = sorted_triangle_sides(s);
     for (std::size_t i = 0; i < sides.size();)
       {
         std::size_t j = i, n = 0, only = 0;

@@ -1,3 +1,4 @@
+#include <intact/mesh/triangle_sides.h>
 #include <intact/recovery/boundary_constraints.h>
 
 #include "base/assert.h"
@@ -10,30 +11,21 @@ namespace intact
   BoundaryConstraints::from_surface(const SurfaceMesh &surface)
   {
     BoundaryConstraints bc;
-    // Every triangle side as (smaller vertex, larger vertex, 3 f + i),
-    // sorted once: each run is an edge, its triangles in ascending order.
-    std::vector<std::array<std::uint32_t, 3>> sides;
-    sides.reserve(3 * surface.triangles.size());
-    for (std::uint32_t f = 0; f < surface.triangles.size(); ++f)
-      for (unsigned int i = 0; i < 3; ++i)
-        {
-          const auto &t = surface.triangles[f];
-          sides.push_back({std::min(t[i], t[(i + 1) % 3]), std::max(t[i], t[(i + 1) % 3]), 3 * f + i});
-        }
-    std::sort(sides.begin(), sides.end());
+    // Each run of sides is an edge, its triangles in ascending order.
+    const std::vector<TriangleSide> sides = sorted_triangle_sides(surface);
     bc.facet_edges.resize(surface.triangles.size());
     bc.facet_steiner.resize(surface.triangles.size());
     bc.edge_facet_list.reserve(sides.size());
     for (std::size_t k = 0; k < sides.size(); ++k)
       {
-        if (k == 0 || sides[k][0] != sides[k - 1][0] || sides[k][1] != sides[k - 1][1])
+        if (k == 0 || sides[k].low != sides[k - 1].low || sides[k].high != sides[k - 1].high)
           {
-            bc.edges.push_back({sides[k][0], sides[k][1]});
+            bc.edges.push_back({sides[k].low, sides[k].high});
             bc.edge_facet_start.push_back(static_cast<std::uint32_t>(bc.edge_facet_list.size()));
           }
         const std::uint32_t e = static_cast<std::uint32_t>(bc.edges.size() - 1);
-        bc.facet_edges[sides[k][2] / 3][sides[k][2] % 3] = e;
-        bc.edge_facet_list.push_back(sides[k][2] / 3);
+        bc.facet_edges[sides[k].triangle][sides[k].side] = e;
+        bc.edge_facet_list.push_back(sides[k].triangle);
       }
     bc.edge_facet_start.push_back(static_cast<std::uint32_t>(bc.edge_facet_list.size()));
     return bc;

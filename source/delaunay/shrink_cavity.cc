@@ -37,18 +37,12 @@ namespace intact::internal
     bool
     swallows_constrained_edge(const TetMesh &mesh, const TetId t)
     {
-      thread_local EdgeRing ring; // kept: an allocation per call cost more than the walk
       for (unsigned int e = 0; e < 6; ++e)
-        {
-          if (!is_edge_constrained(mesh, t, e))
-            continue;
-          collect_edge_ring(mesh, t, e, ring, 1024, true, true);
-          bool all_inside = true;
-          for (const TetId u : ring.tets)
-            all_inside = all_inside && marked(mesh, u);
-          if (all_inside)
-            return true;
-        }
+        if (is_edge_constrained(mesh, t, e) &&
+            walk_edge_ring(mesh, t, mesh.vertex(t, tet_numbering::edge_vertex[e][0]),
+                           mesh.vertex(t, tet_numbering::edge_vertex[e][1]),
+                           [&](const TetId u) { return marked(mesh, u); }))
+          return true; // the walk stops at the first tet outside
       return false;
     }
 

@@ -40,4 +40,36 @@ namespace intact
   EdgeRingStatus
   collect_edge_ring(const TetMesh &mesh, TetId t, unsigned int edge, EdgeRing &ring, unsigned int max_tets = 64,
                     bool allow_constrained = false, bool allow_ghosts = false);
+
+  /**
+   * Calls @p visit on each tet around edge @p u - @p v, starting at @p t
+   * (which has both), in rotation order, until it returns false; true if
+   * it never did.  No vector is filled: for the hot walks that only test
+   * or mark each tet, and those that stop after a step or two.
+   */
+  template <typename Visit>
+  bool
+  walk_edge_ring(const TetMesh &mesh, const TetId t, const VertexId u, const VertexId v, const Visit &visit)
+  {
+    // Each tet is (u, v, x, y), entered through face u-v-x and left
+    // through u-v-y, the face opposite x; y is then the shared vertex.
+    TetId current = t;
+    VertexId shared = invalid_vertex;
+    do
+      {
+        if (!visit(current))
+          return false;
+        const unsigned int pu = mesh.local_index(current, u), pv = mesh.local_index(current, v);
+        unsigned int y = 0;
+        while (y == pu || y == pv || mesh.vertex(current, y) == shared)
+          ++y;
+        unsigned int x = 0;
+        while (x == pu || x == pv || x == y)
+          ++x;
+        shared = mesh.vertex(current, y);
+        current = tet_of(mesh.neighbor(current, x));
+      }
+    while (current != t);
+    return true;
+  }
 } // namespace intact

@@ -614,13 +614,37 @@ namespace intact
      * order locks fewer points on average, yet on a few models a random
      * order is the one that finishes (doc/recovery.md).  The report keeps
      * the figures of the last attempt and counts the attempts.
+     *
+     * The mesh goes back by its journal (TetMesh::rollback()), not by a
+     * copy: an attempt changes the tets around a few Steiner points, and
+     * the copy of the whole mesh cost more than the suppression on
+     * hammer.obj (doc/recovery.md, session 14).
      */
     void
     suppress_with_retries(Run &run)
     {
       run.order = run.options.steiner_order;
       run.seed = run.options.random_seed;
-      const TetMesh mesh = run.mesh;
+      // Closes the journal on every way out, exceptions included.
+      struct Journal
+      {
+        TetMesh &mesh;
+        explicit Journal(TetMesh &m)
+          : mesh(m)
+        {
+          mesh.begin_journal();
+        }
+        ~Journal()
+        {
+          mesh.end_journal();
+        }
+        void
+        restart()
+        {
+          mesh.rollback();
+          mesh.begin_journal();
+        }
+      } journal(run.mesh);
       const BoundaryConstraints bc = run.bc;
       const std::vector<int> regions = run.tet_region;
       for (unsigned int attempt = 0;; ++attempt)
@@ -642,7 +666,7 @@ namespace intact
           if (r.success || attempt == run.options.suppression_retries ||
               r.boundary_steiner_points_remaining > max_left_for_retry)
             return;
-          run.mesh = mesh;
+          journal.restart();
           run.bc = bc;
           run.tet_region = regions;
           run.order = SteinerOrder::random;

@@ -219,6 +219,34 @@ namespace intact
       return false;
     }
 
+    /**
+     * The input edges and triangles still missing after the flips and the
+     * volume points, marked as find_missing_constraints() marks them.
+     * Only what was missing after the Delaunay step can be: everything
+     * present then was marked, and no flip or insertion removes a marked
+     * edge or face.  So the candidates are @p m0's, in its order, and the
+     * pass over every tet is not needed again (doc/recovery.md, session 14).
+     */
+    MissingConstraints
+    still_missing(Run &run, const MissingConstraints &m0)
+    {
+      MissingConstraints m;
+      m.n_edges = m0.n_edges;
+      m.n_triangles = m0.n_triangles;
+      for (const auto &e : m0.missing_edges)
+        if (!mark_edge_constrained(run.mesh, e[0], e[1], run.scratch))
+          m.missing_edges.push_back(e);
+      for (const std::size_t k : m0.missing_triangles)
+        {
+          const auto &t = run.surface.triangles[k];
+          if (const FaceRef r = find_face(run.mesh, t[0], t[1], t[2], run.scratch); r != invalid_face)
+            set_face_constrained(run.mesh, r);
+          else
+            m.missing_triangles.push_back(k);
+        }
+      return m;
+    }
+
     /// Planar edges missing after the paper's flips from which the paper's
     /// route is skipped for the planar one (PlanarPatches::when_needed;
     /// 36 until session 12).
@@ -298,7 +326,7 @@ namespace intact
           recover_by_volume_points(run, m0);
           recover_faces();
         }
-      run.after_flips = find_missing_constraints(run.mesh, run.surface, true);
+      run.after_flips = still_missing(run, m0);
       run.report.missing_edges_after_volume_points = run.after_flips.missing_edges.size();
       run.report.missing_faces_after_volume_points = run.after_flips.missing_triangles.size();
       run.phase_done("flips");

@@ -4,6 +4,7 @@
 # (applications/CMakeLists.txt says why).
 add_library(intact_objects OBJECT
   base/exceptions.cc
+  base/large_array_allocator.cc
   geometry/predicates.cc
   mesh/tet_mesh.cc
   mesh/build_from_tets.cc

@@ -47,6 +47,7 @@
  */
 #pragma once
 
+#include <intact/base/large_array_allocator.h>
 #include <intact/base/types.h>
 
 #include <array>
@@ -377,8 +378,9 @@ namespace intact
     };
     static_assert(sizeof(TetRecord) == 32);
 
-    std::vector<TetRecord> records_;
-    std::vector<std::uint16_t> tet_flags_;
+    /// The largest arrays of a mesh, read in the geometry's order: on huge pages.
+    std::vector<TetRecord, LargeArrayAllocator<TetRecord>> records_;
+    std::vector<std::uint16_t, LargeArrayAllocator<std::uint16_t>> tet_flags_;
 
     TetId free_head_ = invalid_tet;
     std::size_t n_free_ = 0;

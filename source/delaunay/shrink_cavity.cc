@@ -116,6 +116,21 @@ namespace intact::internal
               }
           }
     }
+
+    /// A fresh round number for InsertWorkspace::on_boundary_round, sized
+    /// to the mesh's vertices (they grow during a refinement).
+    std::uint32_t
+    next_boundary_round(const TetMesh &mesh, InsertWorkspace &ws)
+    {
+      if (ws.on_boundary_round.size() < mesh.n_vertices())
+        ws.on_boundary_round.resize(mesh.n_vertices(), 0);
+      if (++ws.boundary_round == 0) // wrapped: no stale round may match
+        {
+          std::fill(ws.on_boundary_round.begin(), ws.on_boundary_round.end(), 0);
+          ws.boundary_round = 1;
+        }
+      return ws.boundary_round;
+    }
   } // namespace
 
   bool
@@ -165,21 +180,27 @@ namespace intact::internal
               }
           }
         ws.boundary.clear();
-        std::vector<VertexId> on_boundary, inside;
+        const std::uint32_t round = next_boundary_round(mesh, ws);
+        bool infinite_on_boundary = false;
         for (const TetId t : ws.cavity)
           for (unsigned int f = 0; f < 4; ++f)
             if (!marked(mesh, tet_of(mesh.neighbor(t, f))))
               {
                 add_boundary_face(mesh, ws, t, f, v);
                 for (const unsigned int i : tet_numbering::face_vertex[f])
-                  on_boundary.push_back(mesh.vertex(t, i));
+                  if (const VertexId w = mesh.vertex(t, i); w == infinite_vertex)
+                    infinite_on_boundary = true;
+                  else
+                    ws.on_boundary_round[w] = round;
               }
-        std::sort(on_boundary.begin(), on_boundary.end());
+        auto on_boundary = [&](const VertexId w) {
+          return w == infinite_vertex ? infinite_on_boundary : ws.on_boundary_round[w] == round;
+        };
         swallowed = false;
         for (const TetId t : ws.cavity)
           if (marked(mesh, t) && !holds(t))
             for (const VertexId w : mesh.tet(t))
-              if (!std::binary_search(on_boundary.begin(), on_boundary.end(), w))
+              if (!on_boundary(w))
                 {
                   unmark(mesh, t);
                   swallowed = true;

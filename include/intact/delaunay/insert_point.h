@@ -95,6 +95,12 @@ namespace intact
     };
     std::vector<EdgeSlot> edge_table;
     std::uint32_t stamp = 0;
+
+    /// The constrained insertion's test of a swallowed vertex: per mesh
+    /// vertex, the shrink round in which it was last seen on the cavity's
+    /// boundary (a lookup where a sorted list cost a sort and a search).
+    std::vector<std::uint32_t> on_boundary_round;
+    std::uint32_t boundary_round = 0;
   };
 
   /// What insert_point() did.

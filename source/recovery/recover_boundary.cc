@@ -261,7 +261,8 @@ namespace intact
       dopt.progress = [&](std::size_t d, std::size_t n) { run.progress("delaunay", d, n); };
       run.mesh = std::move(delaunay_tetrahedralize(points_in_a_box(run.surface.points), dopt).mesh);
       run.phase_done("delaunay");
-      const MissingConstraints m0 = find_missing_constraints(run.mesh, run.surface, true);
+      run.bc = BoundaryConstraints::from_surface(run.surface);
+      const MissingConstraints m0 = find_missing_constraints(run.mesh, run.surface, run.bc.edges, true);
       run.report.missing_edges_after_delaunay = m0.missing_edges.size();
       run.report.missing_faces_after_delaunay = m0.missing_triangles.size();
       // Plane flips belong to the planar route, with the patches: where the
@@ -272,7 +273,6 @@ namespace intact
       // it, which the tracing in the plane cannot handle.
       const bool plane_flips = run.planar_patches && run.options.plane_flips;
       FeasibleRegionSolver solver;
-      run.bc = BoundaryConstraints::from_surface(run.surface);
       for (const auto &e : m0.missing_edges)
         {
           // A third point of the plane of a planar edge (an apex of one of

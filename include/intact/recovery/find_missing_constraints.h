@@ -37,4 +37,15 @@ namespace intact
    */
   MissingConstraints
   find_missing_constraints(TetMesh &mesh, const SurfaceMesh &surface, bool mark);
+
+  /**
+   * The same, with the input's edges given: @p sorted_edges holds each
+   * edge of the surface once, as (smaller, larger) vertex, in ascending
+   * order (BoundaryConstraints::edges).  The recovery has that list
+   * already, and sorting the edges again was a third of this call's cost
+   * on hammer.obj.
+   */
+  MissingConstraints
+  find_missing_constraints(TetMesh &mesh, const SurfaceMesh &surface,
+                           const std::vector<std::array<VertexId, 2>> &sorted_edges, bool mark);
 } // namespace intact

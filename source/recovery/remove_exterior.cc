@@ -92,59 +92,97 @@ namespace intact
     }
   } // namespace
 
+  namespace
+  {
+    /// number_regions() on the cells @p cell (0 or less: not in a region)
+    /// of a flood fill: numbered 1.. in the order of their smallest slot,
+    /// as find_cells() numbers them.
+    unsigned int
+    number_cells(const TetMesh &mesh, const BoundaryConstraints &bc, const SurfaceMesh &surface,
+                 const std::vector<int> &cell, const int n_cells, std::vector<int> &tet_region)
+    {
+      // Order the inner cells by (smallest input triangle on the boundary,
+      // side).  The side, two exact predicates, is asked only of the faces
+      // on each cell's smallest triangle, found first.
+      constexpr std::uint32_t no_triangle = std::numeric_limits<std::uint32_t>::max();
+      std::vector<std::uint32_t> smallest(n_cells, no_triangle);
+      std::vector<std::vector<FaceRef>> on_smallest(n_cells);
+      for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+        if (!mesh.is_deleted(t) && cell[t] > 0)
+          for (unsigned int f = 0; f < 4; ++f)
+            if (is_face_constrained(mesh, make_face(t, f)))
+              {
+                const auto &fv = tet_numbering::face_vertex[f];
+                const auto it =
+                  bc.subfaces.find(make_face_key(mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2])));
+                if (it == bc.subfaces.end() || it->second > smallest[cell[t]])
+                  continue;
+                if (it->second < smallest[cell[t]])
+                  {
+                    smallest[cell[t]] = it->second;
+                    on_smallest[cell[t]].clear();
+                  }
+                on_smallest[cell[t]].push_back(make_face(t, f));
+              }
+      constexpr std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
+      std::vector<std::uint64_t> key(n_cells, none);
+      for (int c = 1; c < n_cells; ++c)
+        for (const FaceRef r : on_smallest[c])
+          {
+            const auto &tri = surface.triangles[smallest[c]];
+            const internal::FacetPlane plane(surface.points[tri[0]], surface.points[tri[1]], surface.points[tri[2]]);
+            const std::uint64_t k =
+              2 * std::uint64_t(smallest[c]) + (plane.side3d(mesh.point(mesh.vertex(tet_of(r), face_of(r)))) > 0);
+            key[c] = std::min(key[c], k);
+          }
+      std::vector<int> order;
+      for (int c = 1; c < n_cells; ++c)
+        order.push_back(c);
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
+      std::vector<int> region_of_cell(n_cells, 0);
+      for (std::size_t i = 0; i < order.size(); ++i)
+        region_of_cell[order[i]] = static_cast<int>(i + 1);
+
+      tet_region.assign(mesh.n_tet_slots(), 0);
+      for (TetId t = 0; t < cell.size(); ++t)
+        if (!mesh.is_deleted(t) && cell[t] > 0)
+          tet_region[t] = region_of_cell[cell[t]];
+      return static_cast<unsigned int>(order.size());
+    }
+
+    /**
+     * The cells left when the exterior is gone, numbered as find_cells()
+     * would number them again: the removal keeps the slots and the faces
+     * of the cells it keeps and closes them with constrained faces, so
+     * only the emptied cells (holes) drop out of the numbering and the
+     * flood fill need not run twice.
+     */
+    int
+    renumber_kept_cells(const TetMesh &mesh, std::vector<int> &cell, const int n_cells)
+    {
+      cell.resize(mesh.n_tet_slots(), 0); // the new ghosts' slots
+      std::vector<int> kept(n_cells, 0);
+      for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+        if (!mesh.is_deleted(t) && !mesh.is_ghost(t) && cell[t] > 0)
+          kept[cell[t]] = 1;
+        else
+          cell[t] = 0;
+      int n = 1;
+      for (int c = 1; c < n_cells; ++c)
+        kept[c] = kept[c] ? n++ : 0;
+      for (int &c : cell)
+        c = kept[c];
+      return n;
+    }
+  } // namespace
+
   unsigned int
   number_regions(const TetMesh &mesh, const BoundaryConstraints &bc, const SurfaceMesh &surface,
                  std::vector<int> &tet_region)
   {
     int n_cells = 0;
     const std::vector<int> cell = find_cells(mesh, n_cells);
-    // Order the inner cells by (smallest input triangle on the boundary,
-    // side).  The side, two exact predicates, is asked only of the faces
-    // on each cell's smallest triangle, found first.
-    constexpr std::uint32_t no_triangle = std::numeric_limits<std::uint32_t>::max();
-    std::vector<std::uint32_t> smallest(n_cells, no_triangle);
-    std::vector<std::vector<FaceRef>> on_smallest(n_cells);
-    for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
-      if (!mesh.is_deleted(t) && cell[t] > 0)
-        for (unsigned int f = 0; f < 4; ++f)
-          if (is_face_constrained(mesh, make_face(t, f)))
-            {
-              const auto &fv = tet_numbering::face_vertex[f];
-              const auto it =
-                bc.subfaces.find(make_face_key(mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2])));
-              if (it == bc.subfaces.end() || it->second > smallest[cell[t]])
-                continue;
-              if (it->second < smallest[cell[t]])
-                {
-                  smallest[cell[t]] = it->second;
-                  on_smallest[cell[t]].clear();
-                }
-              on_smallest[cell[t]].push_back(make_face(t, f));
-            }
-    constexpr std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
-    std::vector<std::uint64_t> key(n_cells, none);
-    for (int c = 1; c < n_cells; ++c)
-      for (const FaceRef r : on_smallest[c])
-        {
-          const auto &tri = surface.triangles[smallest[c]];
-          const internal::FacetPlane plane(surface.points[tri[0]], surface.points[tri[1]], surface.points[tri[2]]);
-          const std::uint64_t k =
-            2 * std::uint64_t(smallest[c]) + (plane.side3d(mesh.point(mesh.vertex(tet_of(r), face_of(r)))) > 0);
-          key[c] = std::min(key[c], k);
-        }
-    std::vector<int> order;
-    for (int c = 1; c < n_cells; ++c)
-      order.push_back(c);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
-    std::vector<int> region_of_cell(n_cells, 0);
-    for (std::size_t i = 0; i < order.size(); ++i)
-      region_of_cell[order[i]] = static_cast<int>(i + 1);
-
-    tet_region.assign(mesh.n_tet_slots(), 0);
-    for (TetId t = 0; t < cell.size(); ++t)
-      if (!mesh.is_deleted(t) && cell[t] > 0)
-        tet_region[t] = region_of_cell[cell[t]];
-    return static_cast<unsigned int>(order.size());
+    return number_cells(mesh, bc, surface, cell, n_cells, tet_region);
   }
 
   RegionAssignment
@@ -227,7 +265,8 @@ namespace intact
         for (unsigned int i = 0; i < 4; ++i)
           if (mesh.vertex(t, i) != infinite_vertex)
             mesh.set_vertex_tet(mesh.vertex(t, i), t);
-    result.n_regions = number_regions(mesh, bc, surface, tet_region);
+    const int n_kept = renumber_kept_cells(mesh, cell, n_cells);
+    result.n_regions = number_cells(mesh, bc, surface, cell, n_kept, tet_region);
     return result;
   }
 } // namespace intact

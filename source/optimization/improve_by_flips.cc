@@ -27,7 +27,7 @@ namespace intact
           double worst = 180.0;
           for (const TetId u : ring.tets)
             worst = std::min(worst, tet_min_dihedral(mesh, u));
-          if (remove_edge(mesh, t, e, worst, 12, false, QualityMeasure::min_dihedral).status == FlipStatus::done)
+          if (remove_edge(mesh, ring, worst, false, QualityMeasure::min_dihedral).status == FlipStatus::done)
             return true;
         }
       return false;

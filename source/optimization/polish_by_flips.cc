@@ -36,7 +36,7 @@ namespace intact
           worst_angle = std::min(worst_angle, internal::tet_min_dihedral(mesh, u));
         }
       mesh.begin_journal();
-      const EdgeRemovalResult r = remove_edge(mesh, t, e, worst_gamma, 4, false, QualityMeasure::gamma);
+      const EdgeRemovalResult r = remove_edge(mesh, ring, worst_gamma, false, QualityMeasure::gamma);
       if (r.status != FlipStatus::done)
         {
           mesh.end_journal(); // nothing changed

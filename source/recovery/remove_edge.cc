@@ -56,6 +56,14 @@ namespace intact
           result.status = FlipStatus::wrong_configuration;
           return result;
       }
+    return remove_edge(mesh, r, min_quality_to_beat, mesh_may_be_folded, measure, keep_clear);
+  }
+
+  EdgeRemovalResult
+  remove_edge(TetMesh &mesh, const EdgeRing &r, const double min_quality_to_beat, const bool mesh_may_be_folded,
+              const QualityMeasure measure, const std::array<Point3, 2> *keep_clear)
+  {
+    EdgeRemovalResult result;
     const unsigned int n = static_cast<unsigned int>(r.ring.size());
     result.n_removed = n;
     // Sense of the ring around u -> v (see doc/architecture.md): ring-order

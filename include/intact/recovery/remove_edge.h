@@ -6,6 +6,7 @@
  */
 #pragma once
 
+#include <intact/mesh/edge_ring.h>
 #include <intact/mesh/tet_mesh.h>
 #include <intact/recovery/flip_status.h>
 
@@ -57,4 +58,15 @@ namespace intact
   remove_edge(TetMesh &mesh, TetId t, unsigned int edge, double min_quality_to_beat = -1.0,
               unsigned int max_ring = 16, bool mesh_may_be_folded = false,
               QualityMeasure measure = QualityMeasure::gamma, const std::array<Point3, 2> *keep_clear = nullptr);
+
+  /**
+   * The same for a ring the caller has collected already, complete
+   * (collect_edge_ring() without constraints or ghosts in it, as the form
+   * above collects it): the optimisation's flips look at each ring's
+   * tets before they try to remove its edge, and collecting it twice was
+   * a visible part of their time.
+   */
+  EdgeRemovalResult
+  remove_edge(TetMesh &mesh, const EdgeRing &ring, double min_quality_to_beat, bool mesh_may_be_folded,
+              QualityMeasure measure, const std::array<Point3, 2> *keep_clear = nullptr);
 } // namespace intact

@@ -3,51 +3,20 @@
 #include <intact/mesh/find_simplex.h>
 #include <intact/mesh/vertex_star.h>
 
-#include "base/assert.h"
+#include "mesh/star_search.h"
 
 namespace intact
 {
   namespace
   {
-    /**
-     * The first tet, in the order collect_vertex_star() lists them, of
-     * @p v's star for which @p wanted holds, or invalid_tet.  The
-     * traversal stops there: an edge or a face is found after half a star
-     * on average, and these searches run for every input edge and triangle
-     * at several steps of the recovery.  Uses mark_a and clears it again.
-     */
+    /// The first tet of @p v's star, in collect_vertex_star()'s order, for
+    /// which @p wanted holds, or invalid_tet; @p star is scratch.
     template <typename Wanted>
     TetId
     first_in_star(TetMesh &mesh, const VertexId v, std::vector<TetId> &star, const Wanted &wanted)
     {
       star.clear();
-      const TetId start = mesh.vertex_tet(v);
-      Assert(start != invalid_tet, dealii::ExcMessage("vertex is unused"));
-      star.push_back(start);
-      mesh.set_flags(start, mesh.flags(start) | TetMesh::mark_a);
-      TetId found = invalid_tet;
-      for (std::size_t i = 0; i < star.size() && found == invalid_tet; ++i)
-        {
-          const TetId t = star[i];
-          if (wanted(t))
-            {
-              found = t;
-              break;
-            }
-          for (unsigned int f = 0; f < 4; ++f)
-            {
-              if (mesh.vertex(t, f) == v)
-                continue; // the face opposite v does not contain it
-              const TetId u = tet_of(mesh.neighbor(t, f));
-              if (mesh.flags(u) & TetMesh::mark_a)
-                continue;
-              mesh.set_flags(u, mesh.flags(u) | TetMesh::mark_a);
-              star.push_back(u);
-            }
-        }
-      for (const TetId t : star)
-        mesh.set_flags(t, mesh.flags(t) & ~TetMesh::mark_a);
-      return found;
+      return internal::search_vertex_star(mesh, v, star, wanted);
     }
   } // namespace
 

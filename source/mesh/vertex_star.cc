@@ -1,5 +1,7 @@
 #include <intact/mesh/vertex_star.h>
 
+#include "mesh/star_search.h"
+
 #include "base/assert.h"
 
 namespace intact
@@ -7,27 +9,7 @@ namespace intact
   void
   collect_vertex_star(TetMesh &mesh, const VertexId v, std::vector<TetId> &star)
   {
-    const TetId start = mesh.vertex_tet(v);
-    Assert(start != invalid_tet, dealii::ExcMessage("vertex is unused"));
-    const std::size_t first = star.size();
-    star.push_back(start);
-    mesh.set_flags(start, mesh.flags(start) | TetMesh::mark_a);
-    for (std::size_t i = first; i < star.size(); ++i)
-      {
-        const TetId t = star[i];
-        for (unsigned int f = 0; f < 4; ++f)
-          {
-            if (mesh.vertex(t, f) == v)
-              continue; // the face opposite v does not contain it
-            const TetId u = tet_of(mesh.neighbor(t, f));
-            if (mesh.flags(u) & TetMesh::mark_a)
-              continue;
-            mesh.set_flags(u, mesh.flags(u) | TetMesh::mark_a);
-            star.push_back(u);
-          }
-      }
-    for (std::size_t i = first; i < star.size(); ++i)
-      mesh.set_flags(star[i], mesh.flags(star[i]) & ~TetMesh::mark_a);
+    internal::search_vertex_star(mesh, v, star, [](TetId) { return false; });
   }
 
   void

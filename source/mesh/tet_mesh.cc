@@ -140,6 +140,14 @@ namespace intact
       }
   }
 
+  void
+  TetMesh::release_journal_memory()
+  {
+    Assert(!journaling(), dealii::ExcMessage("a journal is open"));
+    std::vector<SavedTet>().swap(saved_tets_);
+    std::vector<SavedVertex>().swap(saved_vertices_);
+  }
+
   std::size_t
   TetMesh::n_real_tets() const
   {

@@ -36,6 +36,62 @@ namespace intact
   {
     using Clock = std::chrono::steady_clock;
 
+    /**
+     * The mesh a retry of the suppression starts from (suppress_with_retries()).
+     * The mesh's journal records it while that is cheaper than a copy: an
+     * attempt changes the tets around a few Steiner points, and on
+     * hammer.obj the copy cost more than the suppression.  Where an
+     * attempt changes much of the mesh (cheese.off: the journal reached
+     * 250 MB), the journal is traded for a copy once it would outgrow one.
+     */
+    class RetryPoint
+    {
+    public:
+      explicit RetryPoint(TetMesh &mesh)
+        : mesh(mesh)
+      {
+        mesh.begin_journal();
+      }
+
+      ~RetryPoint()
+      {
+        if (!copy)
+          mesh.end_journal(); // on every way out, exceptions included
+      }
+
+      /// Between two Steiner points (no inner journal open): a journal
+      /// bigger than a copy of the mesh becomes one.  A saved tet takes
+      /// 64 bytes, a tet slot 34.
+      void
+      bound()
+      {
+        if (copy || mesh.journal_depth() != 1 || 2 * mesh.journal_entries() <= mesh.n_tet_slots())
+          return;
+        copy = std::make_unique<TetMesh>(mesh);
+        copy->rollback();
+        copy->release_journal_memory();
+        mesh.end_journal();
+        mesh.release_journal_memory();
+      }
+
+      /// The mesh as it was when the first attempt began.
+      void
+      restart()
+      {
+        if (copy)
+          mesh = *copy; // kept for the next retry
+        else
+          {
+            mesh.rollback();
+            mesh.begin_journal();
+          }
+      }
+
+    private:
+      TetMesh &mesh;
+      std::unique_ptr<TetMesh> copy;
+    };
+
     struct Run
     {
       const SurfaceMesh &surface;
@@ -62,6 +118,8 @@ namespace intact
       std::size_t planar_edges_missing_after_flips = 0;
       /// The interior points recover_edge_by_volume_point() left.
       std::vector<VertexId> volume_point_ids{};
+      /// Where a retry of the suppression starts from, while one is possible.
+      RetryPoint *retry_point = nullptr;
       /// The suppression order of this attempt.
       SteinerOrder order = SteinerOrder::paper;
       std::uint32_t seed = 1;
@@ -538,6 +596,8 @@ namespace intact
               if (run.mesh.vertex_tet(todo[i]) == invalid_tet ||
                   run.bc.steiner[run.bc.steiner_of_vertex.at(todo[i])].state != SteinerState::on_boundary)
                 continue;
+              if (run.retry_point)
+                run.retry_point->bound();
               const Suppression s = suppress_steiner_point(run.mesh, run.bc, run.surface, todo[i], run.tet_region);
               if (s.done)
                 suppressed.insert(suppressed.end(), s.points.begin(), s.points.end());
@@ -546,6 +606,8 @@ namespace intact
             }
           const RelocationRounds r = relocate_suppressed(run.mesh, run.bc, suppressed, solver, run.options.relocation, 64,
                                                          run.options.remesh_locked_points);
+          if (run.retry_point)
+            run.retry_point->bound();
           run.report.suppression_iterations += r.iterations;
           run.report.locked_points += r.locked;
           run.report.relocations_laplacian += r.by_laplacian;
@@ -641,38 +703,24 @@ namespace intact
      * random orders if they leave Steiner points: on the corpus the paper's
      * order locks fewer points on average, yet on a few models a random
      * order is the one that finishes (doc/recovery.md).  The report keeps
-     * the figures of the last attempt and counts the attempts.
-     *
-     * The mesh goes back by its journal (TetMesh::rollback()), not by a
-     * copy: an attempt changes the tets around a few Steiner points, and
-     * the copy of the whole mesh cost more than the suppression on
-     * hammer.obj (doc/recovery.md, session 14).
+     * the figures of the last attempt and counts the attempts.  The mesh
+     * goes back through a RetryPoint.
      */
     void
     suppress_with_retries(Run &run)
     {
       run.order = run.options.steiner_order;
       run.seed = run.options.random_seed;
-      // Closes the journal on every way out, exceptions included.
-      struct Journal
+      RetryPoint retry_point(run.mesh);
+      run.retry_point = &retry_point;
+      struct Forget // the pointer must not outlive the retry point
       {
-        TetMesh &mesh;
-        explicit Journal(TetMesh &m)
-          : mesh(m)
+        Run &run;
+        ~Forget()
         {
-          mesh.begin_journal();
+          run.retry_point = nullptr;
         }
-        ~Journal()
-        {
-          mesh.end_journal();
-        }
-        void
-        restart()
-        {
-          mesh.rollback();
-          mesh.begin_journal();
-        }
-      } journal(run.mesh);
+      } forget{run};
       const BoundaryConstraints bc = run.bc;
       const std::vector<int> regions = run.tet_region;
       for (unsigned int attempt = 0;; ++attempt)
@@ -694,7 +742,7 @@ namespace intact
           if (r.success || attempt == run.options.suppression_retries ||
               r.boundary_steiner_points_remaining > max_left_for_retry)
             return;
-          journal.restart();
+          retry_point.restart();
           run.bc = bc;
           run.tet_region = regions;
           run.order = SteinerOrder::random;

@@ -350,6 +350,24 @@ namespace intact
     {
       return !journal_marks_.empty();
     }
+
+    /// Open journals (nested ones count one each).
+    std::size_t
+    journal_depth() const
+    {
+      return journal_marks_.size();
+    }
+
+    /// Saved tets and vertices: what the open journals hold.
+    std::size_t
+    journal_entries() const
+    {
+      return saved_tets_.size() + saved_vertices_.size();
+    }
+
+    /// Gives back the journal's memory; only with no journal open.
+    void
+    release_journal_memory();
     /// @}
 
     /**

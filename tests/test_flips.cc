@@ -349,6 +349,38 @@ BOOST_AUTO_TEST_CASE(journal_rolls_flips_back_exactly)
   BOOST_TEST((MeshImage(mesh) == kept));
 }
 
+// The trade the suppression's retry point makes when its journal grows
+// (recover_boundary.cc, RetryPoint): a copy of a journaling mesh, rolled
+// back, is the mesh as the journal began, while the original goes on.
+BOOST_AUTO_TEST_CASE(a_rolled_back_copy_is_the_mesh_at_the_journal_start)
+{
+  DelaunayResult d = delaunay_tetrahedralize(testing::random_points(200, 13));
+  TetMesh &mesh = d.mesh;
+  std::mt19937 g(7);
+  const MeshImage before(mesh);
+  mesh.begin_journal();
+  BOOST_TEST(mesh.journal_depth() == 1u);
+  BOOST_REQUIRE(random_flips(mesh, g, 100) > 10);
+  BOOST_TEST(mesh.journal_entries() > 0u);
+  const MeshImage after(mesh);
+  TetMesh start = mesh;
+  start.rollback();
+  start.release_journal_memory();
+  BOOST_TEST(start.journal_entries() == 0u);
+  BOOST_TEST((MeshImage(start) == before));
+  require_valid(start);
+  mesh.end_journal();
+  mesh.release_journal_memory();
+  BOOST_TEST(!mesh.journaling());
+  BOOST_TEST((MeshImage(mesh) == after));
+  // A retry from the copy: the mesh is the start again, and the copy can serve once more.
+  mesh = start;
+  BOOST_TEST((MeshImage(mesh) == before));
+  BOOST_REQUIRE(random_flips(mesh, g, 100) > 10);
+  mesh = start;
+  BOOST_TEST((MeshImage(mesh) == before));
+}
+
 BOOST_AUTO_TEST_CASE(recursive_removal_takes_edges_that_one_removal_cannot)
 {
   // A grid: cospherical points everywhere, so the mesh is full of rings

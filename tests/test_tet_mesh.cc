@@ -3,6 +3,7 @@
  * must accept what is valid and name what is not.
  */
 #define BOOST_TEST_MODULE tet_mesh
+#include <intact/base/large_array_allocator.h>
 #include <intact/delaunay/delaunay_tetrahedralize.h>
 #include <intact/geometry/predicates.h>
 #include <intact/mesh/build_from_tets.h>
@@ -10,9 +11,12 @@
 #include <intact/mesh/renumber_vertices.h>
 #include <intact/mesh/vertex_star.h>
 
+#include "test_support.h"
+
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
+#include <cstdint>
 
 using namespace intact;
 
@@ -224,4 +228,28 @@ BOOST_AUTO_TEST_CASE(memory_accounting)
   mesh.reserve(10, 1000);
   // 32-byte records and 2-byte flags per slot, by capacity.
   BOOST_TEST(mesh.tet_array_bytes() == 1000u * 34u);
+}
+
+// The tet arrays' allocator: arrays of 2 MiB or more start on a 2 MiB
+// boundary (where a huge page can back them), smaller ones are ordinary,
+// and growing across the threshold keeps every element.
+BOOST_AUTO_TEST_CASE(large_arrays_are_aligned_for_huge_pages)
+{
+  constexpr std::size_t huge_page = std::size_t(2) << 20;
+  std::vector<std::uint32_t, LargeArrayAllocator<std::uint32_t>> v;
+  for (std::uint32_t i = 0; i < 100; ++i)
+    v.push_back(i);
+  for (std::uint32_t i = 100; i < 3u << 20; ++i) // 12 MiB: several reallocations past the threshold
+    v.push_back(i);
+  BOOST_TEST(reinterpret_cast<std::uintptr_t>(v.data()) % huge_page == 0u);
+  bool kept = true;
+  for (std::uint32_t i = 0; i < v.size(); ++i)
+    kept = kept && v[i] == i;
+  BOOST_TEST(kept);
+  std::vector<double, LargeArrayAllocator<double>> small(1000, 1.5);
+  BOOST_TEST(small.back() == 1.5);
+  // A mesh whose records pass 2 MiB stays valid.
+  DelaunayResult d = delaunay_tetrahedralize(testing::random_points(20000, 5));
+  BOOST_TEST(d.mesh.tet_array_bytes() > huge_page);
+  BOOST_TEST(check_validity(d.mesh).valid());
 }

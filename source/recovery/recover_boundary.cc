@@ -47,14 +47,19 @@ namespace intact
     class RetryPoint
     {
     public:
-      explicit RetryPoint(TetMesh &mesh)
+      /// Registers itself in @p slot for its lifetime, so that the
+      /// suppression can bound() it between Steiner points.
+      RetryPoint(TetMesh &mesh, RetryPoint *&slot)
         : mesh(mesh)
+        , slot(slot)
       {
         mesh.begin_journal();
+        slot = this;
       }
 
       ~RetryPoint()
       {
+        slot = nullptr;
         if (!copy)
           mesh.end_journal(); // on every way out, exceptions included
       }
@@ -89,6 +94,7 @@ namespace intact
 
     private:
       TetMesh &mesh;
+      RetryPoint *&slot;
       std::unique_ptr<TetMesh> copy;
     };
 
@@ -711,16 +717,7 @@ namespace intact
     {
       run.order = run.options.steiner_order;
       run.seed = run.options.random_seed;
-      RetryPoint retry_point(run.mesh);
-      run.retry_point = &retry_point;
-      struct Forget // the pointer must not outlive the retry point
-      {
-        Run &run;
-        ~Forget()
-        {
-          run.retry_point = nullptr;
-        }
-      } forget{run};
+      RetryPoint retry_point(run.mesh, run.retry_point);
       const BoundaryConstraints bc = run.bc;
       const std::vector<int> regions = run.tet_region;
       for (unsigned int attempt = 0;; ++attempt)

@@ -90,10 +90,7 @@ namespace intact
         }
       return "";
     }
-  } // namespace
 
-  namespace
-  {
     /// number_regions() on the cells @p cell (0 or less: not in a region)
     /// of a flood fill: numbered 1.. in the order of their smallest slot,
     /// as find_cells() numbers them.

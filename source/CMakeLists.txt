@@ -25,6 +25,7 @@ add_library(intact_objects OBJECT
   geometry/mesh_quality.cc
   relocation/star.cc
   relocation/smart_laplacian.cc
+  relocation/chebyshev_ball.cc
   relocation/feasible_region.cc
   relocation/relocate_point.cc
   recovery/relink_cavity.cc

@@ -25,6 +25,7 @@ add_test(NAME install_consumer
 set_tests_properties(install_consumer PROPERTIES LABELS "unit")
 
 intact_test(test_relocation)
+intact_test(test_chebyshev_ball)
 intact_test(test_flips)
 intact_test(test_find_missing_constraints)
 intact_test(test_recover_edge)

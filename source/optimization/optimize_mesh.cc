@@ -125,7 +125,7 @@ namespace intact
   {
     OptimizationReport report;
     std::vector<TetId> scratch;
-    FeasibleRegionSolver solver;
+    FeasibleRegionSolver solver(FeasibleRegionSolver::Method::active_set);
     std::set<std::array<VertexId, 4>> refused;
     // The worklist: touched[s][v] is set while the neighbourhood of v has
     // changed since step s last ran (flips, insertion, smoothing, collapse).

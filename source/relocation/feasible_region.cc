@@ -22,8 +22,9 @@ namespace intact
     std::vector<double> ar;
   };
 
-  FeasibleRegionSolver::FeasibleRegionSolver()
-    : glpk(std::make_unique<Glpk>())
+  FeasibleRegionSolver::FeasibleRegionSolver(const Method method)
+    : method(method)
+    , glpk(std::make_unique<Glpk>())
   {
     glp_term_out(GLP_OFF); // the library never prints
     glpk->lp = glp_create_prob();
@@ -214,6 +215,14 @@ namespace intact
         all.push_back({e, lo[k]});
         e[k] = -1;
         all.push_back({e, -hi[k]});
+      }
+    if (method == Method::active_set)
+      {
+        std::array<double, 3> centre{0, 0, 0};
+        for (unsigned int k = 0; k < dim; ++k)
+          centre[k] = 0.5 * (lo[k] + hi[k]);
+        const ChebyshevBall ball = chebyshev_ball(all, dim, centre);
+        return {ball.centre, ball.radius};
       }
     glp_prob *lp = glpk->lp;
     glp_erase_prob(lp);

@@ -1,10 +1,11 @@
 /**
  * @file
  * The feasible region of a point to relocate, by linear programming with
- * GLPK (paper §4.1–§4.2, eqs. 4.1–4.4).
+ * GLPK or with chebyshev_ball() (paper §4.1–§4.2, eqs. 4.1–4.4).
  */
 #pragma once
 
+#include <intact/relocation/chebyshev_ball.h>
 #include <intact/relocation/star.h>
 
 #include <memory>
@@ -13,13 +14,6 @@
 
 namespace intact
 {
-  /// A half-space n . x >= offset (n need not be unit), in any dimension up to 3.
-  struct HalfSpace
-  {
-    std::array<double, 3> normal;
-    double offset;
-  };
-
   /// What FeasibleRegionSolver found.
   struct FeasibleRegion
   {
@@ -61,7 +55,17 @@ namespace intact
   class FeasibleRegionSolver
   {
   public:
-    FeasibleRegionSolver();
+    /// Which solver takes the Chebyshev LP.
+    enum class Method
+    {
+      /// GLPK's dual simplex: the relocation of the recovery (paper §4).
+      glpk,
+      /// chebyshev_ball(), several times faster on these small LPs: the
+      /// optimisation's smoothing and cavities (doc/quality.md, session 15).
+      active_set,
+    };
+
+    explicit FeasibleRegionSolver(Method method = Method::glpk);
     ~FeasibleRegionSolver();
     FeasibleRegionSolver(const FeasibleRegionSolver &) = delete;
     FeasibleRegionSolver &
@@ -81,11 +85,12 @@ namespace intact
 
   private:
     /// Maximises r subject to n_i . x - |n_i| r >= offset_i and the box;
-    /// returns (x, r) in the LP's coordinates, r = NaN if GLPK failed.
+    /// returns (x, r) in the LP's coordinates, r = NaN if the solver failed.
     std::pair<std::array<double, 3>, double>
     chebyshev(const std::vector<HalfSpace> &h, unsigned int dim, const std::array<double, 3> &lo,
               const std::array<double, 3> &hi);
 
+    Method method;
     struct Glpk;
     std::unique_ptr<Glpk> glpk;
   };

@@ -146,10 +146,22 @@ namespace intact
   double
   min_dihedral_angle(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
   {
+    return dihedral_degrees(min_dihedral_cosine(a, b, c, d));
+  }
+
+  double
+  dihedral_degrees(const double cosine)
+  {
+    return std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  }
+
+  double
+  min_dihedral_cosine(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
+  {
     // The smallest angle has the largest cosine: one arccosine, not six
     // (this runs for every tet the optimisation looks at).
     if (!(signed_volume(a, b, c, d) > 0))
-      return 0.0;
+      return 1.0;
     const Point3 *p[4] = {&a, &b, &c, &d};
     std::array<Vec, 4> n;
     std::array<double, 4> length;
@@ -165,7 +177,7 @@ namespace intact
           const double den = length[i] * length[j];
           largest = std::max(largest, den > 0 ? -dot(n[i], n[j]) / den : 1.0);
         }
-    return std::acos(std::clamp(largest, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+    return largest;
   }
 
   bool

@@ -14,8 +14,6 @@ namespace intact
 {
   namespace
   {
-    using internal::tet_min_dihedral;
-
     bool
     try_edge_removals(TetMesh &mesh, const TetId t, EdgeRing &ring)
     {
@@ -24,9 +22,7 @@ namespace intact
           if (is_edge_constrained(mesh, t, e) ||
               collect_edge_ring(mesh, t, e, ring, 12) != EdgeRingStatus::complete)
             continue;
-          double worst = 180.0;
-          for (const TetId u : ring.tets)
-            worst = std::min(worst, tet_min_dihedral(mesh, u));
+          const double worst = internal::worst_min_dihedral(mesh, ring.tets);
           if (remove_edge(mesh, ring, worst, false, QualityMeasure::min_dihedral).status == FlipStatus::done)
             return true;
         }
@@ -49,9 +45,10 @@ namespace intact
       // e gives the three new tets.
       if (gamma_quality(a, b, e, d) <= 0 || gamma_quality(b, c, e, d) <= 0 || gamma_quality(c, a, e, d) <= 0)
         return false;
-      const double after =
-        std::min({min_dihedral_angle(a, b, e, d), min_dihedral_angle(b, c, e, d), min_dihedral_angle(c, a, e, d)});
-      const double before = std::min(tet_min_dihedral(mesh, t), tet_min_dihedral(mesh, u));
+      const double after = dihedral_degrees(
+        std::max({min_dihedral_cosine(a, b, e, d), min_dihedral_cosine(b, c, e, d), min_dihedral_cosine(c, a, e, d)}));
+      const double before = dihedral_degrees(
+        std::max(internal::tet_min_dihedral_cosine(mesh, t), internal::tet_min_dihedral_cosine(mesh, u)));
       if (!(after > before))
         return false;
       return flip_23(mesh, r).status == FlipStatus::done;

@@ -27,14 +27,14 @@ namespace intact
     {
       if (is_edge_constrained(mesh, t, e) || collect_edge_ring(mesh, t, e, ring, 4) != EdgeRingStatus::complete)
         return false;
-      double worst_angle = 180, worst_gamma = 1, sum = 0;
+      double worst_gamma = 1, sum = 0;
       for (const TetId u : ring.tets)
         {
           const double g = tet_gamma(mesh, u);
           worst_gamma = std::min(worst_gamma, g);
           sum += g;
-          worst_angle = std::min(worst_angle, internal::tet_min_dihedral(mesh, u));
         }
+      const double worst_angle = internal::worst_min_dihedral(mesh, ring.tets);
       mesh.begin_journal();
       const EdgeRemovalResult r = remove_edge(mesh, ring, worst_gamma, false, QualityMeasure::gamma);
       if (r.status != FlipStatus::done)

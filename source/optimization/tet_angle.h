@@ -22,14 +22,24 @@ namespace intact::internal
     return min_dihedral_angle(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
   }
 
+  /// The cosine of the smallest dihedral angle of @p t (min_dihedral_cosine()).
+  inline double
+  tet_min_dihedral_cosine(const TetMesh &mesh, const TetId t)
+  {
+    const VertexId *v = mesh.vertices(t);
+    return min_dihedral_cosine(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
+  }
+
   /// The smallest dihedral angle (degrees) over @p tets; 180 for none.
   inline double
   worst_min_dihedral(const TetMesh &mesh, const std::vector<TetId> &tets)
   {
-    double worst = 180;
+    if (tets.empty())
+      return 180;
+    double largest = -1;
     for (const TetId t : tets)
-      worst = std::min(worst, tet_min_dihedral(mesh, t));
-    return worst;
+      largest = std::max(largest, tet_min_dihedral_cosine(mesh, t));
+    return dihedral_degrees(largest);
   }
 
   /// Has tet @p t a dihedral angle below the angle of cosine @p cos_bound (has_dihedral_below())?

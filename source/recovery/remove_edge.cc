@@ -29,8 +29,11 @@ namespace intact
       auto pt = [&](VertexId x) -> const Point3 & { return mesh.point(x); };
       if (orient3d(pt(a), pt(b), pt(c), pt(r.u)) <= 0 || orient3d(pt(a), pt(c), pt(b), pt(r.v)) <= 0)
         return p;
-      const auto quality = measure == QualityMeasure::gamma ? gamma_quality : min_dihedral_angle;
-      p.quality = std::min(quality(pt(a), pt(b), pt(c), pt(r.u)), quality(pt(a), pt(c), pt(b), pt(r.v)));
+      if (measure == QualityMeasure::gamma)
+        p.quality = std::min(gamma_quality(pt(a), pt(b), pt(c), pt(r.u)), gamma_quality(pt(a), pt(c), pt(b), pt(r.v)));
+      else // the worst angle of the two is that of the larger cosine
+        p.quality = dihedral_degrees(
+          std::max(min_dihedral_cosine(pt(a), pt(b), pt(c), pt(r.u)), min_dihedral_cosine(pt(a), pt(c), pt(b), pt(r.v))));
       return p;
     }
   } // namespace

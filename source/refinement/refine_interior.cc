@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace intact
 {
@@ -54,6 +55,7 @@ namespace intact
         : domain_(domain)
         , mesh_(domain.mesh)
         , options_(options)
+        , sliver_cosine_(std::cos(std::min(options.sliver_bound, 90.0) * std::numbers::pi / 180.0))
       {
         workspace_.respect_constraints = true;
         // Refinement points lie inside the domain, so inside the box of the
@@ -90,6 +92,8 @@ namespace intact
       DomainMesh &domain_;
       TetMesh &mesh_;
       const RefinementOptions &options_;
+      /// The cosine of the sliver bound, for has_dihedral_below().
+      double sliver_cosine_;
       RefinementReport report_;
       InsertWorkspace workspace_;
       std::uint32_t random_state_ = 0x2545F491u;
@@ -107,7 +111,7 @@ namespace intact
         return true;
       // Slivers pass the radius-edge test; their circumcentre is near them,
       // so inserting it removes them (Shewchuk's sliver exudation by refinement).
-      if (options_.sliver_bound > 0 && min_dihedral_angle(a, b, c, d) < options_.sliver_bound)
+      if (options_.sliver_bound > 0 && has_dihedral_below(a, b, c, d, sliver_cosine_))
         return true;
       if (options_.size > 0)
         {

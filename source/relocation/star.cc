@@ -39,20 +39,27 @@ namespace intact
   double
   min_dihedral(const StarBoundary &star, const Point3 &p)
   {
-    double worst = 180;
+    if (star.faces.empty())
+      return 180;
+    double largest = -1;
     for (const Triangle3 &f : star.faces)
-      worst = std::min(worst, min_dihedral_angle(f[0], f[1], f[2], p));
-    return worst;
+      largest = std::max(largest, min_dihedral_cosine(f[0], f[1], f[2], p));
+    return dihedral_degrees(largest);
   }
 
   Point3
   star_vertex_centroid(const StarBoundary &star)
   {
+    // Each vertex is on several faces: the distinct ones first (a star has
+    // some 14 of them on 60 corners), then sorted, so that the sum runs in
+    // one order whatever the order of the faces.
     std::vector<Point3> v;
+    v.reserve(32);
     for (const Triangle3 &f : star.faces)
-      v.insert(v.end(), f.begin(), f.end());
+      for (const Point3 &x : f)
+        if (std::find(v.begin(), v.end(), x) == v.end())
+          v.push_back(x);
     std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
     Point3 c{0, 0, 0};
     for (const Point3 &x : v)
       for (int k = 0; k < 3; ++k)

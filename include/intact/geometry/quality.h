@@ -46,6 +46,20 @@ namespace intact
   min_dihedral_angle(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d);
 
   /**
+   * The cosine of the smallest dihedral angle, 1 for a flat or inverted
+   * tet: min_dihedral_angle() is dihedral_degrees() of it.  The arccosine
+   * falls, so the worst angle of several tets is the angle of their
+   * largest cosine, one arccosine instead of one per tet (the optimisation
+   * judges every move by the worst angle of a star or a ring).
+   */
+  double
+  min_dihedral_cosine(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d);
+
+  /// The angle in degrees of a cosine from min_dihedral_cosine().
+  double
+  dihedral_degrees(double cosine);
+
+  /**
    * Is min_dihedral_angle() below the angle whose cosine is @p cos_bound
    * (an angle of at most 90 degrees)?  The same test without square
    * roots or arccosine: the optimisation asks it of every tet it looks

@@ -60,6 +60,7 @@ add_library(intact_objects OBJECT
   refinement/refine_interior.cc
   optimization/smooth_vertex.cc
   optimization/improve_by_flips.cc
+  optimization/poor_tet_cache.cc
   optimization/polish_by_flips.cc
   optimization/insert_in_cavity.cc
   optimization/relocate_in_cavity.cc

@@ -7,7 +7,9 @@
 #include <intact/delaunay/delaunay_tetrahedralize.h>
 #include <intact/mesh/build_from_tets.h>
 #include <intact/mesh/vertex_star.h>
+#include <intact/geometry/quality.h>
 #include <intact/optimization/mesh_changes.h>
+#include <intact/optimization/poor_tet_cache.h>
 #include <intact/recovery/flip_23.h>
 
 #include <boost/test/unit_test.hpp>
@@ -15,6 +17,7 @@
 #include "test_support.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 using namespace intact;
@@ -119,4 +122,73 @@ BOOST_AUTO_TEST_CASE(new_points_and_tets_are_marked)
   std::vector<char> after;
   changes.mark_touched(mesh, after);
   BOOST_TEST((marked(after) == std::set<VertexId>{0, 1, 2, 3, 4}));
+}
+
+BOOST_AUTO_TEST_CASE(changed_slots_are_those_rewritten_or_with_a_moved_point)
+{
+  const std::vector<Point3> p{{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {1, 1, 2}, {1, 1, -2}};
+  TetMesh mesh = build_from_tets(p, {{0, 1, 2, 3}, {0, 1, 2, 4}});
+  FaceRef shared = invalid_face;
+  for (unsigned int f = 0; f < 4; ++f)
+    if (!mesh.is_ghost(tet_of(mesh.neighbor(0, f))))
+      shared = make_face(0, f);
+  MeshChanges changes;
+  changes.snapshot(mesh);
+  const Flip23Result flipped = flip_23(mesh, shared);
+  BOOST_REQUIRE((flipped.status == FlipStatus::done));
+  std::vector<char> touched;
+  std::vector<TetId> slots;
+  changes.mark_touched(mesh, touched, &slots);
+  std::set<TetId> expected(flipped.tets.begin(), flipped.tets.end());
+  BOOST_TEST((std::set<TetId>(slots.begin(), slots.end()) == expected));
+  BOOST_TEST(std::is_sorted(slots.begin(), slots.end()));
+
+  // A move changes the slots of the tets around the point, ghosts included.
+  changes.snapshot(mesh);
+  mesh.set_point(3, {1, 1, 2.5});
+  slots.clear();
+  changes.mark_touched(mesh, touched, &slots);
+  std::set<TetId> around;
+  for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+    if (!mesh.is_deleted(t) && mesh.has_vertex(t, 3))
+      around.insert(t);
+  BOOST_TEST((std::set<TetId>(slots.begin(), slots.end()) == around));
+}
+
+BOOST_AUTO_TEST_CASE(the_poor_tet_cache_answers_as_the_test_and_forgets_on_demand)
+{
+  TetMesh mesh = delaunay_tetrahedralize(testing::random_points(300, 3)).mesh;
+  PoorTetCache cache({20.0, 5.0});
+  BOOST_TEST(cache.index_of(20.0) == 0u);
+  BOOST_TEST(cache.index_of(5.0) == 1u);
+  BOOST_TEST(cache.index_of(10.0) == 2u);
+  const double cosines[2] = {std::cos(20.0 * std::acos(-1.0) / 180), std::cos(5.0 * std::acos(-1.0) / 180)};
+  std::size_t poor[2] = {0, 0};
+  for (int pass = 0; pass < 2; ++pass) // the second pass reads what the first stored
+    for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+      if (!mesh.is_deleted(t) && !mesh.is_ghost(t))
+        for (unsigned int k = 0; k < 2; ++k)
+          {
+            const VertexId *v = mesh.vertices(t);
+            const bool expected = has_dihedral_below(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]),
+                                                     mesh.point(v[3]), cosines[k]);
+            BOOST_TEST(cache.below(mesh, t, k) == expected);
+            poor[k] += pass == 0 && expected;
+          }
+  // Random points make both kinds.
+  BOOST_TEST(poor[0] > poor[1]);
+  BOOST_TEST(poor[1] > 0u);
+
+  // A sliver made good: the cache keeps its old answer until told.
+  const std::vector<Point3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, 0.001}};
+  TetMesh one = build_from_tets(p, {{0, 1, 2, 3}});
+  TetId real = 0;
+  while (one.is_ghost(real))
+    ++real;
+  PoorTetCache small({20.0, 5.0});
+  BOOST_TEST(small.below(one, real, 0));
+  one.set_point(3, {0.3, 0.3, 0.8});
+  BOOST_TEST(small.below(one, real, 0));
+  small.forget(real);
+  BOOST_TEST(!small.below(one, real, 0));
 }

@@ -15,7 +15,7 @@ namespace intact
   namespace
   {
     bool
-    try_edge_removals(TetMesh &mesh, const TetId t, EdgeRing &ring)
+    try_edge_removals(TetMesh &mesh, const TetId t, EdgeRing &ring, PoorTetCache *cache)
     {
       for (unsigned int e = 0; e < 6; ++e)
         {
@@ -23,15 +23,21 @@ namespace intact
               collect_edge_ring(mesh, t, e, ring, 12) != EdgeRingStatus::complete)
             continue;
           const double worst = internal::worst_min_dihedral(mesh, ring.tets);
-          if (remove_edge(mesh, ring, worst, false, QualityMeasure::min_dihedral).status == FlipStatus::done)
-            return true;
+          const EdgeRemovalResult r = remove_edge(mesh, ring, worst, false, QualityMeasure::min_dihedral);
+          if (r.status == FlipStatus::done)
+            {
+              if (cache)
+                for (const TetId u : r.tets)
+                  cache->forget(u);
+              return true;
+            }
         }
       return false;
     }
 
     /// The 2-3 flip of face @p f of @p t if its three tets beat the two.
     bool
-    try_flip_23(TetMesh &mesh, const TetId t, const unsigned int f)
+    try_flip_23(TetMesh &mesh, const TetId t, const unsigned int f, PoorTetCache *cache)
     {
       const FaceRef r = make_face(t, f);
       const TetId u = tet_of(mesh.neighbor(t, f));
@@ -51,29 +57,39 @@ namespace intact
         std::max(internal::tet_min_dihedral_cosine(mesh, t), internal::tet_min_dihedral_cosine(mesh, u)));
       if (!(after > before))
         return false;
-      return flip_23(mesh, r).status == FlipStatus::done;
+      const Flip23Result flipped = flip_23(mesh, r);
+      if (flipped.status != FlipStatus::done)
+        return false;
+      if (cache)
+        for (const TetId w : flipped.tets)
+          cache->forget(w);
+      return true;
     }
   } // namespace
 
   FlipImprovement
-  improve_by_flips(TetMesh &mesh, const double dihedral_bound, const std::vector<char> *active)
+  improve_by_flips(TetMesh &mesh, const double dihedral_bound, const std::vector<char> *active, PoorTetCache *cache)
   {
     FlipImprovement done;
     EdgeRing ring;
     const double cos_bound = internal::cosine_of_degrees(dihedral_bound);
+    const unsigned int k = cache ? cache->index_of(dihedral_bound) : 2;
+    auto poor = [&](const TetId t) {
+      return k < 2 ? cache->below(mesh, t, k) : internal::tet_dihedral_below(mesh, t, cos_bound);
+    };
     const TetId n = static_cast<TetId>(mesh.n_tet_slots());
     for (TetId t = 0; t < n; ++t)
       {
         if (mesh.is_deleted(t) || mesh.is_ghost(t) || (active && !has_touched_vertex(mesh, t, *active)) ||
-            !internal::tet_dihedral_below(mesh, t, cos_bound))
+            !poor(t))
           continue;
-        if (try_edge_removals(mesh, t, ring))
+        if (try_edge_removals(mesh, t, ring, cache))
           {
             ++done.edge_removals;
             continue;
           }
         for (unsigned int f = 0; f < 4; ++f)
-          if (try_flip_23(mesh, t, f))
+          if (try_flip_23(mesh, t, f, cache))
             {
               ++done.flips_23;
               break;

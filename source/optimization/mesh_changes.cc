@@ -37,7 +37,7 @@ namespace intact
   }
 
   void
-  MeshChanges::mark_touched(const TetMesh &mesh, std::vector<char> &touched) const
+  MeshChanges::mark_touched(const TetMesh &mesh, std::vector<char> &touched, std::vector<TetId> *changed_slots) const
   {
     touched.resize(std::max(touched.size(), mesh.n_vertices()), 0);
     std::vector<char> moved(mesh.n_vertices(), 0);
@@ -51,12 +51,16 @@ namespace intact
           {
             mark(now, touched);
             mark(before, touched);
+            if (changed_slots)
+              changed_slots->push_back(t);
             continue;
           }
         for (const VertexId x : now)
           if (x < moved.size() && moved[x])
             {
               mark(now, touched);
+              if (changed_slots)
+                changed_slots->push_back(t);
               break;
             }
       }

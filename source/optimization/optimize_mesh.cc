@@ -23,8 +23,10 @@ namespace intact
     /// Free vertices of the tets below the bound, sorted, without repeats;
     /// only those set in @p touched.
     std::vector<VertexId>
-    free_vertices_of_poor_tets(const DomainMesh &domain, const double bound, const std::vector<char> &touched)
+    free_vertices_of_poor_tets(const DomainMesh &domain, const double bound, const std::vector<char> &touched,
+                               PoorTetCache &cache)
     {
+      const unsigned int k = cache.index_of(bound);
       const double cos_bound = internal::cosine_of_degrees(bound);
       const TetMesh &mesh = domain.mesh;
       std::vector<VertexId> vertices;
@@ -32,7 +34,7 @@ namespace intact
         {
           if (mesh.is_deleted(t) || mesh.is_ghost(t) || !has_touched_vertex(mesh, t, touched))
             continue;
-          if (!internal::tet_dihedral_below(mesh, t, cos_bound))
+          if (!(k < 2 ? cache.below(mesh, t, k) : internal::tet_dihedral_below(mesh, t, cos_bound)))
             continue;
           const VertexId *v = mesh.vertices(t);
           for (unsigned int i = 0; i < 4; ++i)
@@ -97,10 +99,10 @@ namespace intact
      */
     std::array<std::size_t, 2>
     collapse_trapped_points(DomainMesh &domain, const OptimizationOptions &options, const std::vector<char> &active,
-                            std::vector<TetId> &scratch, FeasibleRegionSolver &solver)
+                            std::vector<TetId> &scratch, FeasibleRegionSolver &solver, PoorTetCache &cache)
     {
       std::array<std::size_t, 2> done{0, 0};
-      for (const VertexId v : free_vertices_of_poor_tets(domain, options.collapse_bound, active))
+      for (const VertexId v : free_vertices_of_poor_tets(domain, options.collapse_bound, active, cache))
         {
           if (domain.mesh.vertex_tet(v) == invalid_tet)
             continue;
@@ -127,6 +129,8 @@ namespace intact
     std::vector<TetId> scratch;
     FeasibleRegionSolver solver(FeasibleRegionSolver::Method::active_set);
     std::set<std::array<VertexId, 4>> refused;
+    PoorTetCache cache({options.dihedral_bound, options.collapse_bound});
+    std::vector<TetId> changed_slots;
     // The worklist: touched[s][v] is set while the neighbourhood of v has
     // changed since step s last ran (flips, insertion, smoothing, collapse).
     // A step looks only at what is set, and what it skips would get the
@@ -147,7 +151,10 @@ namespace intact
       if (done > 0)
         {
           std::vector<char> changed;
-          changes.mark_touched(domain.mesh, changed);
+          changed_slots.clear();
+          changes.mark_touched(domain.mesh, changed, &changed_slots);
+          for (const TetId t : changed_slots)
+            cache.forget(t);
           for (auto &t : touched)
             {
               t.resize(changed.size(), 0);
@@ -163,7 +170,7 @@ namespace intact
         ++report.rounds;
         FlipImprovement flips;
         run(flip_step, [&](const std::vector<char> &active) {
-          flips = improve_by_flips(domain.mesh, options.dihedral_bound, &active);
+          flips = improve_by_flips(domain.mesh, options.dihedral_bound, &active, &cache);
           return flips.edge_removals + flips.flips_23;
         });
         report.edge_removals += flips.edge_removals;
@@ -176,14 +183,14 @@ namespace intact
         report.inserted += inserted;
         std::size_t moved = run(smoothing_step, [&](const std::vector<char> &active) {
           std::size_t n = 0;
-          for (const VertexId v : free_vertices_of_poor_tets(domain, options.dihedral_bound, active))
+          for (const VertexId v : free_vertices_of_poor_tets(domain, options.dihedral_bound, active, cache))
             n += smooth_vertex(domain.mesh, v, scratch, solver) ? 1 : 0;
           return n;
         });
         report.smoothed += moved;
         std::array<std::size_t, 2> trapped{0, 0};
         const std::size_t collapsed = run(collapse_step, [&](const std::vector<char> &active) {
-          trapped = collapse_trapped_points(domain, options, active, scratch, solver);
+          trapped = collapse_trapped_points(domain, options, active, scratch, solver, cache);
           return trapped[0] + trapped[1];
         });
         report.collapsed += trapped[0];

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <intact/mesh/tet_mesh.h>
+#include <intact/optimization/poor_tet_cache.h>
 
 #include <cstddef>
 #include <vector>
@@ -28,8 +29,11 @@ namespace intact
    * boundary is kept exactly.
    *
    * With @p active, only the tets with a vertex v with (*active)[v] set
-   * are looked at (optimize_mesh()'s worklist, MeshChanges).
+   * are looked at (optimize_mesh()'s worklist, MeshChanges).  With
+   * @p cache, the poor tets are asked of it (if it holds @p dihedral_bound),
+   * and it forgets the tets of every flip made.
    */
   FlipImprovement
-  improve_by_flips(TetMesh &mesh, double dihedral_bound, const std::vector<char> *active = nullptr);
+  improve_by_flips(TetMesh &mesh, double dihedral_bound, const std::vector<char> *active = nullptr,
+                   PoorTetCache *cache = nullptr);
 } // namespace intact

@@ -36,10 +36,11 @@ namespace intact
      * Sets @p touched[v] = 1 (resizing it to the mesh's vertex count) for
      * every vertex of a tet slot whose vertices differ from the snapshot
      * (old and new vertices both), and for every vertex of a tet that has
-     * a point that moved or is new.  Entries already set stay set.
+     * a point that moved or is new.  Entries already set stay set.  With
+     * @p changed_slots, also appends those slots, in order.
      */
     void
-    mark_touched(const TetMesh &mesh, std::vector<char> &touched) const;
+    mark_touched(const TetMesh &mesh, std::vector<char> &touched, std::vector<TetId> *changed_slots = nullptr) const;
 
   private:
     std::vector<std::array<VertexId, 4>> tets_;

@@ -1,0 +1,36 @@
+#include <intact/geometry/quality.h>
+#include <intact/optimization/poor_tet_cache.h>
+
+#include "base/assert.h"
+#include "optimization/tet_angle.h"
+
+namespace intact
+{
+  PoorTetCache::PoorTetCache(const std::array<double, 2> &bounds)
+    : bounds_(bounds)
+  {
+    for (unsigned int k = 0; k < 2; ++k)
+      cosines_[k] = internal::cosine_of_degrees(bounds[k]);
+  }
+
+  unsigned int
+  PoorTetCache::index_of(const double bound) const
+  {
+    for (unsigned int k = 0; k < 2; ++k)
+      if (bounds_[k] == bound)
+        return k;
+    return 2;
+  }
+
+  bool
+  PoorTetCache::below(const TetMesh &mesh, const TetId t, const unsigned int k)
+  {
+    Assert(k < 2, dealii::ExcMessage("PoorTetCache holds two bounds"));
+    if (state_.size() < mesh.n_tet_slots())
+      state_.resize(mesh.n_tet_slots(), 0);
+    const std::uint8_t known = std::uint8_t(1u << (2 * k)), answer = std::uint8_t(2u << (2 * k));
+    if (!(state_[t] & known))
+      state_[t] = std::uint8_t(state_[t] | known | (internal::tet_dihedral_below(mesh, t, cosines_[k]) ? answer : 0));
+    return (state_[t] & answer) != 0;
+  }
+} // namespace intact

@@ -309,8 +309,10 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
     // On a small input the check is cheaper than a second thread: run in
     // turn, regular_tetrahedron.off with --refine takes 10.4-10.8 ms
     // against 11.1-11.8 ms with the thread (perf stat -r 100); helmet.off,
-    // 1,000 triangles, is the same either way.
-    if (surface.triangles.size() < 4096)
+    // 1,000 triangles, is the same either way.  hand.off, 2,390 triangles,
+    // with --refine: 119-127 ms in turn, 107-108 ms with the thread (perf
+    // stat -r 20, two rounds; the bound was 4,096 until session 15).
+    if (surface.triangles.size() < 2048)
       {
         crossing = intact::find_crossing_triangles(surface);
         return crossing.valid() ? intact::recover_boundary(surface, options) : intact::BoundaryRecovery{};

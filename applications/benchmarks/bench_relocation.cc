@@ -70,7 +70,8 @@ main(int argc, char **argv)
 {
   const int n_stars = argc > 1 ? std::atoi(argv[1]) : 2000;
   std::mt19937 g(7);
-  intact::FeasibleRegionSolver solver;
+  intact::FeasibleRegionSolver glpk(intact::FeasibleRegionSolver::Method::glpk);
+  intact::FeasibleRegionSolver active_set(intact::FeasibleRegionSolver::Method::active_set);
   for (const unsigned int n_directions : {7u, 12u, 17u, 22u, 32u})
     {
       std::vector<intact::StarBoundary> stars;
@@ -93,11 +94,14 @@ main(int argc, char **argv)
         const char *name;
         bool laplacian;
         intact::RegionPoint point;
+        intact::FeasibleRegionSolver *solver;
       };
-      for (const Method m : {Method{"lp_chebyshev", false, intact::RegionPoint::chebyshev_centre},
-                             Method{"lp_barycentre", false, intact::RegionPoint::barycentre},
-                             Method{"lp_best_quality", false, intact::RegionPoint::best_quality},
-                             Method{"laplacian_lp", true, intact::RegionPoint::best_quality}})
+      // The optimisation's solver (chebyshev_ball()) beside GLPK on the same LPs.
+      for (const Method m : {Method{"lp_chebyshev", false, intact::RegionPoint::chebyshev_centre, &glpk},
+                             Method{"lp_chebyshev_active_set", false, intact::RegionPoint::chebyshev_centre, &active_set},
+                             Method{"lp_barycentre", false, intact::RegionPoint::barycentre, &glpk},
+                             Method{"lp_best_quality", false, intact::RegionPoint::best_quality, &glpk},
+                             Method{"laplacian_lp", true, intact::RegionPoint::best_quality, &glpk}})
         {
           intact::RelocationOptions options;
           options.laplacian_first = m.laplacian;
@@ -107,7 +111,7 @@ main(int argc, char **argv)
           const auto start = std::chrono::steady_clock::now();
           for (int i = 0; i < n_stars; ++i)
             {
-              const intact::Relocation r = intact::relocate_point(stars[i], starts[i], solver, options);
+              const intact::Relocation r = intact::relocate_point(stars[i], starts[i], *m.solver, options);
               if (r.status != intact::Relocation::Status::moved || !intact::is_valid_position(stars[i], r.position))
                 ++failed;
               sum += r.min_quality;

@@ -202,3 +202,29 @@ BOOST_AUTO_TEST_CASE(insertion_into_tets_with_a_free_vertex_has_its_own_bound)
   BOOST_TEST(OptimizationOptions{}.insertion_bound_free_vertex < OptimizationOptions{}.dihedral_bound);
   BOOST_TEST(inserted[1] > inserted[0]);
 }
+
+// A retry of the suppression starts from the mesh the first attempt began
+// with (RetryPoint in recover_boundary.cc), so its outcome is that of a run
+// whose first attempt has the retry's order.  joint.off takes three
+// attempts with the defaults; the third has random order and seed + 2.
+BOOST_AUTO_TEST_CASE(a_retry_gives_the_mesh_of_a_first_attempt_in_its_order)
+{
+  const std::string name = "cgal/joint.off";
+  const SurfaceMesh s = read_surface(corpus + "/" + name);
+  const BoundaryRecovery retried = recover_boundary(s);
+  BOOST_TEST_REQUIRE(retried.report.success);
+  BOOST_TEST_REQUIRE(retried.report.suppression_attempts > 1u);
+  RecoveryOptions options;
+  options.steiner_order = SteinerOrder::random;
+  options.random_seed = RecoveryOptions{}.random_seed + (retried.report.suppression_attempts - 1);
+  options.suppression_retries = 0;
+  const BoundaryRecovery direct = recover_boundary(s, options);
+  BOOST_TEST_REQUIRE(direct.report.success);
+  BOOST_TEST(direct.report.suppression_attempts == 1u);
+  testing::check_recovered_mesh(s, retried.mesh);
+  BOOST_TEST((retried.mesh.points == direct.mesh.points));
+  BOOST_TEST((retried.mesh.tets == direct.mesh.tets));
+  BOOST_TEST((retried.mesh.regions == direct.mesh.regions));
+  BOOST_TEST(retried.report.suppression_iterations == direct.report.suppression_iterations);
+  BOOST_TEST(retried.report.locked_points == direct.report.locked_points);
+}

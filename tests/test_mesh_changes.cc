@@ -47,6 +47,21 @@ namespace
           s.insert(x);
     return s;
   }
+  /// Two tets on the face (0, 1, 2), apexes 3 and 4 (and, with @p spare, a
+  /// sixth point in no tet), and the face they share as seen from tet 0.
+  std::pair<TetMesh, FaceRef>
+  bipyramid(const bool spare)
+  {
+    std::vector<Point3> p{{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {1, 1, 2}, {1, 1, -2}};
+    if (spare)
+      p.push_back({9, 9, 9});
+    TetMesh mesh = build_from_tets(p, {{0, 1, 2, 3}, {0, 1, 2, 4}});
+    FaceRef shared = invalid_face;
+    for (unsigned int f = 0; f < 4; ++f)
+      if (!mesh.is_ghost(tet_of(mesh.neighbor(0, f))))
+        shared = make_face(0, f);
+    return {std::move(mesh), shared};
+  }
 } // namespace
 
 BOOST_AUTO_TEST_CASE(nothing_changed_marks_nothing)
@@ -62,12 +77,7 @@ BOOST_AUTO_TEST_CASE(nothing_changed_marks_nothing)
 
 BOOST_AUTO_TEST_CASE(a_flip_marks_its_five_vertices)
 {
-  const std::vector<Point3> p{{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {1, 1, 2}, {1, 1, -2}, {9, 9, 9}};
-  TetMesh mesh = build_from_tets(p, {{0, 1, 2, 3}, {0, 1, 2, 4}});
-  FaceRef shared = invalid_face;
-  for (unsigned int f = 0; f < 4; ++f)
-    if (!mesh.is_ghost(tet_of(mesh.neighbor(0, f))))
-      shared = make_face(0, f);
+  auto [mesh, shared] = bipyramid(true);
   MeshChanges changes;
   changes.snapshot(mesh);
   BOOST_REQUIRE((flip_23(mesh, shared).status == FlipStatus::done));
@@ -126,12 +136,7 @@ BOOST_AUTO_TEST_CASE(new_points_and_tets_are_marked)
 
 BOOST_AUTO_TEST_CASE(changed_slots_are_those_rewritten_or_with_a_moved_point)
 {
-  const std::vector<Point3> p{{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {1, 1, 2}, {1, 1, -2}};
-  TetMesh mesh = build_from_tets(p, {{0, 1, 2, 3}, {0, 1, 2, 4}});
-  FaceRef shared = invalid_face;
-  for (unsigned int f = 0; f < 4; ++f)
-    if (!mesh.is_ghost(tet_of(mesh.neighbor(0, f))))
-      shared = make_face(0, f);
+  auto [mesh, shared] = bipyramid(false);
   MeshChanges changes;
   changes.snapshot(mesh);
   const Flip23Result flipped = flip_23(mesh, shared);

@@ -9,6 +9,7 @@
 #include <intact/recovery/collapse_point.h>
 #include <intact/recovery/relocate_suppressed.h>
 
+#include "base/assert.h"
 #include "optimization/tet_angle.h"
 
 #include <algorithm>
@@ -20,21 +21,21 @@ namespace intact
 {
   namespace
   {
-    /// Free vertices of the tets below the bound, sorted, without repeats;
-    /// only those set in @p touched.
+    /// Free vertices of the tets below the bound, one of @p cache's two,
+    /// sorted, without repeats; only those set in @p touched.
     std::vector<VertexId>
     free_vertices_of_poor_tets(const DomainMesh &domain, const double bound, const std::vector<char> &touched,
                                PoorTetCache &cache)
     {
       const unsigned int k = cache.index_of(bound);
-      const double cos_bound = internal::cosine_of_degrees(bound);
+      Assert(k < 2, dealii::ExcMessage("optimize_mesh() caches both of its bounds"));
       const TetMesh &mesh = domain.mesh;
       std::vector<VertexId> vertices;
       for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
         {
           if (mesh.is_deleted(t) || mesh.is_ghost(t) || !has_touched_vertex(mesh, t, touched))
             continue;
-          if (!(k < 2 ? cache.below(mesh, t, k) : internal::tet_dihedral_below(mesh, t, cos_bound)))
+          if (!cache.below(mesh, t, k))
             continue;
           const VertexId *v = mesh.vertices(t);
           for (unsigned int i = 0; i < 4; ++i)

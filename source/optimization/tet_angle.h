@@ -15,13 +15,6 @@
 
 namespace intact::internal
 {
-  inline double
-  tet_min_dihedral(const TetMesh &mesh, const TetId t)
-  {
-    const VertexId *v = mesh.vertices(t);
-    return min_dihedral_angle(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
-  }
-
   /// The cosine of the smallest dihedral angle of @p t (min_dihedral_cosine()).
   inline double
   tet_min_dihedral_cosine(const TetMesh &mesh, const TetId t)

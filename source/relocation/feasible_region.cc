@@ -24,8 +24,10 @@ namespace intact
 
   FeasibleRegionSolver::FeasibleRegionSolver(const Method method)
     : method(method)
-    , glpk(std::make_unique<Glpk>())
   {
+    if (method != Method::glpk)
+      return; // chebyshev_ball() needs no GLPK problem
+    glpk = std::make_unique<Glpk>();
     glp_term_out(GLP_OFF); // the library never prints
     glpk->lp = glp_create_prob();
     glp_init_smcp(&glpk->parameters);
@@ -38,7 +40,8 @@ namespace intact
 
   FeasibleRegionSolver::~FeasibleRegionSolver()
   {
-    glp_delete_prob(glpk->lp);
+    if (glpk)
+      glp_delete_prob(glpk->lp);
   }
 
   namespace

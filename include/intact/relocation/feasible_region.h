@@ -43,9 +43,10 @@ namespace intact
   };
 
   /**
-   * Solves the relocation LPs.  Keeps one GLPK problem object alive between
-   * calls (creating one costs more than solving a small LP), so use one
-   * solver per thread.  GLPK's terminal output is switched off.
+   * Solves the relocation LPs.  With Method::glpk it keeps one GLPK problem
+   * object alive between calls (creating one costs more than solving a
+   * small LP), so use one solver per thread; GLPK's terminal output is
+   * switched off.  Method::active_set makes no GLPK object.
    *
    * Coordinates are translated and scaled to the star's bounding box
    * before the LP, so stars from 1e-9 to 1e9 in size solve alike.  The

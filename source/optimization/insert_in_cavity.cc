@@ -244,10 +244,12 @@ namespace intact
         // boundary edge holds only part of that edge's interior angle
         // (helmet.off: 1.05 degrees of 137).
         std::vector<TetId> cavity = ring.tets;
+        internal::CavityAngles cavity_angles;
         for (unsigned int k = 0; k < 4 && cavity.size() <= 96; ++k)
           {
-            const internal::SharpEdge sharp = internal::sharpest_cavity_edge(mesh, cavity);
-            const double worst = internal::worst_min_dihedral(mesh, cavity);
+            cavity_angles.update(mesh, cavity);
+            const internal::SharpEdge sharp = cavity_angles.sharpest();
+            const double worst = cavity_angles.worst_min_dihedral();
             if (sharp.bound + 1e-9 >= worst)
               {
                 // The bound was just checked: not again inside.  With no

@@ -20,10 +20,12 @@ namespace intact
     // makes an edge of the star's boundary as sharp as itself, and no
     // position of v in the star can do better there.
     std::vector<TetId> cavity = scratch;
+    internal::CavityAngles angles;
     for (unsigned int k = 0; k < 6 && cavity.size() <= 96; ++k)
       {
-        const internal::SharpEdge sharp = internal::sharpest_cavity_edge(mesh, cavity);
-        const double worst = internal::worst_min_dihedral(mesh, cavity);
+        angles.update(mesh, cavity);
+        const internal::SharpEdge sharp = angles.sharpest();
+        const double worst = angles.worst_min_dihedral();
         if (sharp.bound + 1e-9 >= worst)
           {
             const CavityPoint c = best_cavity_point(mesh, cavity, 0, solver, 96, false);

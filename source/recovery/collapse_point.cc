@@ -90,11 +90,15 @@ namespace intact
     }
 
     /// The cone from w over the cavity's boundary faces that do not hold w,
-    /// if every tet is strictly positive and it fills the cavity exactly.
+    /// if every tet is strictly positive, it fills the cavity exactly, and
+    /// its worst gamma-quality beats @p to_beat and is at least
+    /// min_relocated_quality: a cone that cannot win is given up at its
+    /// first tet that shows it, before the exact tests (collapse_point()
+    /// judges every boundary vertex of the cavity, most of them losers).
     bool
     cone_from(TetMesh &mesh, const std::vector<TetId> &cavity,
               const std::vector<std::pair<TetId, unsigned int>> &boundary, const std::vector<FaceRef> &outside,
-              const VertexId w, std::vector<std::array<VertexId, 4>> &fresh, double &worst)
+              const VertexId w, const double to_beat, std::vector<std::array<VertexId, 4>> &fresh, double &worst)
     {
       fresh.clear();
       worst = 1;
@@ -106,9 +110,9 @@ namespace intact
           if (v[0] == w || v[1] == w || v[2] == w)
             continue;
           const Point3 &a = mesh.point(v[0]), &b = mesh.point(v[1]), &c = mesh.point(v[2]), &d = mesh.point(w);
-          if (orient3d(a, b, c, d) <= 0)
-            return false;
           worst = std::min(worst, gamma_quality(a, b, c, d));
+          if (!(worst > to_beat) || !(worst >= min_relocated_quality) || orient3d(a, b, c, d) <= 0)
+            return false;
           fresh.push_back(v);
           joined.insert(joined.end(), v.begin(), v.begin() + 3);
         }
@@ -166,8 +170,7 @@ namespace intact
           {
             double worst = 0;
             // Not tets that are flat in floating point (see relocate_suppressed.h).
-            if (cone_from(mesh, cavity, boundary, outside, w, fresh, worst) && worst > result.min_quality &&
-                worst >= min_relocated_quality)
+            if (cone_from(mesh, cavity, boundary, outside, w, result.min_quality, fresh, worst))
               {
                 result.done = true;
                 result.onto = w;

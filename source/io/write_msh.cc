@@ -70,6 +70,11 @@ namespace intact
         return put(x);
       }
       NumberText &
+      operator<<(const std::int64_t x)
+      {
+        return put(x);
+      }
+      NumberText &
       operator<<(const double x)
       {
         return put(x);
@@ -78,6 +83,12 @@ namespace intact
       operator<<(const char c)
       {
         buffer.push_back(c);
+        return *this;
+      }
+      NumberText &
+      operator<<(const char *s)
+      {
+        buffer.append(s);
         return *this;
       }
       void
@@ -175,24 +186,27 @@ namespace intact
   void
   write_medit(std::ostream &out, const VolumeMesh &volume, const SurfaceMesh &surface)
   {
-    out.precision(17);
-    out << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << volume.points.size() << "\n";
+    // The same numbers as text as write_msh() (NumberText): iostream
+    // formatting was 5% of a whole run on boot.obj (perf).
+    NumberText text(out);
+    text << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << std::uint64_t(volume.points.size()) << '\n';
     for (const Point3 &p : volume.points)
-      out << p[0] << " " << p[1] << " " << p[2] << " 0\n";
-    out << "Triangles\n" << surface.triangles.size() << "\n";
+      text << p[0] << ' ' << p[1] << ' ' << p[2] << " 0\n";
+    text << "Triangles\n" << std::uint64_t(surface.triangles.size()) << '\n';
     for (std::size_t k = 0; k < surface.triangles.size(); ++k)
       {
         const auto &t = surface.triangles[k];
-        out << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " " << (surface.tags.empty() ? 0 : surface.tags[k])
-            << "\n";
+        text << std::uint64_t(t[0] + 1) << ' ' << std::uint64_t(t[1] + 1) << ' ' << std::uint64_t(t[2] + 1) << ' '
+             << std::int64_t(surface.tags.empty() ? 0 : surface.tags[k]) << '\n';
       }
-    out << "Tetrahedra\n" << volume.tets.size() << "\n";
+    text << "Tetrahedra\n" << std::uint64_t(volume.tets.size()) << '\n';
     for (std::size_t i = 0; i < volume.tets.size(); ++i)
       {
         const auto &t = volume.tets[i];
-        out << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " " << t[3] + 1 << " " << volume.regions[i] << "\n";
+        text << std::uint64_t(t[0] + 1) << ' ' << std::uint64_t(t[1] + 1) << ' ' << std::uint64_t(t[2] + 1) << ' '
+             << std::uint64_t(t[3] + 1) << ' ' << std::int64_t(volume.regions[i]) << '\n';
       }
-    out << "End\n";
+    text << "End\n";
   }
 
   void

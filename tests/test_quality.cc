@@ -7,7 +7,9 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <array>
 #include <cmath>
+#include <random>
 
 using namespace intact;
 
@@ -159,4 +161,33 @@ BOOST_AUTO_TEST_CASE(dihedral_below_agrees_with_the_angle)
         ++checked;
       }
   BOOST_TEST(checked > 150u);
+}
+
+BOOST_AUTO_TEST_CASE(dihedral_below_two_bounds_answers_as_each_alone)
+{
+  // PoorTetCache asks both of its bounds in one call: each answer must be
+  // the single test's, also for flat, inverted and degenerate tets.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(-1, 1);
+  const std::array<double, 2> cosines{std::cos(20 * pi / 180), std::cos(5 * pi / 180)};
+  std::array<unsigned int, 2> below_count{0, 0};
+  for (int i = 0; i < 2000; ++i)
+    {
+      std::array<Point3, 4> p;
+      for (auto &x : p)
+        x = {coordinate(random), coordinate(random), i % 10 == 0 ? 0.0 : coordinate(random)};
+      if (i % 7 == 0)
+        p[3] = p[2]; // two equal points: zero-length normals
+      const auto both = has_dihedral_below(p[0], p[1], p[2], p[3], cosines);
+      for (unsigned int k = 0; k < 2; ++k)
+        {
+          BOOST_TEST(both[k] == has_dihedral_below(p[0], p[1], p[2], p[3], cosines[k]));
+          below_count[k] += both[k];
+        }
+    }
+  // Both kinds of answer occur for both bounds, so the test can fail.
+  BOOST_TEST(below_count[0] > 100u);
+  BOOST_TEST(below_count[0] < 2000u);
+  BOOST_TEST(below_count[1] > 100u);
+  BOOST_TEST(below_count[1] < below_count[0]);
 }

@@ -180,33 +180,69 @@ namespace intact
     return largest;
   }
 
+  namespace
+  {
+    /// has_dihedral_below() for each of @p cos_bounds, on one set of face
+    /// normals; the answer for each bound is computed as it would be alone.
+    template <std::size_t n_bounds>
+    std::array<bool, n_bounds>
+    dihedral_below(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d,
+                   const std::array<double, n_bounds> &cos_bounds)
+    {
+      std::array<bool, n_bounds> below;
+      below.fill(true);
+      if (!(signed_volume(a, b, c, d) > 0))
+        return below;
+      const Point3 *p[4] = {&a, &b, &c, &d};
+      std::array<Vec, 4> n;
+      std::array<double, 4> length2;
+      for (int i = 0; i < 4; ++i)
+        {
+          n[i] = outward_area_vector(p, i);
+          length2[i] = dot(n[i], n[i]);
+        }
+      // cos = -n_i.n_j / (|n_i| |n_j|) > cos_bound >= 0, squared.
+      std::array<double, n_bounds> c2;
+      for (std::size_t k = 0; k < n_bounds; ++k)
+        c2[k] = cos_bounds[k] * cos_bounds[k];
+      below.fill(false);
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
+          {
+            const double den2 = length2[i] * length2[j];
+            if (!(den2 > 0))
+              {
+                below.fill(true);
+                return below;
+              }
+            const double minus_dot = -dot(n[i], n[j]);
+            bool all = true;
+            for (std::size_t k = 0; k < n_bounds; ++k)
+              {
+                below[k] = below[k] || (minus_dot > 0 && minus_dot * minus_dot > c2[k] * den2);
+                all = all && below[k];
+              }
+            if (all)
+              return below;
+          }
+      return below;
+    }
+  } // namespace
+
   bool
   has_dihedral_below(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d, const double cos_bound)
   {
     Assert(cos_bound >= 0, dealii::ExcMessage("bounds above 90 degrees are not supported"));
-    if (!(signed_volume(a, b, c, d) > 0))
-      return true;
-    const Point3 *p[4] = {&a, &b, &c, &d};
-    std::array<Vec, 4> n;
-    std::array<double, 4> length2;
-    for (int i = 0; i < 4; ++i)
-      {
-        n[i] = outward_area_vector(p, i);
-        length2[i] = dot(n[i], n[i]);
-      }
-    // cos = -n_i.n_j / (|n_i| |n_j|) > cos_bound >= 0, squared.
-    const double c2 = cos_bound * cos_bound;
-    for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j)
-        {
-          const double den2 = length2[i] * length2[j];
-          if (!(den2 > 0))
-            return true;
-          const double minus_dot = -dot(n[i], n[j]);
-          if (minus_dot > 0 && minus_dot * minus_dot > c2 * den2)
-            return true;
-        }
-    return false;
+    return dihedral_below<1>(a, b, c, d, {cos_bound})[0];
+  }
+
+  std::array<bool, 2>
+  has_dihedral_below(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d,
+                     const std::array<double, 2> &cos_bounds)
+  {
+    Assert(cos_bounds[0] >= 0 && cos_bounds[1] >= 0,
+           dealii::ExcMessage("bounds above 90 degrees are not supported"));
+    return dihedral_below<2>(a, b, c, d, cos_bounds);
   }
 
   double

@@ -30,7 +30,13 @@ namespace intact
       state_.resize(mesh.n_tet_slots(), 0);
     const std::uint8_t known = std::uint8_t(1u << (2 * k)), answer = std::uint8_t(2u << (2 * k));
     if (!(state_[t] & known))
-      state_[t] = std::uint8_t(state_[t] | known | (internal::tet_dihedral_below(mesh, t, cosines_[k]) ? answer : 0));
+      {
+        // Both bounds at once: the steps ask both of nearly every tet.
+        const VertexId *v = mesh.vertices(t);
+        const auto below = has_dihedral_below(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]),
+                                              cosines_);
+        state_[t] = std::uint8_t(1u | (below[0] ? 2u : 0u) | 4u | (below[1] ? 8u : 0u));
+      }
     return (state_[t] & answer) != 0;
   }
 } // namespace intact

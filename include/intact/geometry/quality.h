@@ -70,6 +70,15 @@ namespace intact
   has_dihedral_below(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d, double cos_bound);
 
   /**
+   * has_dihedral_below() for two bounds at once, on one set of face
+   * normals: each answer is the one the single test gives (PoorTetCache
+   * asks both of nearly every tet).
+   */
+  std::array<bool, 2>
+  has_dihedral_below(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d,
+                     const std::array<double, 2> &cos_bounds);
+
+  /**
    * The centre of the sphere through the four points, in floating point.
    * For a flat tet the division by its volume makes it far away or
    * non-finite; callers check with std::isfinite.

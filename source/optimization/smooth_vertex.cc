@@ -1,3 +1,4 @@
+#include <intact/geometry/quality.h>
 #include <intact/mesh/vertex_star.h>
 #include <intact/optimization/smooth_vertex.h>
 #include <intact/relocation/relocate_point.h>
@@ -24,8 +25,9 @@ namespace intact
     // objective of the whole optimisation (gamma alone let a move trade a
     // needle for a sliver: hole.off went from 9.3 to 1.2 degrees).
     const Point3 p = mesh.point(v);
-    const double now = min_dihedral(star, p);
-    if (const auto q = smart_laplacian(star, p); q && min_dihedral(star, *q) > now)
+    const double cosine_now = min_dihedral_cosine(star, p);
+    const double now = star.faces.empty() ? 180 : dihedral_degrees(cosine_now);
+    if (const auto q = smart_laplacian(star, p); q && min_dihedral_exceeds(star, *q, now, cosine_now))
       {
         mesh.set_point(v, *q);
         return true;
@@ -39,7 +41,7 @@ namespace intact
     // that report alone proves little, and ASan found nothing on the
     // corpus; the non-determinism was real.  See doc/quality.md.
     const Relocation r = relocate_point(star, p, solver, {false, RegionPoint::chebyshev_centre});
-    if (r.status != Relocation::Status::moved || !(min_dihedral(star, r.position) > now))
+    if (r.status != Relocation::Status::moved || !min_dihedral_exceeds(star, r.position, now, cosine_now))
       return false;
     mesh.set_point(v, r.position);
     return true;

@@ -19,10 +19,19 @@ namespace intact
       {
         const Point3 q{p[0] + t * (target[0] - p[0]), p[1] + t * (target[1] - p[1]),
                        p[2] + t * (target[2] - p[2])};
-        if (!is_valid_position(star, q))
+        // Once a position is in hand, a step whose quality cannot reach
+        // it is dropped before the exact orientations.
+        const bool must_beat = valid_now || best;
+        const double quality = must_beat ? min_quality_down_to(star, q, best_quality) : 0.0;
+        if ((must_beat && !(quality >= best_quality)) || !is_valid_position(star, q))
           continue;
-        const double quality = min_quality(star, q);
-        if (quality >= best_quality || (!valid_now && !best))
+        if (!must_beat)
+          {
+            best = q;
+            best_quality = min_quality(star, q);
+            continue;
+          }
+        if (quality >= best_quality)
           {
             best = q;
             best_quality = quality;

@@ -37,14 +37,51 @@ namespace intact
   }
 
   double
+  min_quality_down_to(const StarBoundary &star, const Point3 &p, const double floor)
+  {
+    double q = std::numeric_limits<double>::max();
+    for (const Triangle3 &f : star.faces)
+      {
+        q = std::min(q, gamma_quality(f[0], f[1], f[2], p));
+        if (q < floor)
+          break;
+      }
+    return q;
+  }
+
+  double
+  min_dihedral_cosine(const StarBoundary &star, const Point3 &p)
+  {
+    double largest = -1;
+    for (const Triangle3 &f : star.faces)
+      largest = std::max(largest, min_dihedral_cosine(f[0], f[1], f[2], p));
+    return largest;
+  }
+
+  double
   min_dihedral(const StarBoundary &star, const Point3 &p)
   {
     if (star.faces.empty())
       return 180;
+    return dihedral_degrees(min_dihedral_cosine(star, p));
+  }
+
+  bool
+  min_dihedral_exceeds(const StarBoundary &star, const Point3 &p, const double degrees, const double cosine)
+  {
+    if (star.faces.empty())
+      return 180 > degrees;
     double largest = -1;
     for (const Triangle3 &f : star.faces)
-      largest = std::max(largest, min_dihedral_cosine(f[0], f[1], f[2], p));
-    return dihedral_degrees(largest);
+      {
+        const double c = min_dihedral_cosine(f[0], f[1], f[2], p);
+        // The arccosine does not increase: the star's angle is at most
+        // that of c, which is at most degrees.
+        if (c >= cosine)
+          return false;
+        largest = std::max(largest, c);
+      }
+    return dihedral_degrees(largest) > degrees;
   }
 
   Point3

@@ -40,9 +40,28 @@ namespace intact
   double
   min_quality(const StarBoundary &star, const Point3 &p);
 
+  /// The smallest gamma_quality() of the tets (face, p), or, once a tet
+  /// below @p floor is met, that tet's quality: enough to reject p.
+  double
+  min_quality_down_to(const StarBoundary &star, const Point3 &p, double floor);
+
   /// The smallest dihedral angle (degrees) of the tets (face, p); 0 if any is flat or inverted.
   double
   min_dihedral(const StarBoundary &star, const Point3 &p);
+
+  /// The cosine of min_dihedral(): the largest of the tets' min_dihedral_cosine(); -1 without faces.
+  double
+  min_dihedral_cosine(const StarBoundary &star, const Point3 &p);
+
+  /**
+   * Is min_dihedral(star, p) > @p degrees, where @p degrees is
+   * dihedral_degrees(@p cosine)?  A tet whose cosine is not below
+   * @p cosine settles it (no) without the rest of the star or an
+   * arccosine: the smoothing asks this of every candidate position, and
+   * most lose.  The answer is the comparison's own.
+   */
+  bool
+  min_dihedral_exceeds(const StarBoundary &star, const Point3 &p, double degrees, double cosine);
 
   /// The average of the distinct vertices of the star's faces.
   Point3

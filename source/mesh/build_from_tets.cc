@@ -29,13 +29,36 @@ namespace intact
       return k;
     }
 
+    /**
+     * Sorts @p keys by vertex key, then face: a counting sort on the
+     * smallest vertex, then a sort of each bucket, which holds a few tens of
+     * faces.  The order is the one std::sort gives with the same
+     * comparison; one sort of all the faces cost more (3% of a whole run
+     * on boot.obj, where refinement builds its mesh from the recovery's).
+     */
+    void
+    sort_keys(std::vector<FaceKey> &keys, const std::size_t n_vertices)
+    {
+      std::vector<std::size_t> start(n_vertices + 1, 0);
+      for (const FaceKey &k : keys)
+        ++start[k.v[0] + 1];
+      for (std::size_t v = 0; v < n_vertices; ++v)
+        start[v + 1] += start[v];
+      std::vector<FaceKey> sorted(keys.size());
+      std::vector<std::size_t> next(start.begin(), start.end() - 1);
+      for (const FaceKey &k : keys)
+        sorted[next[k.v[0]]++] = k;
+      const auto less = [](const FaceKey &a, const FaceKey &b) { return a.v != b.v ? a.v < b.v : a.face < b.face; };
+      for (std::size_t v = 0; v < n_vertices; ++v)
+        std::sort(sorted.begin() + start[v], sorted.begin() + start[v + 1], less);
+      keys.swap(sorted);
+    }
+
     /// Links faces that share a sorted vertex key; returns the unmatched ones.
     std::vector<FaceRef>
     link_matching_faces(TetMesh &mesh, std::vector<FaceKey> &keys, const bool ghosts)
     {
-      std::sort(keys.begin(), keys.end(), [](const FaceKey &a, const FaceKey &b) {
-        return a.v != b.v ? a.v < b.v : a.face < b.face;
-      });
+      sort_keys(keys, mesh.n_vertices());
       std::vector<FaceRef> unmatched;
       for (std::size_t i = 0; i < keys.size();)
         {

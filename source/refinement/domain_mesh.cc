@@ -3,6 +3,7 @@
 #include <intact/mesh/constraints.h>
 #include <intact/refinement/domain_mesh.h>
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_set>
 
@@ -16,16 +17,121 @@ namespace intact
       return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
     }
 
+    /**
+     * The input edges and triangles by their smallest vertex, in compressed
+     * rows: make_domain_mesh() asks for every face and edge of every tet
+     * whether it is an input one, and hash lookups were most of its time
+     * (2% of a whole run on boot.obj).  A row holds a few entries.
+     */
+    class InputSimplices
+    {
+    public:
+      explicit InputSimplices(const SurfaceMesh &surface)
+      {
+        const std::size_t n = surface.points.size();
+        std::vector<std::pair<VertexId, VertexId>> edges;
+        std::vector<std::pair<FaceKey, std::uint32_t>> keyed;
+        for (std::uint32_t k = 0; k < surface.triangles.size(); ++k)
+          {
+            const auto &t = surface.triangles[k];
+            keyed.push_back({make_face_key(t[0], t[1], t[2]), k});
+            for (int i = 0; i < 3; ++i)
+              edges.push_back(std::minmax(t[i], t[(i + 1) % 3]));
+          }
+        std::sort(edges.begin(), edges.end());
+        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+        edge_start_.assign(n + 1, 0);
+        for (const auto &e : edges)
+          ++edge_start_[e.first + 1];
+        for (std::size_t v = 0; v < n; ++v)
+          edge_start_[v + 1] += edge_start_[v];
+        for (const auto &e : edges)
+          edge_other_.push_back(e.second);
+        edge_seen_.assign(edges.size(), 0);
+        // Distinct triangles, each at its first occurrence, in input order.
+        std::sort(keyed.begin(), keyed.end());
+        const auto same_key = [](const auto &a, const auto &b) { return a.first == b.first; };
+        keyed.erase(std::unique(keyed.begin(), keyed.end(), same_key), keyed.end());
+        std::sort(keyed.begin(), keyed.end(), [](const auto &a, const auto &b) { return a.second < b.second; });
+        face_start_.assign(n + 1, 0);
+        for (const auto &[key, k] : keyed)
+          {
+            unique_.push_back(key);
+            ++face_start_[key[0] + 1];
+          }
+        for (std::size_t v = 0; v < n; ++v)
+          face_start_[v + 1] += face_start_[v];
+        face_entries_.resize(keyed.size());
+        std::vector<std::size_t> next(face_start_.begin(), face_start_.end() - 1);
+        for (std::uint32_t s = 0; s < unique_.size(); ++s)
+          face_entries_[next[unique_[s][0]]++] = {{unique_[s][1], unique_[s][2]}, s};
+      }
+
+      /// The index in unique_faces() of face @p key (sorted), or -1.
+      long
+      face(const FaceKey &key) const
+      {
+        if (key[0] + 1 >= face_start_.size())
+          return -1;
+        for (std::size_t i = face_start_[key[0]]; i < face_start_[key[0] + 1]; ++i)
+          if (face_entries_[i].other == std::array<VertexId, 2>{key[1], key[2]})
+            return face_entries_[i].index;
+        return -1;
+      }
+
+      /// The entry of input edge a-b, or -1.
+      long
+      edge(VertexId a, VertexId b) const
+      {
+        if (a > b)
+          std::swap(a, b);
+        if (std::size_t(a) + 1 >= edge_start_.size())
+          return -1;
+        const auto first = edge_other_.begin() + edge_start_[a], last = edge_other_.begin() + edge_start_[a + 1];
+        const auto it = std::lower_bound(first, last, b);
+        return it != last && *it == b ? it - edge_other_.begin() : -1;
+      }
+
+      /// Marks input edge entry @p e seen; was it seen before?
+      bool
+      seen_before(const long e)
+      {
+        const bool before = edge_seen_[e] != 0;
+        edge_seen_[e] = 1;
+        return before;
+      }
+
+      /// The distinct input triangles, sorted keys, in input order.
+      const std::vector<FaceKey> &
+      unique_faces() const
+      {
+        return unique_;
+      }
+
+    private:
+      struct FaceEntry
+      {
+        std::array<VertexId, 2> other;
+        std::uint32_t index;
+      };
+
+      std::vector<std::size_t> edge_start_, face_start_;
+      std::vector<VertexId> edge_other_;
+      std::vector<char> edge_seen_;
+      std::vector<FaceEntry> face_entries_;
+      std::vector<FaceKey> unique_;
+    };
+
     /// Mean incident input edge length at input vertices, mean incident mesh edge elsewhere.
     std::vector<double>
-    vertex_sizes(const SurfaceMesh &surface, const VolumeMesh &volume)
+    vertex_sizes(const SurfaceMesh &surface, const VolumeMesh &volume, InputSimplices &input)
     {
       std::vector<double> sum(volume.points.size(), 0.0);
       std::vector<unsigned int> count(volume.points.size(), 0);
+      // Each edge once, in the order first met: input edges by the table,
+      // edges at interior points (few, and never input edges) by a set.
       std::unordered_set<std::uint64_t> seen;
       const auto add = [&](const VertexId a, const VertexId b) {
-        if (!seen.insert(make_edge_key(a, b)).second)
-          return;
         const double l = distance(volume.points[a], volume.points[b]);
         for (const VertexId v : {a, b})
           {
@@ -35,11 +141,12 @@ namespace intact
       };
       for (const auto &t : surface.triangles)
         for (int i = 0; i < 3; ++i)
-          add(t[i], t[(i + 1) % 3]);
+          if (!input.seen_before(input.edge(t[i], t[(i + 1) % 3])))
+            add(t[i], t[(i + 1) % 3]);
       const std::size_t n_fixed = surface.points.size();
       for (const auto &t : volume.tets)
         for (const auto &e : tet_numbering::edge_vertex)
-          if (t[e[0]] >= n_fixed || t[e[1]] >= n_fixed)
+          if ((t[e[0]] >= n_fixed || t[e[1]] >= n_fixed) && seen.insert(make_edge_key(t[e[0]], t[e[1]])).second)
             add(t[e[0]], t[e[1]]);
       std::vector<double> size(volume.points.size(), 0.0);
       for (std::size_t v = 0; v < size.size(); ++v)
@@ -68,14 +175,9 @@ namespace intact
     domain.mesh = build_from_tets(volume.points, volume.tets);
     domain.n_fixed = static_cast<VertexId>(surface.points.size());
     domain.n_recovered = static_cast<VertexId>(volume.points.size());
-    domain.vertex_size = vertex_sizes(surface, volume);
-    std::unordered_set<std::uint64_t> input_edges;
-    for (const auto &t : surface.triangles)
-      {
-        domain.face_regions.emplace(make_face_key(t[0], t[1], t[2]), std::array<int, 2>{-1, -1});
-        for (int i = 0; i < 3; ++i)
-          input_edges.insert(make_edge_key(t[i], t[(i + 1) % 3]));
-      }
+    InputSimplices input(surface);
+    domain.vertex_size = vertex_sizes(surface, volume, input);
+    std::vector<std::array<int, 2>> regions(input.unique_faces().size(), {-1, -1});
     TetMesh &mesh = domain.mesh;
     // build_from_tets() keeps the tets in list order, so slot t is volume.tets[t].
     for (TetId t = 0; t < volume.tets.size(); ++t)
@@ -84,8 +186,8 @@ namespace intact
           {
             const auto &fv = tet_numbering::face_vertex[f];
             const FaceKey key = make_face_key(mesh.vertex(t, fv[0]), mesh.vertex(t, fv[1]), mesh.vertex(t, fv[2]));
-            const auto it = domain.face_regions.find(key);
-            if (it == domain.face_regions.end())
+            const long k = key[2] < domain.n_fixed ? input.face(key) : -1;
+            if (k < 0)
               {
                 if (mesh.is_ghost(tet_of(mesh.neighbor(t, f))))
                   throw Error("tet " + std::to_string(t) + " has a boundary face (" + std::to_string(key[0]) +
@@ -93,16 +195,23 @@ namespace intact
                                   ") that is no input triangle");
                 continue;
               }
-            it->second[face_side(mesh, t, f)] = volume.regions[t];
+            regions[k][face_side(mesh, t, f)] = volume.regions[t];
             set_face_constrained(mesh, make_face(t, f));
           }
         std::uint16_t flags = mesh.flags(t);
         for (unsigned int e = 0; e < 6; ++e)
-          if (input_edges.count(make_edge_key(mesh.vertex(t, tet_numbering::edge_vertex[e][0]),
-                                              mesh.vertex(t, tet_numbering::edge_vertex[e][1]))))
-            flags |= TetMesh::constrained_edge_0 << e;
+          {
+            const VertexId a = mesh.vertex(t, tet_numbering::edge_vertex[e][0]),
+                           b = mesh.vertex(t, tet_numbering::edge_vertex[e][1]);
+            if (a < domain.n_fixed && b < domain.n_fixed && input.edge(a, b) >= 0)
+              flags |= TetMesh::constrained_edge_0 << e;
+          }
         mesh.set_flags(t, flags);
       }
+    // Inserted in the order of the input triangles, as before the table:
+    // the map's layout, and so any walk over it, is unchanged.
+    for (std::size_t k = 0; k < regions.size(); ++k)
+      domain.face_regions.emplace(input.unique_faces()[k], regions[k]);
     return domain;
   }
 

@@ -1,6 +1,7 @@
 // Input validation: every kind of problem is found, named with its ids,
 // and several are listed at once.
 #define BOOST_TEST_MODULE validate_surface
+#include <intact/io/find_self_intersections.h>
 #include <intact/io/validate_surface.h>
 
 #include <boost/test/unit_test.hpp>
@@ -162,4 +163,36 @@ BOOST_AUTO_TEST_CASE(bowtie_vertex_near_duplicates_and_orientation)
   v = validate_surface(turned);
   BOOST_TEST(v.valid());
   BOOST_TEST(has(v.warnings, K::inconsistent_orientation, "inconsistent across 3 edge(s)"));
+}
+
+BOOST_AUTO_TEST_CASE(crossing_pairs_are_the_same_below_and_above_the_sweep_size)
+{
+  // Up to 2,048 triangles the boxes are paired by a sweep, above by CGAL's
+  // segment tree: the same crossing tetrahedra, alone and among 600
+  // disjoint ones (2,408 triangles), must give the same pairs.
+  SurfaceMesh s = tetrahedron();
+  const SurfaceMesh t = tetrahedron();
+  auto add_shifted = [&](const double x, const double y, const double z) {
+    const VertexId base = static_cast<VertexId>(s.points.size());
+    for (const Point3 &p : t.points)
+      s.points.push_back({p[0] + x, p[1] + y, p[2] + z});
+    for (const auto &f : t.triangles)
+      s.triangles.push_back({f[0] + base, f[1] + base, f[2] + base});
+  };
+  add_shifted(0.25, 0.25, 0.25);
+  std::size_t n_small = 0;
+  const auto small = find_self_intersections(s, 1000, n_small);
+  BOOST_TEST(n_small > 0u);
+  for (int k = 0; k < 600; ++k)
+    add_shifted(3.0 + 2.0 * (k % 10), 2.0 * ((k / 10) % 10), 2.0 * (k / 100));
+  BOOST_REQUIRE(s.triangles.size() > 2048u);
+  std::size_t n_large = 0;
+  const auto large = find_self_intersections(s, 1000, n_large);
+  BOOST_TEST(n_large == n_small);
+  BOOST_REQUIRE(large.size() == small.size());
+  for (std::size_t i = 0; i < small.size(); ++i)
+    {
+      BOOST_TEST(large[i].first == small[i].first);
+      BOOST_TEST(large[i].second == small[i].second);
+    }
 }

@@ -121,14 +121,46 @@ namespace intact
       }
     std::vector<TrianglePair> pairs;
     n_pairs = 0;
-    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box &x, const Box &y) {
+    const auto test = [&](const Box &x, const Box &y) {
       const std::uint32_t i = std::min(x.info(), y.info()), j = std::max(x.info(), y.info());
       if (intersect(surface, i, j))
         {
           ++n_pairs;
           pairs.push_back({i, j});
         }
-    });
+    };
+    // A few thousand boxes: a sweep along the longest side of the model
+    // finds the overlapping pairs (closed boxes, as CGAL's default) faster
+    // than CGAL's segment tree, whose setup was 3% of a whole run on
+    // eight.off's 634 triangles (perf).  Its cost grows with the pairs that
+    // overlap along that side alone, so larger inputs keep the tree.  The
+    // pairs are sorted below either way.
+    constexpr std::size_t max_boxes_to_sweep = 2048;
+    if (boxes.size() <= max_boxes_to_sweep)
+      {
+        std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};
+        for (std::size_t b = 0; b < boxes.size(); ++b)
+          for (int d = 0; d < 3; ++d)
+            {
+              lo[d] = b == 0 ? boxes[b].min_coord(d) : std::min(lo[d], boxes[b].min_coord(d));
+              hi[d] = b == 0 ? boxes[b].max_coord(d) : std::max(hi[d], boxes[b].max_coord(d));
+            }
+        int axis = 0;
+        for (int d = 1; d < 3; ++d)
+          if (hi[d] - lo[d] > hi[axis] - lo[axis])
+            axis = d;
+        const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+        std::sort(boxes.begin(), boxes.end(), [&](const Box &x, const Box &y) {
+          return x.min_coord(axis) != y.min_coord(axis) ? x.min_coord(axis) < y.min_coord(axis) : x.info() < y.info();
+        });
+        for (std::size_t a = 0; a < boxes.size(); ++a)
+          for (std::size_t b = a + 1; b < boxes.size() && boxes[b].min_coord(axis) <= boxes[a].max_coord(axis); ++b)
+            if (boxes[b].min_coord(u) <= boxes[a].max_coord(u) && boxes[a].min_coord(u) <= boxes[b].max_coord(u) &&
+                boxes[b].min_coord(w) <= boxes[a].max_coord(w) && boxes[a].min_coord(w) <= boxes[b].max_coord(w))
+              test(boxes[a], boxes[b]);
+      }
+    else
+      CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), test);
     std::sort(pairs.begin(), pairs.end(),
               [](const TrianglePair &p, const TrianglePair &q) { return std::tie(p.first, p.second) < std::tie(q.first, q.second); });
     if (pairs.size() > max_pairs)

@@ -227,4 +227,65 @@ BOOST_AUTO_TEST_CASE(a_retry_gives_the_mesh_of_a_first_attempt_in_its_order)
   BOOST_TEST((retried.mesh.regions == direct.mesh.regions));
   BOOST_TEST(retried.report.suppression_iterations == direct.report.suppression_iterations);
   BOOST_TEST(retried.report.locked_points == direct.report.locked_points);
+  // joint.off's failed attempts work on most of its small mesh: the
+  // journal is traded for a copy before the first retry.
+  BOOST_TEST(retried.report.retries_from_copy == retried.report.suppression_attempts - 1);
+  BOOST_TEST(retried.report.retries_from_journal == 0u);
+}
+
+namespace
+{
+  /// Appends @p b to @p a, scaled to @p scale times a's size and put beside it along x.
+  void
+  append_beside(SurfaceMesh &a, const SurfaceMesh &b, const double scale)
+  {
+    Point3 lo = a.points.front(), hi = lo, blo = b.points.front(), bhi = blo;
+    for (const Point3 &p : a.points)
+      for (int d = 0; d < 3; ++d)
+        lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
+    for (const Point3 &p : b.points)
+      for (int d = 0; d < 3; ++d)
+        blo[d] = std::min(blo[d], p[d]), bhi[d] = std::max(bhi[d], p[d]);
+    double size = 0, bsize = 0;
+    for (int d = 0; d < 3; ++d)
+      size = std::max(size, hi[d] - lo[d]), bsize = std::max(bsize, bhi[d] - blo[d]);
+    const double k = scale * size / bsize;
+    const VertexId base = static_cast<VertexId>(a.points.size());
+    for (const Point3 &p : b.points)
+      a.points.push_back({(p[0] - blo[0]) * k + hi[0] + size, (p[1] - blo[1]) * k + lo[1], (p[2] - blo[2]) * k + lo[2]});
+    for (const auto &t : b.triangles)
+      a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+    a.tags.resize(a.triangles.size(), 0);
+  }
+} // namespace
+
+// The other way back for a retry: joint.off beside two shells that need no
+// Steiner point (knot1.off, am.off) makes the mesh large and joint's failed
+// attempts a small part of it, so the retries roll the journal back instead
+// of trading it for a copy.  The outcome must still be that of a first
+// attempt in the retry's order.
+BOOST_AUTO_TEST_CASE(a_retry_by_the_journal_gives_the_mesh_of_a_first_attempt_in_its_order)
+{
+  SurfaceMesh s = read_surface(corpus + "/cgal/joint.off");
+  append_beside(s, read_surface(corpus + "/cgal/knot1.off"), 1.0);
+  append_beside(s, read_surface(corpus + "/cgal/am.off"), 0.5);
+  BOOST_TEST_REQUIRE(validate_surface(s).valid());
+  const BoundaryRecovery retried = recover_boundary(s);
+  BOOST_TEST_REQUIRE(retried.report.success);
+  BOOST_TEST_REQUIRE(retried.report.suppression_attempts > 1u);
+  BOOST_TEST_REQUIRE(retried.report.retries_from_journal == retried.report.suppression_attempts - 1);
+  BOOST_TEST(retried.report.retries_from_copy == 0u);
+  RecoveryOptions options;
+  options.steiner_order = SteinerOrder::random;
+  options.random_seed = RecoveryOptions{}.random_seed + (retried.report.suppression_attempts - 1);
+  options.suppression_retries = 0;
+  const BoundaryRecovery direct = recover_boundary(s, options);
+  BOOST_TEST_REQUIRE(direct.report.success);
+  BOOST_TEST(direct.report.suppression_attempts == 1u);
+  testing::check_recovered_mesh(s, retried.mesh);
+  BOOST_TEST((retried.mesh.points == direct.mesh.points));
+  BOOST_TEST((retried.mesh.tets == direct.mesh.tets));
+  BOOST_TEST((retried.mesh.regions == direct.mesh.regions));
+  BOOST_TEST(retried.report.suppression_iterations == direct.report.suppression_iterations);
+  BOOST_TEST(retried.report.locked_points == direct.report.locked_points);
 }

@@ -79,17 +79,19 @@ namespace intact
         mesh.release_journal_memory();
       }
 
-      /// The mesh as it was when the first attempt began.
-      void
+      /// The mesh as it was when the first attempt began; true if it came
+      /// from the copy, false if from the journal.
+      bool
       restart()
       {
         if (copy)
-          mesh = *copy; // kept for the next retry
-        else
           {
-            mesh.rollback();
-            mesh.begin_journal();
+            mesh = *copy; // kept for the next retry
+            return true;
           }
+        mesh.rollback();
+        mesh.begin_journal();
+        return false;
       }
 
     private:
@@ -739,7 +741,7 @@ namespace intact
           if (r.success || attempt == run.options.suppression_retries ||
               r.boundary_steiner_points_remaining > max_left_for_retry)
             return;
-          retry_point.restart();
+          ++(retry_point.restart() ? r.retries_from_copy : r.retries_from_journal);
           run.bc = bc;
           run.tet_region = regions;
           run.order = SteinerOrder::random;
@@ -929,6 +931,8 @@ namespace intact
       {"volume_points_removed", volume_points_removed},
       {"runs", runs},
       {"suppression_attempts", suppression_attempts},
+      {"retries_from_journal", retries_from_journal},
+      {"retries_from_copy", retries_from_copy},
       {"boundary_steiner_points_remaining", boundary_steiner_points_remaining},
       {"interior_points", interior_points},
       {"plane_flip_points", plane_flip_points},

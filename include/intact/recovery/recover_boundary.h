@@ -132,6 +132,11 @@ namespace intact
     std::size_t equal_weight_points = 0;
     /// 1 if the first order finished; more if retries were needed.
     std::size_t suppression_attempts = 0;
+    /// How the retries got back the mesh the first attempt began with: by
+    /// rolling back the journal of the attempts before, or from a copy of
+    /// the mesh, which the journal becomes once it holds more entries than
+    /// half the tet slots (a failed attempt that worked on most of the mesh).
+    std::size_t retries_from_journal = 0, retries_from_copy = 0;
     std::size_t boundary_steiner_points_remaining = 0;
     std::size_t interior_points = 0, tets = 0, points = 0, regions = 0;
     /// Interior points that flip_in_plane() added to recover edges in planes.

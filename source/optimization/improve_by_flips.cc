@@ -14,6 +14,13 @@ namespace intact
 {
   namespace
   {
+    /// internal::tet_min_dihedral_cosine(), through @p cache if there is one.
+    double
+    min_cosine(const TetMesh &mesh, const TetId t, PoorTetCache *cache)
+    {
+      return cache ? cache->min_dihedral_cosine(mesh, t) : internal::tet_min_dihedral_cosine(mesh, t);
+    }
+
     bool
     try_edge_removals(TetMesh &mesh, const TetId t, EdgeRing &ring, PoorTetCache *cache)
     {
@@ -22,7 +29,11 @@ namespace intact
           if (is_edge_constrained(mesh, t, e) ||
               collect_edge_ring(mesh, t, e, ring, 12) != EdgeRingStatus::complete)
             continue;
-          const double worst = internal::worst_min_dihedral(mesh, ring.tets);
+          // internal::worst_min_dihedral() of the ring.
+          double largest = -1;
+          for (const TetId u : ring.tets)
+            largest = std::max(largest, min_cosine(mesh, u, cache));
+          const double worst = dihedral_degrees(largest);
           const EdgeRemovalResult r = remove_edge(mesh, ring, worst, false, QualityMeasure::min_dihedral);
           if (r.status == FlipStatus::done)
             {
@@ -53,8 +64,7 @@ namespace intact
         return false;
       const double after = dihedral_degrees(
         std::max({min_dihedral_cosine(a, b, e, d), min_dihedral_cosine(b, c, e, d), min_dihedral_cosine(c, a, e, d)}));
-      const double before = dihedral_degrees(
-        std::max(internal::tet_min_dihedral_cosine(mesh, t), internal::tet_min_dihedral_cosine(mesh, u)));
+      const double before = dihedral_degrees(std::max(min_cosine(mesh, t, cache), min_cosine(mesh, u, cache)));
       if (!(after > before))
         return false;
       const Flip23Result flipped = flip_23(mesh, r);

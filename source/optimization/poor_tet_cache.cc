@@ -13,6 +13,22 @@ namespace intact
       cosines_[k] = internal::cosine_of_degrees(bounds[k]);
   }
 
+  double
+  PoorTetCache::min_dihedral_cosine(const TetMesh &mesh, const TetId t)
+  {
+    if (state_.size() < mesh.n_tet_slots())
+      state_.resize(mesh.n_tet_slots(), 0);
+    if (cosine_.size() < mesh.n_tet_slots())
+      cosine_.resize(mesh.n_tet_slots(), 0.0);
+    constexpr std::uint8_t known = 16;
+    if (!(state_[t] & known))
+      {
+        cosine_[t] = internal::tet_min_dihedral_cosine(mesh, t);
+        state_[t] = std::uint8_t(state_[t] | known);
+      }
+    return cosine_[t];
+  }
+
   unsigned int
   PoorTetCache::index_of(const double bound) const
   {
@@ -35,7 +51,7 @@ namespace intact
         const VertexId *v = mesh.vertices(t);
         const auto below = has_dihedral_below(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]),
                                               cosines_);
-        state_[t] = std::uint8_t(1u | (below[0] ? 2u : 0u) | 4u | (below[1] ? 8u : 0u));
+        state_[t] = std::uint8_t((state_[t] & 16u) | 1u | (below[0] ? 2u : 0u) | 4u | (below[1] ? 8u : 0u));
       }
     return (state_[t] & answer) != 0;
   }

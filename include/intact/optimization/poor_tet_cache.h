@@ -37,6 +37,12 @@ namespace intact
     bool
     below(const TetMesh &mesh, TetId t, unsigned int k);
 
+    /// min_dihedral_cosine() of real tet @p t, remembered like the answers:
+    /// the flips judge each edge ring by its worst tet, and the rings of
+    /// one tet's six edges share most of their tets.
+    double
+    min_dihedral_cosine(const TetMesh &mesh, TetId t);
+
     /// The index of @p bound among the two, or 2 if it is neither.
     unsigned int
     index_of(double bound) const;
@@ -51,7 +57,9 @@ namespace intact
 
   private:
     std::array<double, 2> bounds_, cosines_;
-    /// Per slot, for bound k: bit 2k set when known, bit 2k + 1 the answer.
+    /// Per slot, for bound k: bit 2k set when known, bit 2k + 1 the answer;
+    /// bit 4 when cosine_ holds the slot's min_dihedral_cosine().
     std::vector<std::uint8_t> state_;
+    std::vector<double> cosine_;
   };
 } // namespace intact

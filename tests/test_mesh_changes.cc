@@ -179,6 +179,11 @@ BOOST_AUTO_TEST_CASE(the_poor_tet_cache_answers_as_the_test_and_forgets_on_deman
                                                      mesh.point(v[3]), cosines[k]);
             BOOST_TEST(cache.below(mesh, t, k) == expected);
             poor[k] += pass == 0 && expected;
+            // The remembered cosine is the function's, bit for bit, and
+            // asking it does not disturb the answers (nor they it).
+            const double c =
+              min_dihedral_cosine(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
+            BOOST_TEST(cache.min_dihedral_cosine(mesh, t) == c);
           }
   // Random points make both kinds.
   BOOST_TEST(poor[0] > poor[1]);
@@ -192,8 +197,12 @@ BOOST_AUTO_TEST_CASE(the_poor_tet_cache_answers_as_the_test_and_forgets_on_deman
     ++real;
   PoorTetCache small({20.0, 5.0});
   BOOST_TEST(small.below(one, real, 0));
+  const double sliver_cosine = small.min_dihedral_cosine(one, real);
+  BOOST_TEST(sliver_cosine > std::cos(20.0 * std::acos(-1.0) / 180));
   one.set_point(3, {0.3, 0.3, 0.8});
   BOOST_TEST(small.below(one, real, 0));
+  BOOST_TEST(small.min_dihedral_cosine(one, real) == sliver_cosine);
   small.forget(real);
   BOOST_TEST(!small.below(one, real, 0));
+  BOOST_TEST(small.min_dihedral_cosine(one, real) < std::cos(20.0 * std::acos(-1.0) / 180));
 }

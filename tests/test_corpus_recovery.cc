@@ -252,7 +252,8 @@ namespace
     const double k = scale * size / bsize;
     const VertexId base = static_cast<VertexId>(a.points.size());
     for (const Point3 &p : b.points)
-      a.points.push_back({(p[0] - blo[0]) * k + hi[0] + size, (p[1] - blo[1]) * k + lo[1], (p[2] - blo[2]) * k + lo[2]});
+      a.points.push_back(
+        {(p[0] - blo[0]) * k + hi[0] + size, (p[1] - blo[1]) * k + lo[1], (p[2] - blo[2]) * k + lo[2]});
     for (const auto &t : b.triangles)
       a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
     a.tags.resize(a.triangles.size(), 0);

@@ -203,38 +203,32 @@ BOOST_AUTO_TEST_CASE(insertion_into_tets_with_a_free_vertex_has_its_own_bound)
   BOOST_TEST(inserted[1] > inserted[0]);
 }
 
-// A retry of the suppression starts from the mesh the first attempt began
-// with (RetryPoint in recover_boundary.cc), so its outcome is that of a run
-// whose first attempt has the retry's order.  joint.off takes three
-// attempts with the defaults; the third has random order and seed + 2.
-BOOST_AUTO_TEST_CASE(a_retry_gives_the_mesh_of_a_first_attempt_in_its_order)
-{
-  const std::string name = "cgal/joint.off";
-  const SurfaceMesh s = read_surface(corpus + "/" + name);
-  const BoundaryRecovery retried = recover_boundary(s);
-  BOOST_TEST_REQUIRE(retried.report.success);
-  BOOST_TEST_REQUIRE(retried.report.suppression_attempts > 1u);
-  RecoveryOptions options;
-  options.steiner_order = SteinerOrder::random;
-  options.random_seed = RecoveryOptions{}.random_seed + (retried.report.suppression_attempts - 1);
-  options.suppression_retries = 0;
-  const BoundaryRecovery direct = recover_boundary(s, options);
-  BOOST_TEST_REQUIRE(direct.report.success);
-  BOOST_TEST(direct.report.suppression_attempts == 1u);
-  testing::check_recovered_mesh(s, retried.mesh);
-  BOOST_TEST((retried.mesh.points == direct.mesh.points));
-  BOOST_TEST((retried.mesh.tets == direct.mesh.tets));
-  BOOST_TEST((retried.mesh.regions == direct.mesh.regions));
-  BOOST_TEST(retried.report.suppression_iterations == direct.report.suppression_iterations);
-  BOOST_TEST(retried.report.locked_points == direct.report.locked_points);
-  // joint.off's failed attempts work on most of its small mesh: the
-  // journal is traded for a copy before the first retry.
-  BOOST_TEST(retried.report.retries_from_copy == retried.report.suppression_attempts - 1);
-  BOOST_TEST(retried.report.retries_from_journal == 0u);
-}
-
 namespace
 {
+  /// A retry of the suppression starts from the mesh the first attempt
+  /// began with (RetryPoint in recover_boundary.cc), so its outcome is that
+  /// of a run whose first attempt has the retry's order (random, the seed
+  /// plus the number of attempts before).  @p retried must have retried.
+  void
+  check_retry_is_a_first_attempt(const SurfaceMesh &s, const BoundaryRecovery &retried)
+  {
+    BOOST_TEST_REQUIRE(retried.report.success);
+    BOOST_TEST_REQUIRE(retried.report.suppression_attempts > 1u);
+    RecoveryOptions options;
+    options.steiner_order = SteinerOrder::random;
+    options.random_seed = RecoveryOptions{}.random_seed + (retried.report.suppression_attempts - 1);
+    options.suppression_retries = 0;
+    const BoundaryRecovery direct = recover_boundary(s, options);
+    BOOST_TEST_REQUIRE(direct.report.success);
+    BOOST_TEST(direct.report.suppression_attempts == 1u);
+    testing::check_recovered_mesh(s, retried.mesh);
+    BOOST_TEST((retried.mesh.points == direct.mesh.points));
+    BOOST_TEST((retried.mesh.tets == direct.mesh.tets));
+    BOOST_TEST((retried.mesh.regions == direct.mesh.regions));
+    BOOST_TEST(retried.report.suppression_iterations == direct.report.suppression_iterations);
+    BOOST_TEST(retried.report.locked_points == direct.report.locked_points);
+  }
+
   /// Appends @p b to @p a, scaled to @p scale times a's size and put beside it along x.
   void
   append_beside(SurfaceMesh &a, const SurfaceMesh &b, const double scale)
@@ -260,11 +254,22 @@ namespace
   }
 } // namespace
 
+// joint.off takes three attempts with the defaults.  Its failed attempts
+// work on most of its small mesh: the journal is traded for a copy before
+// the first retry.
+BOOST_AUTO_TEST_CASE(a_retry_gives_the_mesh_of_a_first_attempt_in_its_order)
+{
+  const SurfaceMesh s = read_surface(corpus + "/cgal/joint.off");
+  const BoundaryRecovery retried = recover_boundary(s);
+  check_retry_is_a_first_attempt(s, retried);
+  BOOST_TEST(retried.report.retries_from_copy == retried.report.suppression_attempts - 1);
+  BOOST_TEST(retried.report.retries_from_journal == 0u);
+}
+
 // The other way back for a retry: joint.off beside two shells that need no
 // Steiner point (knot1.off, am.off) makes the mesh large and joint's failed
 // attempts a small part of it, so the retries roll the journal back instead
-// of trading it for a copy.  The outcome must still be that of a first
-// attempt in the retry's order.
+// of trading it for a copy.
 BOOST_AUTO_TEST_CASE(a_retry_by_the_journal_gives_the_mesh_of_a_first_attempt_in_its_order)
 {
   SurfaceMesh s = read_surface(corpus + "/cgal/joint.off");
@@ -272,21 +277,8 @@ BOOST_AUTO_TEST_CASE(a_retry_by_the_journal_gives_the_mesh_of_a_first_attempt_in
   append_beside(s, read_surface(corpus + "/cgal/am.off"), 0.5);
   BOOST_TEST_REQUIRE(validate_surface(s).valid());
   const BoundaryRecovery retried = recover_boundary(s);
-  BOOST_TEST_REQUIRE(retried.report.success);
   BOOST_TEST_REQUIRE(retried.report.suppression_attempts > 1u);
-  BOOST_TEST_REQUIRE(retried.report.retries_from_journal == retried.report.suppression_attempts - 1);
+  BOOST_TEST(retried.report.retries_from_journal == retried.report.suppression_attempts - 1);
   BOOST_TEST(retried.report.retries_from_copy == 0u);
-  RecoveryOptions options;
-  options.steiner_order = SteinerOrder::random;
-  options.random_seed = RecoveryOptions{}.random_seed + (retried.report.suppression_attempts - 1);
-  options.suppression_retries = 0;
-  const BoundaryRecovery direct = recover_boundary(s, options);
-  BOOST_TEST_REQUIRE(direct.report.success);
-  BOOST_TEST(direct.report.suppression_attempts == 1u);
-  testing::check_recovered_mesh(s, retried.mesh);
-  BOOST_TEST((retried.mesh.points == direct.mesh.points));
-  BOOST_TEST((retried.mesh.tets == direct.mesh.tets));
-  BOOST_TEST((retried.mesh.regions == direct.mesh.regions));
-  BOOST_TEST(retried.report.suppression_iterations == direct.report.suppression_iterations);
-  BOOST_TEST(retried.report.locked_points == direct.report.locked_points);
+  check_retry_is_a_first_attempt(s, retried);
 }

@@ -6,6 +6,7 @@
  */
 #define BOOST_TEST_MODULE relocation
 #include <intact/geometry/predicates.h>
+#include <intact/geometry/quality.h>
 #include <intact/relocation/relocate_point.h>
 #include <intact/relocation/smart_laplacian.h>
 
@@ -334,4 +335,44 @@ BOOST_AUTO_TEST_CASE(laplacian_never_lowers_the_worst_quality_of_a_valid_star)
       BOOST_TEST(is_valid_position(star, *q));
       BOOST_TEST(min_quality(star, *q) >= min_quality(star, p));
     }
+}
+
+BOOST_AUTO_TEST_CASE(the_early_outs_of_star_quality_answer_as_the_full_measures)
+{
+  // min_dihedral_exceeds() and min_quality_down_to() stop at the first tet
+  // that settles the question; their answers must be those of comparing
+  // min_dihedral() and min_quality() over the whole star.
+  std::mt19937 g(11);
+  std::uniform_real_distribution<double> u(0.5, 1.5), step(-0.6, 0.6);
+  unsigned int higher = 0, lower = 0, below_floor = 0;
+  for (int trial = 0; trial < 500; ++trial)
+    {
+      std::vector<double> radii(64);
+      for (double &r : radii)
+        r = u(g);
+      auto radius = [&](const std::array<double, 3> &d) {
+        return radii[std::hash<double>{}(d[0] * 5.3 + d[1] * 2.9 + d[2] * 1.1) % radii.size()];
+      };
+      const StarBoundary star = radial_star(1 + trial % 2, radius);
+      const Point3 p{step(g) * 0.3, step(g) * 0.3, step(g) * 0.3};
+      const double cosine = min_dihedral_cosine(star, p), degrees = min_dihedral(star, p);
+      BOOST_TEST(degrees == dihedral_degrees(cosine));
+      for (int k = 0; k < 8; ++k)
+        {
+          const Point3 q{p[0] + step(g), p[1] + step(g), p[2] + step(g)};
+          const bool exceeds = min_dihedral(star, q) > degrees;
+          BOOST_TEST(min_dihedral_exceeds(star, q, degrees, cosine) == exceeds);
+          (exceeds ? higher : lower) += 1;
+          const double floor = min_quality(star, p), full = min_quality(star, q);
+          const double early = min_quality_down_to(star, q, floor);
+          BOOST_TEST((early < floor) == (full < floor));
+          if (!(early < floor))
+            BOOST_TEST(early == full);
+          below_floor += full < floor;
+        }
+    }
+  // Both answers occur, so the test can fail either way.
+  BOOST_TEST(higher > 100u);
+  BOOST_TEST(lower > 100u);
+  BOOST_TEST(below_floor > 100u);
 }

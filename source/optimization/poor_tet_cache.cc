@@ -18,15 +18,15 @@ namespace intact
   {
     if (state_.size() < mesh.n_tet_slots())
       state_.resize(mesh.n_tet_slots(), 0);
-    if (cosine_.size() < mesh.n_tet_slots())
-      cosine_.resize(mesh.n_tet_slots(), 0.0);
+    if (slot_cosine_.size() < mesh.n_tet_slots())
+      slot_cosine_.resize(mesh.n_tet_slots(), 0.0);
     constexpr std::uint8_t known = 16;
     if (!(state_[t] & known))
       {
-        cosine_[t] = internal::tet_min_dihedral_cosine(mesh, t);
+        slot_cosine_[t] = internal::tet_min_dihedral_cosine(mesh, t);
         state_[t] = std::uint8_t(state_[t] | known);
       }
-    return cosine_[t];
+    return slot_cosine_[t];
   }
 
   unsigned int

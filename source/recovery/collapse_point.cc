@@ -116,6 +116,8 @@ namespace intact
           fresh.push_back(v);
           joined.insert(joined.end(), v.begin(), v.begin() + 3);
         }
+      if (!(worst > to_beat) || !(worst >= min_relocated_quality)) // a cone of no tets
+        return false;
       if (!cavity_pairs_up(mesh, fresh, outside))
         return false;
       // A new edge (w, x) must not exist already outside the cavity: w's

@@ -1,7 +1,7 @@
 /**
  * @file
- * The answers of has_dihedral_below() for every tet slot, kept while the
- * slot and its points stay as they are.
+ * The answers of has_dihedral_below() for every tet slot, and its smallest
+ * dihedral cosine, kept while the slot and its points stay as they are.
  */
 #pragma once
 
@@ -58,8 +58,8 @@ namespace intact
   private:
     std::array<double, 2> bounds_, cosines_;
     /// Per slot, for bound k: bit 2k set when known, bit 2k + 1 the answer;
-    /// bit 4 when cosine_ holds the slot's min_dihedral_cosine().
+    /// bit 4 when slot_cosine_ holds the slot's min_dihedral_cosine().
     std::vector<std::uint8_t> state_;
-    std::vector<double> cosine_;
+    std::vector<double> slot_cosine_;
   };
 } // namespace intact

@@ -165,40 +165,69 @@ namespace intact
     return internal::sharpest_cavity_edge(mesh, cavity).bound;
   }
 
+  namespace
+  {
+    /// The point that best_cavity_point() puts in @p cavity, if any.
+    CavityPoint
+    best_point_in(TetMesh &mesh, std::vector<TetId> cavity, FeasibleRegionSolver &solver)
+    {
+      CavityPoint best;
+      const std::vector<FaceRef> boundary = cavity_boundary(mesh, cavity);
+      if (boundary.empty())
+        return best;
+      StarBoundary star;
+      Point3 centroid{0, 0, 0};
+      for (const FaceRef r : boundary)
+        {
+          const auto &fv = tet_numbering::face_vertex[face_of(r)];
+          const VertexId *w = mesh.vertices(tet_of(r));
+          star.faces.push_back({mesh.point(w[fv[0]]), mesh.point(w[fv[1]]), mesh.point(w[fv[2]])});
+          for (int k = 0; k < 3; ++k)
+            centroid[k] += mesh.point(w[fv[0]])[k] / boundary.size();
+        }
+      const Relocation r = relocate_point(star, centroid, solver, {false, RegionPoint::chebyshev_centre});
+      if (r.status != Relocation::Status::moved)
+        return best;
+      best.cavity = std::move(cavity);
+      best.point = r.position;
+      best.min_dihedral = min_dihedral(star, r.position);
+      best.min_gamma = min_quality(star, r.position);
+      return best;
+    }
+
+    /**
+     * best_cavity_point(), with the cavity's angles taken into @p angles
+     * when only_if_better.  A caller that grows one seed by more and more
+     * layers passes the same object: each cavity begins with the one
+     * before (grow() appends), so each tet's angles are computed once.
+     */
+    CavityPoint
+    best_cavity_point_with(TetMesh &mesh, const std::vector<TetId> &seed, const unsigned int layers,
+                           FeasibleRegionSolver &solver, const std::size_t max_tets, const bool only_if_better,
+                           internal::CavityAngles &angles)
+    {
+      std::vector<TetId> cavity = seed;
+      for (unsigned int layer = 0; layer < layers; ++layer)
+        grow(mesh, cavity);
+      if (cavity.size() > max_tets)
+        return {};
+      if (only_if_better)
+        {
+          angles.update(mesh, cavity);
+          // A margin for rounding: the bound is a sum of computed angles.
+          if (angles.sharpest().bound + 1e-9 < angles.worst_min_dihedral())
+            return {};
+        }
+      return best_point_in(mesh, std::move(cavity), solver);
+    }
+  } // namespace
+
   CavityPoint
   best_cavity_point(TetMesh &mesh, const std::vector<TetId> &seed, const unsigned int layers,
                     FeasibleRegionSolver &solver, const std::size_t max_tets, const bool only_if_better)
   {
-    CavityPoint best;
-    std::vector<TetId> cavity = seed;
-    for (unsigned int layer = 0; layer < layers; ++layer)
-      grow(mesh, cavity);
-    if (cavity.size() > max_tets)
-      return best;
-    // A margin for rounding: the bound is a sum of computed angles.
-    if (only_if_better && cone_dihedral_bound(mesh, cavity) + 1e-9 < internal::worst_min_dihedral(mesh, cavity))
-      return best;
-    const std::vector<FaceRef> boundary = cavity_boundary(mesh, cavity);
-    if (boundary.empty())
-      return best;
-    StarBoundary star;
-    Point3 centroid{0, 0, 0};
-    for (const FaceRef r : boundary)
-      {
-        const auto &fv = tet_numbering::face_vertex[face_of(r)];
-        const VertexId *w = mesh.vertices(tet_of(r));
-        star.faces.push_back({mesh.point(w[fv[0]]), mesh.point(w[fv[1]]), mesh.point(w[fv[2]])});
-        for (int k = 0; k < 3; ++k)
-          centroid[k] += mesh.point(w[fv[0]])[k] / boundary.size();
-      }
-    const Relocation r = relocate_point(star, centroid, solver, {false, RegionPoint::chebyshev_centre});
-    if (r.status != Relocation::Status::moved)
-      return best;
-    best.cavity = std::move(cavity);
-    best.point = r.position;
-    best.min_dihedral = min_dihedral(star, r.position);
-    best.min_gamma = min_quality(star, r.position);
-    return best;
+    internal::CavityAngles angles;
+    return best_cavity_point_with(mesh, seed, layers, solver, max_tets, only_if_better, angles);
   }
 
   VertexId
@@ -207,10 +236,11 @@ namespace intact
     // One layer of neighbours, then two, then three: next to a flat cap the
     // neighbours are often flat too, and the region that sees one layer is
     // a sliver (am.off: inradius 1e-8).
+    internal::CavityAngles grown;
     for (unsigned int layers = 1; layers <= 3; ++layers)
       {
-        const CavityPoint c = best_cavity_point(mesh, {t}, layers, solver, 96, true);
-        if (!c.cavity.empty() && c.min_dihedral > internal::worst_min_dihedral(mesh, c.cavity))
+        const CavityPoint c = best_cavity_point_with(mesh, {t}, layers, solver, 96, true, grown);
+        if (!c.cavity.empty() && c.min_dihedral > grown.worst_min_dihedral())
           return insert_in_cavity(mesh, c.cavity, c.point);
       }
     // A flat cap on two nearly coplanar boundary faces has an inner edge
@@ -233,10 +263,11 @@ namespace intact
         EdgeRing ring;
         if (collect_edge_ring(mesh, t, e, ring, 32) != EdgeRingStatus::complete)
           continue;
+        internal::CavityAngles around;
         for (unsigned int layers = 0; layers <= 1; ++layers)
           {
-            const CavityPoint c = best_cavity_point(mesh, ring.tets, layers, solver, 96, true);
-            if (!c.cavity.empty() && c.min_dihedral > internal::worst_min_dihedral(mesh, c.cavity))
+            const CavityPoint c = best_cavity_point_with(mesh, ring.tets, layers, solver, 96, true, around);
+            if (!c.cavity.empty() && c.min_dihedral > around.worst_min_dihedral())
               return insert_in_cavity(mesh, c.cavity, c.point);
           }
         // The ring opened at its sharpest edges, whole stars at a time, until

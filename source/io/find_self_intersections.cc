@@ -109,6 +109,7 @@ namespace intact
   {
     using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
     std::vector<Box> boxes;
+    CGAL::Bbox_3 all; // of every box, for the sweep's axis
     for (std::uint32_t k = 0; k < surface.triangles.size(); ++k)
       {
         const auto &t = surface.triangles[k];
@@ -118,6 +119,7 @@ namespace intact
         CGAL::Bbox_3 b = to_cgal(surface.points[t[0]]).bbox() + to_cgal(surface.points[t[1]]).bbox() +
                          to_cgal(surface.points[t[2]]).bbox();
         boxes.emplace_back(b, k);
+        all += b;
       }
     std::vector<TrianglePair> pairs;
     n_pairs = 0;
@@ -138,16 +140,9 @@ namespace intact
     constexpr std::size_t max_boxes_to_sweep = 2048;
     if (boxes.size() <= max_boxes_to_sweep)
       {
-        std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};
-        for (std::size_t b = 0; b < boxes.size(); ++b)
-          for (int d = 0; d < 3; ++d)
-            {
-              lo[d] = b == 0 ? boxes[b].min_coord(d) : std::min(lo[d], boxes[b].min_coord(d));
-              hi[d] = b == 0 ? boxes[b].max_coord(d) : std::max(hi[d], boxes[b].max_coord(d));
-            }
         int axis = 0;
         for (int d = 1; d < 3; ++d)
-          if (hi[d] - lo[d] > hi[axis] - lo[axis])
+          if (all.max(d) - all.min(d) > all.max(axis) - all.min(axis))
             axis = d;
         const int u = (axis + 1) % 3, w = (axis + 2) % 3;
         std::sort(boxes.begin(), boxes.end(), [&](const Box &x, const Box &y) {

@@ -13,18 +13,24 @@ namespace intact
       cosines_[k] = internal::cosine_of_degrees(bounds[k]);
   }
 
+  void
+  PoorTetCache::fit(const TetMesh &mesh)
+  {
+    if (state_.size() < mesh.n_tet_slots())
+      {
+        state_.resize(mesh.n_tet_slots(), 0);
+        slot_cosine_.resize(mesh.n_tet_slots(), 0.0);
+      }
+  }
+
   double
   PoorTetCache::min_dihedral_cosine(const TetMesh &mesh, const TetId t)
   {
-    if (state_.size() < mesh.n_tet_slots())
-      state_.resize(mesh.n_tet_slots(), 0);
-    if (slot_cosine_.size() < mesh.n_tet_slots())
-      slot_cosine_.resize(mesh.n_tet_slots(), 0.0);
-    constexpr std::uint8_t known = 16;
-    if (!(state_[t] & known))
+    fit(mesh);
+    if (!(state_[t] & cosine_known))
       {
         slot_cosine_[t] = internal::tet_min_dihedral_cosine(mesh, t);
-        state_[t] = std::uint8_t(state_[t] | known);
+        state_[t] = std::uint8_t(state_[t] | cosine_known);
       }
     return slot_cosine_[t];
   }
@@ -42,17 +48,20 @@ namespace intact
   PoorTetCache::below(const TetMesh &mesh, const TetId t, const unsigned int k)
   {
     Assert(k < 2, dealii::ExcMessage("PoorTetCache holds two bounds"));
-    if (state_.size() < mesh.n_tet_slots())
-      state_.resize(mesh.n_tet_slots(), 0);
-    const std::uint8_t known = std::uint8_t(1u << (2 * k)), answer = std::uint8_t(2u << (2 * k));
-    if (!(state_[t] & known))
+    fit(mesh);
+    const auto known = [](unsigned int b) { return std::uint8_t(1u << (2 * b)); };
+    const auto answer = [](unsigned int b) { return std::uint8_t(2u << (2 * b)); };
+    if (!(state_[t] & known(k)))
       {
         // Both bounds at once: the steps ask both of nearly every tet.
         const VertexId *v = mesh.vertices(t);
         const auto below = has_dihedral_below(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]),
                                               cosines_);
-        state_[t] = std::uint8_t((state_[t] & 16u) | 1u | (below[0] ? 2u : 0u) | 4u | (below[1] ? 8u : 0u));
+        std::uint8_t s = std::uint8_t(state_[t] & cosine_known);
+        for (unsigned int b = 0; b < 2; ++b)
+          s = std::uint8_t(s | known(b) | (below[b] ? answer(b) : 0));
+        state_[t] = s;
       }
-    return (state_[t] & answer) != 0;
+    return (state_[t] & answer(k)) != 0;
   }
 } // namespace intact

@@ -102,6 +102,7 @@ namespace intact
     {
       fresh.clear();
       worst = 1;
+      const auto loses = [&] { return !(worst > to_beat) || !(worst >= min_relocated_quality); };
       std::vector<VertexId> joined;
       for (const auto &[t, f] : boundary)
         {
@@ -111,12 +112,12 @@ namespace intact
             continue;
           const Point3 &a = mesh.point(v[0]), &b = mesh.point(v[1]), &c = mesh.point(v[2]), &d = mesh.point(w);
           worst = std::min(worst, gamma_quality(a, b, c, d));
-          if (!(worst > to_beat) || !(worst >= min_relocated_quality) || orient3d(a, b, c, d) <= 0)
+          if (loses() || orient3d(a, b, c, d) <= 0)
             return false;
           fresh.push_back(v);
           joined.insert(joined.end(), v.begin(), v.begin() + 3);
         }
-      if (!(worst > to_beat) || !(worst >= min_relocated_quality)) // a cone of no tets
+      if (loses()) // a cone of no tets
         return false;
       if (!cavity_pairs_up(mesh, fresh, outside))
         return false;

@@ -47,7 +47,6 @@ namespace intact
           edge_start_[v + 1] += edge_start_[v];
         for (const auto &e : edges)
           edge_other_.push_back(e.second);
-        edge_seen_.assign(edges.size(), 0);
         // Distinct triangles, each at its first occurrence, in input order.
         std::sort(keyed.begin(), keyed.end());
         const auto same_key = [](const auto &a, const auto &b) { return a.first == b.first; };
@@ -92,13 +91,11 @@ namespace intact
         return it != last && *it == b ? it - edge_other_.begin() : -1;
       }
 
-      /// Marks input edge entry @p e seen; was it seen before?
-      bool
-      seen_before(const long e)
+      /// The number of input edges; edge() answers in [0, n_edges()).
+      std::size_t
+      n_edges() const
       {
-        const bool before = edge_seen_[e] != 0;
-        edge_seen_[e] = 1;
-        return before;
+        return edge_other_.size();
       }
 
       /// The distinct input triangles, sorted keys, in input order.
@@ -117,19 +114,19 @@ namespace intact
 
       std::vector<std::size_t> edge_start_, face_start_;
       std::vector<VertexId> edge_other_;
-      std::vector<char> edge_seen_;
       std::vector<FaceEntry> face_entries_;
       std::vector<FaceKey> unique_;
     };
 
     /// Mean incident input edge length at input vertices, mean incident mesh edge elsewhere.
     std::vector<double>
-    vertex_sizes(const SurfaceMesh &surface, const VolumeMesh &volume, InputSimplices &input)
+    vertex_sizes(const SurfaceMesh &surface, const VolumeMesh &volume, const InputSimplices &input)
     {
       std::vector<double> sum(volume.points.size(), 0.0);
       std::vector<unsigned int> count(volume.points.size(), 0);
       // Each edge once, in the order first met: input edges by the table,
       // edges at interior points (few, and never input edges) by a set.
+      std::vector<char> input_seen(input.n_edges(), 0);
       std::unordered_set<std::uint64_t> seen;
       const auto add = [&](const VertexId a, const VertexId b) {
         const double l = distance(volume.points[a], volume.points[b]);
@@ -141,8 +138,11 @@ namespace intact
       };
       for (const auto &t : surface.triangles)
         for (int i = 0; i < 3; ++i)
-          if (!input.seen_before(input.edge(t[i], t[(i + 1) % 3])))
-            add(t[i], t[(i + 1) % 3]);
+          if (char &done = input_seen[input.edge(t[i], t[(i + 1) % 3])]; !done)
+            {
+              done = 1;
+              add(t[i], t[(i + 1) % 3]);
+            }
       const std::size_t n_fixed = surface.points.size();
       for (const auto &t : volume.tets)
         for (const auto &e : tet_numbering::edge_vertex)

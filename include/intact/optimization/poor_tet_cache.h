@@ -56,9 +56,14 @@ namespace intact
     }
 
   private:
+    /// Sizes the arrays to the mesh's slots.
+    void
+    fit(const TetMesh &mesh);
+
+    static constexpr std::uint8_t cosine_known = 16;
     std::array<double, 2> bounds_, cosines_;
     /// Per slot, for bound k: bit 2k set when known, bit 2k + 1 the answer;
-    /// bit 4 when slot_cosine_ holds the slot's min_dihedral_cosine().
+    /// cosine_known when slot_cosine_ holds the slot's min_dihedral_cosine().
     std::vector<std::uint8_t> state_;
     std::vector<double> slot_cosine_;
   };

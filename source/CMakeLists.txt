@@ -33,6 +33,8 @@ add_library(intact_objects OBJECT
   recovery/flip_in_plane.cc
   recovery/flip_32.cc
   recovery/remove_edge.cc
+  recovery/remove_segment_point.cc
+  recovery/remove_vertex_by_flips.cc
   recovery/remove_edge_recursively.cc
   recovery/find_missing_constraints.cc
   recovery/recover_edge_by_flips.cc

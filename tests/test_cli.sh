@@ -52,24 +52,30 @@ expect 1 "takes on or off" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --pla
 expect 1 "takes when-needed, always or never" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --deep-flips sometimes
 expect 1 "takes on or off" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --volume-points maybe
 expect 1 "takes on or off" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --flip-eligibility maybe
-# part.off (CAD): the paper's route alone, with the paper's plain flips and
-# no volume points, leaves Steiner points in its planes and fails honestly;
-# with deep flips the paper's route finishes; with planar patches it is
-# recovered; with volume points, or with flips that never make a face the
-# edge passes through, the paper's route finishes at once.
+# part.off (CAD): the paper's route alone, with the paper's plain flips, no
+# volume points and the paper's Step 4, leaves Steiner points in its planes
+# and fails honestly; with deep flips the paper's route finishes; with
+# planar patches it is recovered; with volume points, with flips that never
+# make a face the edge passes through, or with the edge points removed again
+# before the facets, the paper's route finishes at once.
 paper_flips=(--planar-patches never --plane-flips off --deep-flips never --volume-points off)
-expect 3 "no output written" -- "$mesh" "$corpus/cgal/part.off" -o part.msh "${paper_flips[@]}" --flip-eligibility off --stats part.json
+expect 1 "takes on or off" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --segment-point-removal maybe
+expect 3 "no output written" -- "$mesh" "$corpus/cgal/part.off" -o part.msh "${paper_flips[@]}" --flip-eligibility off --segment-point-removal off --stats part.json
 no_file part.msh
 grep -q '"planar_patches": 0' part.json || { echo "FAIL: part.json does not say planar_patches 0"; fail=1; }
 grep -q '"volume_points": 0' part.json || { echo "FAIL: part.json does not say volume_points 0"; fail=1; }
-expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh "${paper_flips[@]}" --stats part.json
+expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh "${paper_flips[@]}" --segment-point-removal off --stats part.json
 python3 -c "import json,sys; d=json.load(open('part.json')); sys.exit(not (d['runs'] == 1 and d['deep_flips'] == 0 and d['volume_points'] == 0))" ||
   { echo "FAIL: part.json should say one run of plain flips without volume points"; fail=1; }
 expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
-expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --plane-flips off --deep-flips always --volume-points off --flip-eligibility off --stats part.json
+expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh "${paper_flips[@]}" --flip-eligibility off --stats part.json
+python3 -c "import json,sys; d=json.load(open('part.json')); sys.exit(not (d['runs'] == 1 and d['segment_points_removed'] > 0))" ||
+  { echo "FAIL: part.json should say one run that removed edge points again"; fail=1; }
+expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
+expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --plane-flips off --deep-flips always --volume-points off --flip-eligibility off --segment-point-removal off --stats part.json
 grep -q '"deep_flips": 1' part.json || { echo "FAIL: part.json does not say deep_flips 1"; fail=1; }
 expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
-expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --plane-flips off --volume-points off --flip-eligibility off --stats part.json
+expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --plane-flips off --volume-points off --flip-eligibility off --segment-point-removal off --stats part.json
 grep -q '"planar_patches": 1' part.json || { echo "FAIL: part.json does not say planar_patches 1"; fail=1; }
 expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
 expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --planar-patches never --deep-flips never --stats part.json
@@ -79,10 +85,15 @@ expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
 expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/part.off" -o part.msh --stats part.json
 expect 0 '"valid": true' -- "$check" "$corpus/cgal/part.off" part.msh
 # oblong.off: the paper's route misses 36 or more edges inside planes after
-# its flips, so by default the planar route runs at once, and finishes.
-expect 3 "no output written" -- "$mesh" "$corpus/cgal/oblong.off" -o oblong.msh --planar-patches never --stats oblong.json
+# its flips, so by default the planar route runs at once, and finishes.  The
+# paper's route alone fails with the paper's Step 4, and finishes when the
+# edge points are removed again before the facets.
+expect 3 "no output written" -- "$mesh" "$corpus/cgal/oblong.off" -o oblong.msh --planar-patches never --segment-point-removal off --stats oblong.json
 python3 -c "import json,sys; sys.exit(json.load(open('oblong.json'))['planar_edges_missing_after_flips'] < 36)" ||
   { echo "FAIL: oblong.json should count 36 or more planar edges missing after flips"; fail=1; }
+expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/oblong.off" -o oblong.msh --planar-patches never --stats oblong.json
+grep -q '"planar_patches": 0' oblong.json || { echo "FAIL: oblong.json does not say planar_patches 0"; fail=1; }
+expect 0 '"valid": true' -- "$check" "$corpus/cgal/oblong.off" oblong.msh
 expect 0 "boundary recovered" -- "$mesh" "$corpus/cgal/oblong.off" -o oblong.msh --stats oblong.json
 grep -q '"planar_patches": 1' oblong.json || { echo "FAIL: oblong.json does not say planar_patches 1"; fail=1; }
 grep -q '"boundary_steiner_points_remaining": 0' oblong.json || { echo "FAIL: oblong kept boundary Steiner points"; fail=1; }

@@ -55,7 +55,11 @@ namespace
     "cgal/hand.off", "cgal/joint.off",
     // Recovered once flips are tried again around one interior point near
     // each stuck edge (recover_edge_by_volume_point(), session 10).
-    "cgal/anchor.off"};
+    "cgal/anchor.off",
+    // Recovered once the Steiner points on edges are removed again before
+    // the facets, while only edges are constraints (remove_segment_point(),
+    // session 17).
+    "cgal/cheese.off"};
 
   /// Worst dihedral angles (degrees) that `refine_mesh()` reaches today on
   /// some models, where TetGen -pYq1.4 gets 3.1, 6.7, 6.4 and 7.5 (doc/quality.md):
@@ -208,13 +212,14 @@ namespace
   /// A retry of the suppression starts from the mesh the first attempt
   /// began with (RetryPoint in recover_boundary.cc), so its outcome is that
   /// of a run whose first attempt has the retry's order (random, the seed
-  /// plus the number of attempts before).  @p retried must have retried.
+  /// plus the number of attempts before).  @p retried must have retried,
+  /// with @p base.
   void
-  check_retry_is_a_first_attempt(const SurfaceMesh &s, const BoundaryRecovery &retried)
+  check_retry_is_a_first_attempt(const SurfaceMesh &s, const BoundaryRecovery &retried, const RecoveryOptions &base)
   {
     BOOST_TEST_REQUIRE(retried.report.success);
     BOOST_TEST_REQUIRE(retried.report.suppression_attempts > 1u);
-    RecoveryOptions options;
+    RecoveryOptions options = base;
     options.steiner_order = SteinerOrder::random;
     options.random_seed = RecoveryOptions{}.random_seed + (retried.report.suppression_attempts - 1);
     options.suppression_retries = 0;
@@ -252,16 +257,26 @@ namespace
       a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
     a.tags.resize(a.triangles.size(), 0);
   }
+
+  /// The paper's Step 4, every edge point kept for Steps 5-8: joint.off
+  /// then needs retries (with the removal before the facets it needs none).
+  RecoveryOptions
+  paper_step_4()
+  {
+    RecoveryOptions options;
+    options.segment_point_removal = false;
+    return options;
+  }
 } // namespace
 
-// joint.off takes three attempts with the defaults.  Its failed attempts
-// work on most of its small mesh: the journal is traded for a copy before
-// the first retry.
+// joint.off takes three attempts with the paper's Step 4.  Its failed
+// attempts work on most of its small mesh: the journal is traded for a copy
+// before the first retry.
 BOOST_AUTO_TEST_CASE(a_retry_gives_the_mesh_of_a_first_attempt_in_its_order)
 {
   const SurfaceMesh s = read_surface(corpus + "/cgal/joint.off");
-  const BoundaryRecovery retried = recover_boundary(s);
-  check_retry_is_a_first_attempt(s, retried);
+  const BoundaryRecovery retried = recover_boundary(s, paper_step_4());
+  check_retry_is_a_first_attempt(s, retried, paper_step_4());
   BOOST_TEST(retried.report.retries_from_copy == retried.report.suppression_attempts - 1);
   BOOST_TEST(retried.report.retries_from_journal == 0u);
 }
@@ -276,9 +291,9 @@ BOOST_AUTO_TEST_CASE(a_retry_by_the_journal_gives_the_mesh_of_a_first_attempt_in
   append_beside(s, read_surface(corpus + "/cgal/knot1.off"), 1.0);
   append_beside(s, read_surface(corpus + "/cgal/am.off"), 0.5);
   BOOST_TEST_REQUIRE(validate_surface(s).valid());
-  const BoundaryRecovery retried = recover_boundary(s);
+  const BoundaryRecovery retried = recover_boundary(s, paper_step_4());
   BOOST_TEST_REQUIRE(retried.report.suppression_attempts > 1u);
   BOOST_TEST(retried.report.retries_from_journal == retried.report.suppression_attempts - 1);
   BOOST_TEST(retried.report.retries_from_copy == 0u);
-  check_retry_is_a_first_attempt(s, retried);
+  check_retry_is_a_first_attempt(s, retried, paper_step_4());
 }

@@ -222,18 +222,29 @@ BOOST_AUTO_TEST_CASE(an_elliptic_cylinder_with_fan_caps_is_recovered)
       s.triangles.push_back({k, top + k1, top + k});
     }
   s.tags.assign(s.triangles.size(), 0);
-  // The paper's route alone, with the paper's plain flips, leaves Steiner
-  // points in the caps: it fails, honestly.
+  // The paper's route alone, with the paper's plain flips and its Step 4,
+  // leaves Steiner points in the caps: it fails, honestly.
   RecoveryOptions never;
   never.planar_patches = PlanarPatches::never;
   never.plane_flips = false;
   never.flip_eligibility = false;
   never.deep_flips = DeepFlips::never;
+  never.segment_point_removal = false;
   const BoundaryRecovery without = recover_boundary(s, never);
   BOOST_TEST(!without.report.success);
   BOOST_TEST(!without.report.failures.empty());
   BOOST_TEST(without.mesh.tets.empty());
   BOOST_TEST(without.report.planar_patches == 0u);
+  // Removing the edge points again before the facets (the default Step 4)
+  // finishes that same route, without deep flips or patches.
+  RecoveryOptions removal = never;
+  removal.segment_point_removal = true;
+  const BoundaryRecovery removed = recover_boundary(s, removal);
+  BOOST_TEST_REQUIRE(removed.report.success, removed.report.to_json());
+  BOOST_TEST(removed.report.planar_patches == 0u);
+  BOOST_TEST(removed.report.deep_flips == 0u);
+  BOOST_TEST(removed.report.segment_points_removed > 0u);
+  check_recovered_mesh(s, removed.mesh);
   // Deep flips, raised one depth at a time for the edges still missing,
   // finish it without patches.
   never.deep_flips = DeepFlips::when_needed;

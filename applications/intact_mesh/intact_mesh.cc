@@ -66,6 +66,10 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
                         on (default): an edge flips leave missing is tried
                         with one interior Steiner point near it, then flips,
                         before points go on the edge
+  --segment-point-removal on|off
+                        on (default): the points put on edges are removed
+                        again by flips where they can be, before the
+                        triangles are recovered; off: the paper's Step 4
   --flip-eligibility on|off
                         on (default): a flip recovering an edge may not make
                         a face that the edge passes through (TetGen's rule);
@@ -174,6 +178,8 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
               a.options.plane_flips = parse_on_off(arg, value());
             else if (arg == "--volume-points")
               a.options.volume_points = parse_on_off(arg, value());
+            else if (arg == "--segment-point-removal")
+              a.options.segment_point_removal = parse_on_off(arg, value());
             else if (arg == "--flip-eligibility")
               a.options.flip_eligibility = parse_on_off(arg, value());
             else if (arg == "--hole")

@@ -139,7 +139,8 @@ namespace intact
   } // namespace
 
   Collapse
-  collapse_point(TetMesh &mesh, const VertexId s, const unsigned int max_layers, const double min_quality_to_beat)
+  collapse_point(TetMesh &mesh, const VertexId s, const unsigned int max_layers, const double min_quality_to_beat,
+                 const std::span<const VertexId> onto)
   {
     Collapse result;
     result.min_quality = min_quality_to_beat;
@@ -166,7 +167,8 @@ namespace intact
         std::vector<VertexId> candidates;
         for (const auto &[t, f] : boundary)
           for (const unsigned int i : tet_numbering::face_vertex[f])
-            candidates.push_back(mesh.vertex(t, i));
+            if (onto.empty() || std::find(onto.begin(), onto.end(), mesh.vertex(t, i)) != onto.end())
+              candidates.push_back(mesh.vertex(t, i));
         sort_unique(candidates);
         std::vector<std::array<VertexId, 4>> fresh, best;
         for (const VertexId w : candidates)

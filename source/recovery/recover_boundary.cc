@@ -20,6 +20,7 @@
 #include <intact/recovery/relocate_suppressed.h>
 #include <intact/relocation/star.h>
 #include <intact/recovery/remove_exterior.h>
+#include <intact/recovery/remove_segment_point.h>
 #include <intact/recovery/suppress_steiner_point.h>
 
 #include <algorithm>
@@ -510,6 +511,46 @@ namespace intact
         }
     }
 
+    /**
+     * Step 4, beyond the paper: the points on split edges go again while
+     * only edges are constraints (remove_segment_point()), in passes
+     * while any goes.  An edge left whole is then an edge of the mesh,
+     * and its triangles may come by flips alone.
+     */
+    void
+    remove_segment_points(Run &run)
+    {
+      auto &bc = run.bc;
+      std::vector<std::array<Point3, 3>> missing;
+      for (const std::size_t k : run.after_flips.missing_triangles)
+        {
+          const auto &t = run.surface.triangles[k];
+          missing.push_back({run.surface.points[t[0]], run.surface.points[t[1]], run.surface.points[t[2]]});
+        }
+      for (bool progress = true; progress;)
+        {
+          progress = false;
+          for (auto it = bc.split_chains.begin(); it != bc.split_chains.end();)
+            {
+              auto &chain = it->second;
+              for (std::size_t j = 1; j + 1 < chain.size();)
+                if (VertexId added = invalid_vertex; remove_segment_point(run.mesh, chain[j], chain[j - 1], chain[j + 1],
+                                                                          missing, &run.workspace, added))
+                  {
+                    if (added != invalid_vertex)
+                      run.volume_point_ids.push_back(added);
+                    bc.steiner[bc.steiner_of_vertex.at(chain[j])].state = SteinerState::interior;
+                    ++run.report.segment_points_removed;
+                    chain.erase(chain.begin() + static_cast<std::ptrdiff_t>(j));
+                    progress = true;
+                  }
+                else
+                  ++j;
+              it = chain.size() == 2 ? bc.split_chains.erase(it) : std::next(it);
+            }
+        }
+    }
+
     /// Step 4: Steiner points on the edges, then on the triangles still missing.
     bool
     insert_steiner_points(Run &run)
@@ -547,6 +588,8 @@ namespace intact
       recover_edges(run, now);
       if (!run.report.failures.empty())
         return false;
+      if (run.options.segment_point_removal)
+        remove_segment_points(run);
       if (run.planar_patches)
         recover_planar_patches(run);
       std::vector<std::uint32_t> left;
@@ -559,6 +602,8 @@ namespace intact
       run.report.steiner_points_on_edges = bc.steiner.size();
       if (!run.report.failures.empty())
         return false;
+      if (run.options.segment_point_removal)
+        remove_segment_points(run);
       // The triangles flips recovered are faces, constrained since Step 3.
       {
         std::vector<char> missing_triangle(run.surface.triangles.size(), 0);
@@ -577,6 +622,14 @@ namespace intact
           if (bc.subfaces.count(make_face_key(t[0], t[1], t[2])))
             continue;
           run.progress("facet recovery", k, run.surface.triangles.size());
+          if (run.options.segment_point_removal &&
+              std::none_of(bc.facet_edges[k].begin(), bc.facet_edges[k].end(),
+                           [&](const std::uint32_t e) { return bc.split_chains.count(e) > 0; }) &&
+              recover_face_by_flips(run.mesh, t[0], t[1], t[2], 200, 2).status == FaceRecovery::Status::recovered)
+            {
+              bc.subfaces[make_face_key(t[0], t[1], t[2])] = k;
+              continue;
+            }
           const FacetRecovery r = recover_facet(run.mesh, bc, run.surface, k, run.workspace,
                                                 run.options.max_steiner_per_facet);
           run.report.max_steiner_per_face = std::max<std::size_t>(run.report.max_steiner_per_face, r.n_steiner);
@@ -929,6 +982,7 @@ namespace intact
       {"deep_flips", deep_flips},
       {"volume_points", volume_points},
       {"volume_points_removed", volume_points_removed},
+      {"segment_points_removed", segment_points_removed},
       {"runs", runs},
       {"suppression_attempts", suppression_attempts},
       {"retries_from_journal", retries_from_journal},

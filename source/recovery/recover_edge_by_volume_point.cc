@@ -24,23 +24,6 @@ namespace intact
           return std::nullopt;
       return c;
     }
-
-    /// Does @p p lie on one of @p triangles?  A box test first, in doubles
-    /// (exact: a point outside a triangle's box is not on it), then the
-    /// exact test.
-    bool
-    on_any(const std::vector<std::array<Point3, 3>> &triangles, const Point3 &p)
-    {
-      for (const auto &t : triangles)
-        {
-          bool outside = false;
-          for (unsigned int d = 0; d < 3 && !outside; ++d)
-            outside = p[d] < std::min({t[0][d], t[1][d], t[2][d]}) || p[d] > std::max({t[0][d], t[1][d], t[2][d]});
-          if (!outside && on_closed_triangle(t[0], t[1], t[2], p))
-            return true;
-        }
-      return false;
-    }
   } // namespace
 
   VolumePointRecovery
@@ -69,7 +52,7 @@ namespace intact
     workspace.respect_constraints = true;
     for (const auto &c : candidates)
       {
-        if (on_any(forbidden, c))
+        if (on_any_triangle(forbidden, c))
           continue;
         ++result.tries;
         mesh.begin_journal();

@@ -1,4 +1,5 @@
 #include <intact/geometry/predicates.h>
+#include <intact/geometry/projection.h>
 #include <intact/geometry/quality.h>
 #include <intact/mesh/edge_ring.h>
 #include <intact/mesh/find_simplex.h>
@@ -41,7 +42,7 @@ namespace intact
   EdgeRemovalResult
   remove_edge(TetMesh &mesh, const TetId t, const unsigned int edge, const double min_quality_to_beat,
               const unsigned int max_ring, const bool mesh_may_be_folded, const QualityMeasure measure,
-              const std::array<Point3, 2> *keep_clear)
+              const std::array<Point3, 2> *keep_clear, const std::vector<std::array<Point3, 3>> *keep_face_clear)
   {
     EdgeRing r;
     EdgeRemovalResult result;
@@ -59,12 +60,13 @@ namespace intact
           result.status = FlipStatus::wrong_configuration;
           return result;
       }
-    return remove_edge(mesh, r, min_quality_to_beat, mesh_may_be_folded, measure, keep_clear);
+    return remove_edge(mesh, r, min_quality_to_beat, mesh_may_be_folded, measure, keep_clear, keep_face_clear);
   }
 
   EdgeRemovalResult
   remove_edge(TetMesh &mesh, const EdgeRing &r, const double min_quality_to_beat, const bool mesh_may_be_folded,
-              const QualityMeasure measure, const std::array<Point3, 2> *keep_clear)
+              const QualityMeasure measure, const std::array<Point3, 2> *keep_clear,
+              const std::vector<std::array<Point3, 3>> *keep_face_clear)
   {
     EdgeRemovalResult result;
     const unsigned int n = static_cast<unsigned int>(r.ring.size());
@@ -98,7 +100,19 @@ namespace intact
         pierced[i * n + j] = passes(r.ring[i], r.ring[j], r.u) || passes(r.ring[i], r.ring[j], r.v);
       return pierced[i * n + j] == 1;
     };
+    // With triangles to keep clear, a diagonal through one makes every
+    // pair on it invalid.
+    std::vector<signed char> crosses(keep_face_clear ? n * n : 0, -1);
+    auto diagonal_crosses = [&](unsigned int i, unsigned int j) {
+      if (j == i + 1 || (i == 0 && j == n - 1))
+        return false;
+      if (crosses[i * n + j] < 0)
+        crosses[i * n + j] = passes_through_any(*keep_face_clear, mesh.point(r.ring[i]), mesh.point(r.ring[j]));
+      return crosses[i * n + j] == 1;
+    };
     auto clear_of_segment = [&](unsigned int i, unsigned int k, unsigned int j) {
+      if (keep_face_clear && (diagonal_crosses(i, k) || diagonal_crosses(k, j) || diagonal_crosses(i, j)))
+        return false;
       return !keep_clear || (!diagonal_pierced(i, k) && !diagonal_pierced(k, j) && !diagonal_pierced(i, j) &&
                              !passes(r.ring[i], r.ring[k], r.ring[j]));
     };

@@ -12,6 +12,8 @@
 
 #include <intact/mesh/tet_mesh.h>
 
+#include <span>
+
 namespace intact
 {
   struct Collapse
@@ -35,7 +37,11 @@ namespace intact
    * Nothing changes when no cone qualifies.  With @p min_quality_to_beat
    * the cone's worst gamma-quality must also exceed it (the optimisation
    * removes a trapped interior vertex only when that improves its star).
+   * With @p onto not empty, only cones from those vertices are judged (a
+   * point on a split input edge goes onto one of the edge's ends, and the
+   * edge comes back whole: remove_segment_point()).
    */
   Collapse
-  collapse_point(TetMesh &mesh, VertexId s, unsigned int max_layers = 2, double min_quality_to_beat = 0);
+  collapse_point(TetMesh &mesh, VertexId s, unsigned int max_layers = 2, double min_quality_to_beat = 0,
+                 std::span<const VertexId> onto = {});
 } // namespace intact

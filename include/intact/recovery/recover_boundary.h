@@ -70,6 +70,16 @@ namespace intact
      */
     bool volume_points = true;
     /**
+     * Step 4, beyond the paper: once the edges are chains, each Steiner
+     * point on an edge is removed again where flips allow, while only edges
+     * are constraints (remove_segment_point()), and a triangle whose edges
+     * are whole again is tried by flips before it gets face points (as
+     * TetGen -pY removes its segment points before its facets).  cheese.off
+     * is recovered so (doc/recovery.md, session 17).  Off: the paper's
+     * Step 4, every point stays until Steps 5-8 suppress it.
+     */
+    bool segment_point_removal = true;
+    /**
      * Step 2, beyond the paper: a flip made while recovering an edge may
      * not make a face that the edge's segment passes through (TetGen's flip
      * eligibility), so that no flip adds to what the segment crosses.  Off:
@@ -145,6 +155,9 @@ namespace intact
     std::size_t volume_points = 0;
     /// Of those, the points collapsed onto a neighbour once the boundary was recovered.
     std::size_t volume_points_removed = 0;
+    /// Edge Steiner points removed before the facets (remove_segment_point()),
+    /// of steiner_points_on_edges.
+    std::size_t segment_points_removed = 0;
     /// Of missing_edges_after_flips (before the volume points), those whose
     /// two triangles are coplanar.
     std::size_t planar_edges_missing_after_flips = 0;

@@ -53,11 +53,16 @@ namespace intact
    *   flip never adds to what the segment crosses (TetGen's flip
    *   eligibility).  When the segment's end is on the ring, the fan of
    *   triangles from it makes no such face.
+   * @param keep_face_clear  Triangles being recovered (Step 2): a ring
+   *   diagonal (a new edge) that passes through one is refused, so that the
+   *   flip only takes away from what crosses them (TetGen's flip
+   *   eligibility for facets).
    */
   EdgeRemovalResult
   remove_edge(TetMesh &mesh, TetId t, unsigned int edge, double min_quality_to_beat = -1.0,
               unsigned int max_ring = 16, bool mesh_may_be_folded = false,
-              QualityMeasure measure = QualityMeasure::gamma, const std::array<Point3, 2> *keep_clear = nullptr);
+              QualityMeasure measure = QualityMeasure::gamma, const std::array<Point3, 2> *keep_clear = nullptr,
+              const std::vector<std::array<Point3, 3>> *keep_face_clear = nullptr);
 
   /**
    * The same for a ring the caller has collected already, complete
@@ -68,5 +73,6 @@ namespace intact
    */
   EdgeRemovalResult
   remove_edge(TetMesh &mesh, const EdgeRing &ring, double min_quality_to_beat, bool mesh_may_be_folded,
-              QualityMeasure measure, const std::array<Point3, 2> *keep_clear = nullptr);
+              QualityMeasure measure, const std::array<Point3, 2> *keep_clear = nullptr,
+              const std::vector<std::array<Point3, 3>> *keep_face_clear = nullptr);
 } // namespace intact

@@ -1,0 +1,68 @@
+#include <intact/mesh/constraints.h>
+#include <intact/mesh/find_simplex.h>
+#include <intact/mesh/vertex_star.h>
+#include <intact/recovery/recover_edge_by_flips.h>
+#include <intact/recovery/recover_edge_by_volume_point.h>
+#include <intact/recovery/remove_segment_point.h>
+#include <intact/recovery/remove_vertex_by_flips.h>
+
+#include "base/assert.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace intact
+{
+  namespace
+  {
+    /// Clears the constraint marks of edges s-u and s-v in every tet of s's star.
+    void
+    unmark_subsegments(TetMesh &mesh, const std::vector<TetId> &star, const VertexId s, const VertexId u,
+                       const VertexId v)
+    {
+      for (const TetId t : star)
+        for (const VertexId w : {u, v})
+          if (const unsigned int i = mesh.local_index(t, w); i != 4)
+            {
+              const unsigned int e = local_edge(mesh.local_index(t, s), i);
+              mesh.set_flags(t, mesh.flags(t) & ~std::uint16_t(TetMesh::constrained_edge_0 << e));
+            }
+    }
+  } // namespace
+
+  bool
+  remove_segment_point(TetMesh &mesh, const VertexId s, const VertexId u, const VertexId v,
+                       const std::vector<std::array<Point3, 3>> &missing, InsertWorkspace *workspace,
+                       VertexId &volume_point)
+  {
+    std::vector<TetId> star;
+    collect_vertex_star(mesh, s, star);
+    if (std::any_of(star.begin(), star.end(), [&](const TetId t) { return mesh.is_ghost(t); }))
+      return false;
+    mesh.begin_journal();
+    unmark_subsegments(mesh, star, s, u, v);
+    const std::array<VertexId, 2> ends{u, v};
+    bool whole = false;
+    if (remove_vertex_by_flips(mesh, s, ends, &missing, false).done)
+      {
+        whole = mark_edge_constrained(mesh, u, v, star);
+        Assert(whole, dealii::ExcMessage("the collapse onto an end of the edge makes the edge"));
+      }
+    else if (remove_vertex_by_flips(mesh, s, {}, &missing, false).done)
+      {
+        whole = recover_edge_by_flips(mesh, u, v, 64, 2, true).status == EdgeRecovery::Status::recovered;
+        if (!whole && workspace != nullptr)
+          if (const VolumePointRecovery r = recover_edge_by_volume_point(mesh, u, v, missing, *workspace, {});
+              r.recovered)
+            {
+              whole = true;
+              volume_point = r.point;
+            }
+      }
+    if (whole)
+      mesh.end_journal();
+    else
+      mesh.rollback();
+    return whole;
+  }
+} // namespace intact

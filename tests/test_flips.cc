@@ -15,6 +15,11 @@
 #include <intact/recovery/remove_edge_recursively.h>
 #include <intact/recovery/recover_edge_by_flips.h>
 #include <intact/recovery/recover_edge_by_volume_point.h>
+#include <intact/recovery/remove_segment_point.h>
+#include <intact/recovery/remove_vertex_by_flips.h>
+#include <intact/recovery/split_edge.h>
+#include <intact/geometry/projection.h>
+#include <intact/mesh/vertex_star.h>
 #include <intact/mesh/edge_ring.h>
 #include <intact/mesh/find_simplex.h>
 
@@ -570,4 +575,167 @@ BOOST_AUTO_TEST_CASE(flip_eligibility_recovers_more_segments)
   BOOST_TEST(by_eligible > by_paper);
   require_valid(paper.mesh);
   require_valid(eligible.mesh);
+}
+
+BOOST_AUTO_TEST_CASE(edge_removal_keeps_a_triangle_clear)
+{
+  // Random edges of a random mesh removed with a random triangle across
+  // their middle to keep clear: no new edge may pass through it, and some
+  // removals that would make one are refused.
+  DelaunayResult d = delaunay_tetrahedralize(testing::random_points(300, 21));
+  TetMesh &mesh = d.mesh;
+  std::mt19937 g(22);
+  int done = 0, refused_for_the_triangle = 0;
+  for (int trial = 0; trial < 3000; ++trial)
+    {
+      const TetId t = std::uniform_int_distribution<TetId>(0, TetId(mesh.n_tet_slots() - 1))(g);
+      if (mesh.is_deleted(t) || mesh.is_ghost(t))
+        continue;
+      const unsigned int e = g() % 6;
+      const Point3 &a = mesh.point(mesh.vertex(t, tet_numbering::edge_vertex[e][0]));
+      const Point3 &b = mesh.point(mesh.vertex(t, tet_numbering::edge_vertex[e][1]));
+      const Point3 m = {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2};
+      std::uniform_real_distribution<double> offset(-0.3, 0.3);
+      std::vector<std::array<Point3, 3>> clear(1);
+      for (Point3 &c : clear[0])
+        c = {m[0] + offset(g), m[1] + offset(g), m[2] + offset(g)};
+      EdgeRing ring;
+      if (collect_edge_ring(mesh, t, e, ring) != EdgeRingStatus::complete)
+        continue;
+      const MeshImage before(mesh);
+      const EdgeRemovalResult r = remove_edge(mesh, t, e, -1.0, 16, false, QualityMeasure::gamma, nullptr, &clear);
+      if (r.status != FlipStatus::done)
+        {
+          BOOST_REQUIRE((MeshImage(mesh) == before));
+          mesh.begin_journal();
+          refused_for_the_triangle += remove_edge(mesh, t, e).status == FlipStatus::done;
+          mesh.rollback();
+          continue;
+        }
+      ++done;
+      // The new edges are the ring's diagonals.
+      for (const TetId n : r.tets)
+        for (unsigned int k = 0; k < 6; ++k)
+          {
+            const VertexId x = mesh.vertex(n, tet_numbering::edge_vertex[k][0]);
+            const VertexId y = mesh.vertex(n, tet_numbering::edge_vertex[k][1]);
+            if (x == ring.u || x == ring.v || y == ring.u || y == ring.v)
+              continue;
+            const auto ix = std::find(ring.ring.begin(), ring.ring.end(), x) - ring.ring.begin();
+            const auto iy = std::find(ring.ring.begin(), ring.ring.end(), y) - ring.ring.begin();
+            const auto gap = std::abs(ix - iy);
+            if (gap == 1 || gap == static_cast<long>(ring.ring.size()) - 1)
+              continue; // a side of the ring, there before
+            BOOST_REQUIRE(!passes_through_any(clear, mesh.point(x), mesh.point(y)));
+          }
+      require_valid(mesh);
+    }
+  BOOST_TEST_MESSAGE("done " << done << ", refused only for the triangle " << refused_for_the_triangle);
+  BOOST_TEST(done > 10);
+  BOOST_TEST(refused_for_the_triangle > 10);
+}
+
+BOOST_AUTO_TEST_CASE(a_vertex_removed_by_flips_is_gone_or_the_mesh_is_as_it_was)
+{
+  // Random inner vertices of a random Delaunay mesh: each either leaves the
+  // mesh (valid, no tet uses it) or nothing changes, bit for bit.  Some
+  // need edge removals before the collapse, and a vertex given as the only
+  // target is the one it goes onto.
+  DelaunayResult d = delaunay_tetrahedralize(testing::random_points(400, 31));
+  TetMesh &mesh = d.mesh;
+  std::mt19937 g(32);
+  int removed = 0, after_edge_removals = 0, kept = 0;
+  std::vector<TetId> star;
+  for (int trial = 0; trial < 300; ++trial)
+    {
+      const VertexId s = std::uniform_int_distribution<VertexId>(0, VertexId(mesh.n_vertices() - 1))(g);
+      if (mesh.vertex_tet(s) == invalid_tet)
+        continue;
+      star.clear();
+      collect_vertex_star(mesh, s, star);
+      if (std::any_of(star.begin(), star.end(), [&](const TetId t) { return mesh.is_ghost(t); }))
+        continue;
+      // One of its neighbours, or any.
+      const VertexId w = trial % 2 ? mesh.vertex(star.front(), (mesh.local_index(star.front(), s) + 1) % 4)
+                                   : invalid_vertex;
+      const std::vector<VertexId> onto = w == invalid_vertex ? std::vector<VertexId>{} : std::vector<VertexId>{w};
+      const MeshImage before(mesh);
+      const VertexRemoval r = remove_vertex_by_flips(mesh, s, onto, nullptr, false);
+      if (!r.done)
+        {
+          BOOST_REQUIRE((MeshImage(mesh) == before));
+          ++kept;
+          continue;
+        }
+      ++removed;
+      after_edge_removals += r.edge_removals > 0;
+      BOOST_TEST(mesh.vertex_tet(s) == invalid_tet);
+      for (TetId x = 0; x < mesh.n_tet_slots(); ++x)
+        BOOST_REQUIRE((mesh.is_deleted(x) || !mesh.has_vertex(x, s)));
+      if (w != invalid_vertex)
+        BOOST_TEST(r.onto == w);
+      require_valid(mesh);
+    }
+  BOOST_TEST_MESSAGE("removed " << removed << " (" << after_edge_removals << " after edge removals), kept " << kept);
+  BOOST_TEST(removed > 20);
+  BOOST_TEST(after_edge_removals > 0);
+}
+
+BOOST_AUTO_TEST_CASE(a_segment_point_goes_and_its_edge_comes_back_whole)
+{
+  // Inner edges of a random Delaunay mesh split at their middle into two
+  // constrained subsegments, as Step 4 leaves them: remove_segment_point()
+  // either gives the edge back whole and constrained, without the point,
+  // or leaves the split mesh as it was.  A constrained face at the point
+  // (a subface) keeps it.
+  DelaunayResult d = delaunay_tetrahedralize(testing::random_points(400, 41));
+  TetMesh &mesh = d.mesh;
+  std::mt19937 g(42);
+  std::vector<TetId> star;
+  int whole = 0, kept = 0, kept_by_a_subface = 0;
+  for (int trial = 0; trial < 400; ++trial)
+    {
+      const TetId t = std::uniform_int_distribution<TetId>(0, TetId(mesh.n_tet_slots() - 1))(g);
+      if (mesh.is_deleted(t) || mesh.is_ghost(t))
+        continue;
+      const unsigned int e = g() % 6;
+      const VertexId u = mesh.vertex(t, tet_numbering::edge_vertex[e][0]);
+      const VertexId v = mesh.vertex(t, tet_numbering::edge_vertex[e][1]);
+      const Point3 &a = mesh.point(u), &b = mesh.point(v);
+      const VertexId s = mesh.add_vertex({(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2});
+      if (!split_edge(mesh, u, v, s))
+        continue;
+      star.clear();
+      collect_vertex_star(mesh, s, star);
+      if (std::any_of(star.begin(), star.end(), [&](const TetId x) { return mesh.is_ghost(x); }))
+        continue;
+      BOOST_REQUIRE(mark_edge_constrained(mesh, u, s, star));
+      BOOST_REQUIRE(mark_edge_constrained(mesh, s, v, star));
+      const bool with_subface = trial % 5 == 0;
+      if (with_subface)
+        {
+          star.clear();
+          collect_vertex_star(mesh, s, star);
+          set_face_constrained(mesh, make_face(star.front(), (mesh.local_index(star.front(), s) + 1) % 4));
+        }
+      const MeshImage before(mesh);
+      VertexId added = invalid_vertex;
+      if (!remove_segment_point(mesh, s, u, v, {}, nullptr, added))
+        {
+          BOOST_REQUIRE((MeshImage(mesh) == before));
+          ++(with_subface ? kept_by_a_subface : kept);
+          continue;
+        }
+      BOOST_REQUIRE(!with_subface);
+      ++whole;
+      BOOST_TEST(added == invalid_vertex);
+      BOOST_TEST(mesh.vertex_tet(s) == invalid_tet);
+      const TetId x = find_edge_tet(mesh, u, v, star);
+      BOOST_REQUIRE(x != invalid_tet);
+      BOOST_TEST(is_edge_constrained(mesh, x, edge_of(mesh, x, u, v)));
+      require_valid(mesh);
+    }
+  BOOST_TEST_MESSAGE("whole again " << whole << ", kept " << kept << ", kept by a subface " << kept_by_a_subface);
+  BOOST_TEST(whole > 20);
+  BOOST_TEST(kept_by_a_subface > 5);
 }

@@ -5,6 +5,7 @@
  */
 #define BOOST_TEST_MODULE predicates
 #include <intact/geometry/predicates.h>
+#include <intact/geometry/projection.h>
 
 #include "geometry/exact_predicates.h"
 
@@ -321,4 +322,34 @@ BOOST_AUTO_TEST_CASE(box_filters_decide_only_what_is_certain)
       undecided += s == 2;
     }
   BOOST_TEST(undecided > 1000); // these are the cases the exact predicate is for
+}
+
+// An edge in a triangle's plane keeps the triangle from being a face when it
+// meets the open triangle: an end inside, or a proper crossing of a side.
+// Along a side, through a corner only, or outside, it does not.  Off the
+// plane the test says nothing (segment_passes_through_triangle() does).
+BOOST_AUTO_TEST_CASE(coplanar_segments_crossing_a_triangle)
+{
+  const Point3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+  const auto crosses = [&](const Point3 &s, const Point3 &t) {
+    const bool one = coplanar_segment_crosses_triangle(s, t, a, b, c);
+    BOOST_TEST(one == coplanar_segment_crosses_triangle(t, s, c, b, a)); // either order, either sense
+    return one;
+  };
+  BOOST_TEST(crosses({0.2, 0.2, 0}, {2, 2, 0}));    // an end inside
+  BOOST_TEST(crosses({-1, 0.25, 0}, {2, 0.25, 0})); // across two sides
+  BOOST_TEST(crosses({0.25, -1, 0}, {0.25, 0.25, 0}));
+  BOOST_TEST(!crosses({0, 0, 0}, {1, 0, 0}));      // a side itself
+  BOOST_TEST(!crosses({-1, 0, 0}, {2, 0, 0}));     // along a side's line
+  BOOST_TEST(!crosses({-1, 1, 0}, {1, -1, 0}));    // through corner a only
+  BOOST_TEST(!crosses({2, 2, 0}, {3, 1, 0}));      // outside
+  BOOST_TEST(!crosses({0.5, 0.5, 0}, {2, -1, 0})); // on side b-c, past b
+  BOOST_TEST(!crosses({0.2, 0.2, 1}, {0.2, 0.2, -1})); // not in the plane
+  // passes_through_any() takes both kinds, and a box test first.
+  const std::vector<std::array<Point3, 3>> faces{{a, b, c}};
+  BOOST_TEST(passes_through_any(faces, {0.2, 0.2, 1}, {0.2, 0.2, -1}));
+  BOOST_TEST(passes_through_any(faces, {0.2, 0.2, 0}, {2, 2, 0}));
+  BOOST_TEST(!passes_through_any(faces, {0.2, 0.2, 1}, {0.2, 0.2, 0.5}));
+  BOOST_TEST(!passes_through_any(faces, {5, 5, 1}, {5, 5, -1}));
+  BOOST_TEST(!passes_through_any({}, {0.2, 0.2, 1}, {0.2, 0.2, -1}));
 }

@@ -625,7 +625,7 @@ namespace intact
           if (run.options.segment_point_removal &&
               std::none_of(bc.facet_edges[k].begin(), bc.facet_edges[k].end(),
                            [&](const std::uint32_t e) { return bc.split_chains.count(e) > 0; }) &&
-              recover_face_by_flips(run.mesh, t[0], t[1], t[2], 200, 2).status == FaceRecovery::Status::recovered)
+              recover_face_by_flips(run.mesh, t[0], t[1], t[2]).status == FaceRecovery::Status::recovered)
             {
               bc.subfaces[make_face_key(t[0], t[1], t[2])] = k;
               continue;

@@ -4,7 +4,6 @@
 #include <intact/mesh/edge_ring.h>
 #include <intact/recovery/recover_face_by_flips.h>
 #include <intact/recovery/remove_edge.h>
-#include <intact/recovery/remove_edge_recursively.h>
 
 #include <algorithm>
 
@@ -15,7 +14,7 @@ namespace intact
     /// Around edge p-q, removes the edge that crosses triangle (p, q, r); true if done.
     bool
     remove_crossing_edge(TetMesh &mesh, const VertexId p, const VertexId q, const VertexId r,
-                         std::vector<TetId> &star, const unsigned int deep)
+                         std::vector<TetId> &star)
     {
       const TetId start = find_edge_tet(mesh, p, q, star, true);
       if (start == invalid_tet)
@@ -40,26 +39,8 @@ namespace intact
           if (orient3d(pt(p), pt(q), pt(x), pt(r)) != orient3d(pt(p), pt(q), pt(x), pt(y)) ||
               orient3d(pt(p), pt(q), pt(y), pt(r)) != orient3d(pt(p), pt(q), pt(y), pt(x)))
             continue;
-          const std::vector<std::array<Point3, 3>> face{{pt(p), pt(q), pt(r)}};
-          const std::vector<std::array<Point3, 3>> *clear = deep > 0 ? &face : nullptr;
-          if (remove_edge(mesh, t, local_edge(mesh.local_index(t, x), mesh.local_index(t, y)), -1.0, 16, false,
-                          QualityMeasure::gamma, nullptr, clear)
-                .status == FlipStatus::done)
-            return true;
-          if (deep == 0)
-            return false;
-          RecursiveRemovalLimits limits;
-          limits.max_level = deep;
-          limits.flip_budget = limits.try_budget = 64;
-          limits.keep_face_clear = &face;
-          mesh.begin_journal();
-          if (remove_edge_recursively(mesh, t, x, y, limits))
-            {
-              mesh.end_journal();
-              return true;
-            }
-          mesh.rollback();
-          return false;
+          return remove_edge(mesh, t, local_edge(mesh.local_index(t, x), mesh.local_index(t, y))).status ==
+                 FlipStatus::done;
         }
       return false;
     }
@@ -67,7 +48,7 @@ namespace intact
 
   FaceRecovery
   recover_face_by_flips(TetMesh &mesh, const VertexId a, const VertexId b, const VertexId c,
-                        const unsigned int max_flips, const unsigned int deep)
+                        const unsigned int max_flips)
   {
     FaceRecovery result;
     std::vector<TetId> star;
@@ -94,7 +75,7 @@ namespace intact
           }
         bool progress = false;
         for (unsigned int i = 0; i < 3 && !progress; ++i)
-          progress = remove_crossing_edge(mesh, v[i], v[(i + 1) % 3], v[(i + 2) % 3], star, deep);
+          progress = remove_crossing_edge(mesh, v[i], v[(i + 1) % 3], v[(i + 2) % 3], star);
         if (!progress)
           {
             result.reason = "no edge crossing the triangle can be removed";

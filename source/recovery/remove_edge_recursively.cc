@@ -1,5 +1,4 @@
 #include <intact/geometry/predicates.h>
-#include <intact/geometry/projection.h>
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/edge_ring.h>
 #include <intact/mesh/find_simplex.h>
@@ -38,9 +37,6 @@ namespace intact
           const TetId t = ring.tets[i];
           const VertexId before = ring.ring[(i + n - 1) % n], after = ring.ring[(i + 1) % n];
           if (limits.keep_clear && makes_pierced_face(mesh, *limits.keep_clear, before, after, ring, i))
-            continue;
-          if (limits.keep_face_clear &&
-              passes_through_any(*limits.keep_face_clear, mesh.point(before), mesh.point(after)))
             continue;
           const FaceRef f = make_face(t, mesh.local_index(t, before));
           if (flip_23(mesh, f).status == FlipStatus::done)
@@ -89,8 +85,8 @@ namespace intact
         const unsigned int e = local_edge(mesh.local_index(t, a), mesh.local_index(t, b));
         if (is_edge_constrained(mesh, t, e))
           return false;
-        if (remove_edge(mesh, t, e, -1.0, 16, false, QualityMeasure::gamma, limits.keep_clear, limits.keep_face_clear)
-              .status == FlipStatus::done)
+        if (remove_edge(mesh, t, e, -1.0, 16, false, QualityMeasure::gamma, limits.keep_clear).status ==
+            FlipStatus::done)
           {
             --limits.flip_budget;
             return true;

@@ -38,6 +38,5 @@ namespace intact
    * @pre the three edges are in the mesh.
    */
   FaceRecovery
-  recover_face_by_flips(TetMesh &mesh, VertexId a, VertexId b, VertexId c, unsigned int max_flips = 200,
-                        unsigned int deep = 0);
+  recover_face_by_flips(TetMesh &mesh, VertexId a, VertexId b, VertexId c, unsigned int max_flips = 200);
 } // namespace intact

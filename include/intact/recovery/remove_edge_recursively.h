@@ -19,7 +19,6 @@
 #include <intact/mesh/tet_mesh.h>
 
 #include <array>
-#include <vector>
 
 namespace intact
 {
@@ -35,9 +34,6 @@ namespace intact
     /// A segment being recovered, or null: no flip may make a face it
     /// passes through (remove_edge()'s keep_clear).
     const std::array<Point3, 2> *keep_clear = nullptr;
-    /// Triangles being recovered, or null: no flip may make an edge that
-    /// passes through one (remove_edge()'s keep_face_clear).
-    const std::vector<std::array<Point3, 3>> *keep_face_clear = nullptr;
   };
 
   /**

@@ -11,13 +11,13 @@
   fan_cylinder      an elliptic cylinder (10 x 1 x 3) whose caps are fans of 10
                     long thin triangles, as CAD exporters write flat faces: the
                     case for planar patches (recovery/recover_patch_by_cavity.h).
-
-Known failures, written to OUTPUT_DIR/known_failures/ (intact must refuse them
-honestly, exit code 3 and no output, until they are fixed):
-
   fan_cylinders_nested  an elliptic fan cylinder (10 x 2 x 3, 16-gon caps)
                     around a smaller one (6 x 1 x 1): the outer caps' cavities
-                    wrap the inner solid, and no single apex sees them.
+                    wrap the inner solid, and no single apex sees them (a known
+                    failure until plane flips, session 8).
+
+Known failures would be written to OUTPUT_DIR/known_failures/ (intact must
+refuse them honestly, exit code 3 and no output); there are none now.
 
 usage: hard_cases.py OUTPUT_DIR   (writes OUTPUT_DIR/<name>.off for each)
 """

@@ -10,8 +10,11 @@ intact/tetgen.  The last line is the median ratio over the models of 10k to
 With --orders it instead runs intact-mesh with --steiner-order paper and
 random (seeds 1..R) and prints suppression iterations and locked points,
 the paper's claim (sections 3.1.2 and 3.2.2) measured on the corpus.
+Each --intact-arg is passed on to every intact-mesh run of --orders
+(--intact-arg --segment-point-removal --intact-arg off: the paper's Step 4).
 
-usage: bench_recovery_vs_tetgen.py INTACT_MESH [--corpus DIR] [--orders [--seeds R]] [FILES...]
+usage: bench_recovery_vs_tetgen.py INTACT_MESH [--corpus DIR] [--orders [--seeds R] [--intact-arg ARG]...]
+                                   [FILES...]
 """
 import json
 import os
@@ -139,17 +142,18 @@ def compare(intact, models, work):
         print("median intact/tetgen time ratio: no model of 10k-300k triangles recovered by both")
 
 
-def orders(intact, models, work, seeds):
+def orders(intact, models, work, seeds, extra):
     print("%-34s | %6s %6s %6s | %10s %10s %6s" % (
         "model", "paper:", "iter", "locked", "random:", "iter(mean)", "locked(mean)"))
     for model in models:
         # No retries: each figure is one order's own result.
-        _, code, paper = intact_run(intact, model, work, ["--retries", "0"])
+        _, code, paper = intact_run(intact, model, work, ["--retries", "0", *extra])
         if not paper or paper.get("steiner_points_on_edges", 0) + paper.get("steiner_points_on_faces", 0) == 0:
             continue
         it, lk, ok = [], [], 0
         for seed in range(1, seeds + 1):
-            _, rc, r = intact_run(intact, model, work, ["--steiner-order", "random", "--seed", str(seed), "--retries", "0"])
+            _, rc, r = intact_run(intact, model, work,
+                                  ["--steiner-order", "random", "--seed", str(seed), "--retries", "0", *extra])
             it.append(r.get("suppression_iterations", 0))
             lk.append(r.get("locked_points", 0))
             ok += rc == 0
@@ -167,7 +171,7 @@ def main():
         return 0
     intact = args.pop(0)
     corpus = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared", "corpus")
-    mode, seeds, files = "compare", 5, []
+    mode, seeds, files, extra = "compare", 5, [], []
     while args:
         a = args.pop(0)
         if a == "--corpus":
@@ -176,6 +180,8 @@ def main():
             mode = "orders"
         elif a == "--seeds":
             seeds = int(args.pop(0))
+        elif a == "--intact-arg":
+            extra.append(args.pop(0))
         else:
             files.append(a)
     models = files or corpus_models(corpus)
@@ -183,7 +189,7 @@ def main():
         if mode == "compare":
             compare(intact, models, work)
         else:
-            orders(intact, models, work, seeds)
+            orders(intact, models, work, seeds, extra)
     return 0
 
 

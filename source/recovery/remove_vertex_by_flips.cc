@@ -54,7 +54,7 @@ namespace intact
     mesh.begin_journal();
     while (true)
       {
-        if (const Collapse c = collapse_point(mesh, s, 2, 0, onto); c.done)
+        if (const Collapse c = collapse_point(mesh, s, 0, 0, onto); c.done)
           {
             mesh.end_journal();
             result.done = true;

@@ -28,8 +28,10 @@ namespace intact
   };
 
   /**
-   * Removes vertex @p s: collapse_point() (up to two layers), onto one of
-   * @p onto if it is not empty; while no cone qualifies, an unconstrained
+   * Removes vertex @p s: collapse_point() of its star alone (no wider
+   * layers: they are for stars with no volume, and tried after every edge
+   * removal they cost 0.7 s of cheese.off's 4.7 s), onto one of @p onto
+   * if it is not empty; while no cone qualifies, an unconstrained
    * edge s-x (x not in @p onto) goes by edge removal, and the collapse is
    * tried again, at most @p max_edge_removals times.  With @p keep_clear,
    * no edge removal makes an edge through one of those triangles.  Set

@@ -28,6 +28,7 @@
 #include "test_support.h"
 
 #include <algorithm>
+#include <optional>
 #include <random>
 #include <set>
 
@@ -90,6 +91,27 @@ namespace
     const auto v = mesh.tet(t);
     return local_edge(unsigned(std::find(v.begin(), v.end(), a) - v.begin()),
                       unsigned(std::find(v.begin(), v.end(), b) - v.begin()));
+  }
+
+  /// A random local edge of a random slot of @p mesh, if that slot is a
+  /// real tet (the edge is drawn only then), and the edge's middle.
+  struct RandomEdge
+  {
+    TetId tet;
+    unsigned int edge;
+    Point3 middle;
+  };
+
+  std::optional<RandomEdge>
+  random_edge(const TetMesh &mesh, std::mt19937 &g)
+  {
+    const TetId t = std::uniform_int_distribution<TetId>(0, TetId(mesh.n_tet_slots() - 1))(g);
+    if (mesh.is_deleted(t) || mesh.is_ghost(t))
+      return std::nullopt;
+    const unsigned int e = g() % 6;
+    const Point3 &a = mesh.point(mesh.vertex(t, tet_numbering::edge_vertex[e][0]));
+    const Point3 &b = mesh.point(mesh.vertex(t, tet_numbering::edge_vertex[e][1]));
+    return RandomEdge{t, e, {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2}};
   }
 } // namespace
 
@@ -496,14 +518,11 @@ BOOST_AUTO_TEST_CASE(edge_removal_keeps_a_segment_clear)
   int done = 0, refused_for_the_segment = 0;
   for (int trial = 0; trial < 3000; ++trial)
     {
-      const TetId t = std::uniform_int_distribution<TetId>(0, TetId(mesh.n_tet_slots() - 1))(g);
-      if (mesh.is_deleted(t) || mesh.is_ghost(t))
+      const auto drawn = random_edge(mesh, g);
+      if (!drawn)
         continue;
-      const unsigned int e = g() % 6;
+      const auto [t, e, m] = *drawn;
       // A segment through the middle of the edge, so that it matters.
-      const Point3 &a = mesh.point(mesh.vertex(t, tet_numbering::edge_vertex[e][0]));
-      const Point3 &b = mesh.point(mesh.vertex(t, tet_numbering::edge_vertex[e][1]));
-      const Point3 m = {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2};
       std::uniform_real_distribution<double> offset(-0.3, 0.3);
       const Point3 o = {offset(g), offset(g), offset(g)};
       const std::array<Point3, 2> s = {Point3{m[0] + o[0], m[1] + o[1], m[2] + o[2]},
@@ -588,13 +607,10 @@ BOOST_AUTO_TEST_CASE(edge_removal_keeps_a_triangle_clear)
   int done = 0, refused_for_the_triangle = 0;
   for (int trial = 0; trial < 3000; ++trial)
     {
-      const TetId t = std::uniform_int_distribution<TetId>(0, TetId(mesh.n_tet_slots() - 1))(g);
-      if (mesh.is_deleted(t) || mesh.is_ghost(t))
+      const auto drawn = random_edge(mesh, g);
+      if (!drawn)
         continue;
-      const unsigned int e = g() % 6;
-      const Point3 &a = mesh.point(mesh.vertex(t, tet_numbering::edge_vertex[e][0]));
-      const Point3 &b = mesh.point(mesh.vertex(t, tet_numbering::edge_vertex[e][1]));
-      const Point3 m = {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2};
+      const auto [t, e, m] = *drawn;
       std::uniform_real_distribution<double> offset(-0.3, 0.3);
       std::vector<std::array<Point3, 3>> clear(1);
       for (Point3 &c : clear[0])
@@ -695,14 +711,12 @@ BOOST_AUTO_TEST_CASE(a_segment_point_goes_and_its_edge_comes_back_whole)
   int whole = 0, kept = 0, kept_by_a_subface = 0;
   for (int trial = 0; trial < 400; ++trial)
     {
-      const TetId t = std::uniform_int_distribution<TetId>(0, TetId(mesh.n_tet_slots() - 1))(g);
-      if (mesh.is_deleted(t) || mesh.is_ghost(t))
+      const auto drawn = random_edge(mesh, g);
+      if (!drawn)
         continue;
-      const unsigned int e = g() % 6;
-      const VertexId u = mesh.vertex(t, tet_numbering::edge_vertex[e][0]);
-      const VertexId v = mesh.vertex(t, tet_numbering::edge_vertex[e][1]);
-      const Point3 &a = mesh.point(u), &b = mesh.point(v);
-      const VertexId s = mesh.add_vertex({(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2});
+      const VertexId u = mesh.vertex(drawn->tet, tet_numbering::edge_vertex[drawn->edge][0]);
+      const VertexId v = mesh.vertex(drawn->tet, tet_numbering::edge_vertex[drawn->edge][1]);
+      const VertexId s = mesh.add_vertex(drawn->middle);
       if (!split_edge(mesh, u, v, s))
         continue;
       star.clear();

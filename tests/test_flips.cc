@@ -676,7 +676,7 @@ BOOST_AUTO_TEST_CASE(a_vertex_removed_by_flips_is_gone_or_the_mesh_is_as_it_was)
                                    : invalid_vertex;
       const std::vector<VertexId> onto = w == invalid_vertex ? std::vector<VertexId>{} : std::vector<VertexId>{w};
       const MeshImage before(mesh);
-      const VertexRemoval r = remove_vertex_by_flips(mesh, s, onto, nullptr, false);
+      const VertexRemoval r = remove_vertex_by_flips(mesh, s, onto, nullptr);
       if (!r.done)
         {
           BOOST_REQUIRE((MeshImage(mesh) == before));

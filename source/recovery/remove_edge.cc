@@ -110,7 +110,7 @@ namespace intact
         crosses[i * n + j] = passes_through_any(*keep_face_clear, mesh.point(r.ring[i]), mesh.point(r.ring[j]));
       return crosses[i * n + j] == 1;
     };
-    auto clear_of_segment = [&](unsigned int i, unsigned int k, unsigned int j) {
+    auto kept_clear = [&](unsigned int i, unsigned int k, unsigned int j) {
       if (keep_face_clear && (diagonal_crosses(i, k) || diagonal_crosses(k, j) || diagonal_crosses(i, j)))
         return false;
       return !keep_clear || (!diagonal_pierced(i, k) && !diagonal_pierced(k, j) && !diagonal_pierced(i, j) &&
@@ -131,7 +131,7 @@ namespace intact
               // quality to beat changes nothing: its tets are not evaluated.
               const double sub = std::min(best[i * n + k], best[k * n + j]);
               if (sub == invalid || !(sub > best[i * n + j]) || !(sub > min_quality_to_beat) ||
-                  !clear_of_segment(i, k, j))
+                  !kept_clear(i, k, j))
                 continue;
               const double q = std::min(sub, pair_on(mesh, r, flip_order, i, k, j, measure).quality);
               if (q > best[i * n + j])

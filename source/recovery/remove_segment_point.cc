@@ -71,12 +71,12 @@ namespace intact
     unmark_subsegments(mesh, star, s, u, v);
     const std::array<VertexId, 2> ends{u, v};
     bool whole = false;
-    if (remove_vertex_by_flips(mesh, s, ends, &near, false).done)
+    if (remove_vertex_by_flips(mesh, s, ends, &near).done)
       {
         whole = mark_edge_constrained(mesh, u, v, star);
         Assert(whole, dealii::ExcMessage("the collapse onto an end of the edge makes the edge"));
       }
-    else if (remove_vertex_by_flips(mesh, s, {}, &near, false).done)
+    else if (remove_vertex_by_flips(mesh, s, {}, &near).done)
       {
         whole = recover_edge_by_flips(mesh, u, v, 64, 2, true).status == EdgeRecovery::Status::recovered;
         if (!whole && workspace != nullptr)

@@ -31,14 +31,14 @@ namespace intact
     /// Removes one edge s-x, x not in @p onto; false if none can go.
     bool
     remove_one_edge_at(TetMesh &mesh, const VertexId s, const std::span<const VertexId> onto,
-                       const std::vector<std::array<Point3, 3>> *keep_clear, const bool folded)
+                       const std::vector<std::array<Point3, 3>> *keep_clear)
     {
       std::vector<TetId> scratch;
       for (const VertexId x : link_vertices(mesh, s))
         if (std::find(onto.begin(), onto.end(), x) == onto.end())
           if (const TetId t = find_edge_tet(mesh, s, x, scratch, true);
               t != invalid_tet && remove_edge(mesh, t, local_edge(mesh.local_index(t, s), mesh.local_index(t, x)),
-                                              -1.0, 16, folded, QualityMeasure::gamma, nullptr, keep_clear)
+                                              -1.0, 16, false, QualityMeasure::gamma, nullptr, keep_clear)
                                       .status == FlipStatus::done)
             return true;
       return false;
@@ -47,8 +47,7 @@ namespace intact
 
   VertexRemoval
   remove_vertex_by_flips(TetMesh &mesh, const VertexId s, const std::span<const VertexId> onto,
-                         const std::vector<std::array<Point3, 3>> *keep_clear, const bool folded,
-                         const unsigned int max_edge_removals)
+                         const std::vector<std::array<Point3, 3>> *keep_clear, const unsigned int max_edge_removals)
   {
     VertexRemoval result;
     mesh.begin_journal();
@@ -61,7 +60,7 @@ namespace intact
             result.onto = c.onto;
             return result;
           }
-        if (result.edge_removals == max_edge_removals || !remove_one_edge_at(mesh, s, onto, keep_clear, folded))
+        if (result.edge_removals == max_edge_removals || !remove_one_edge_at(mesh, s, onto, keep_clear))
           break;
         ++result.edge_removals;
       }

@@ -53,10 +53,11 @@ namespace intact
    *   flip never adds to what the segment crosses (TetGen's flip
    *   eligibility).  When the segment's end is on the ring, the fan of
    *   triangles from it makes no such face.
-   * @param keep_face_clear  Triangles being recovered (Step 2): a ring
-   *   diagonal (a new edge) that passes through one is refused, so that the
-   *   flip only takes away from what crosses them (TetGen's flip
-   *   eligibility for facets).
+   * @param keep_face_clear  Input triangles still to recover: a ring
+   *   diagonal (a new edge) that passes through one, or crosses one in its
+   *   plane, is refused (passes_through_any()), so that a flip made for
+   *   another purpose adds nothing for facet recovery to take away
+   *   (remove_segment_point()).
    */
   EdgeRemovalResult
   remove_edge(TetMesh &mesh, TetId t, unsigned int edge, double min_quality_to_beat = -1.0,

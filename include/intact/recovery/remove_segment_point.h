@@ -28,7 +28,7 @@ namespace intact
    *    edge makes u-v an edge at once.
    * 2. Else remove_vertex_by_flips() onto any neighbour, then u-v is
    *    recovered again as a missing edge: by flips (recover_edge_by_flips()
-   *    with flip eligibility, two levels deep), else, with @p workspace, by
+   *    with flip eligibility and depth 2), else, with @p workspace, by
    *    one interior point beside it (recover_edge_by_volume_point()), which
    *    is returned in @p volume_point.  This is TetGen's way: a removed
    *    segment point leaves its segment to be recovered once more.

@@ -5,8 +5,7 @@
  * the cone from one of its vertices and the vertex collapses onto it.
  * This is TetGen's removal of a Steiner point by reducing its edges; here
  * it frees the points that split input edges before the facets are
- * recovered (remove_segment_point()), and suppressed points that no move
- * unlocks (relocate_suppressed(), paper §4).
+ * recovered (remove_segment_point()).
  */
 #pragma once
 
@@ -34,13 +33,13 @@ namespace intact
    * if it is not empty; while no cone qualifies, an unconstrained
    * edge s-x (x not in @p onto) goes by edge removal, and the collapse is
    * tried again, at most @p max_edge_removals times.  With @p keep_clear,
-   * no edge removal makes an edge through one of those triangles.  Set
-   * @p folded while the mesh holds flat tets (remove_edge()'s
-   * mesh_may_be_folded).  When s cannot go the mesh is as it was, bit for
-   * bit (TetMesh's journal), and the result says so.
+   * no edge removal makes an edge through one of those triangles.  When s
+   * cannot go the mesh is as it was, bit for bit (TetMesh's journal), and
+   * the result says so.
+   *
+   * @pre the mesh is embedded (no flat or inverted tet).
    */
   VertexRemoval
   remove_vertex_by_flips(TetMesh &mesh, VertexId s, std::span<const VertexId> onto,
-                         const std::vector<std::array<Point3, 3>> *keep_clear, bool folded,
-                         unsigned int max_edge_removals = 32);
+                         const std::vector<std::array<Point3, 3>> *keep_clear, unsigned int max_edge_removals = 32);
 } // namespace intact

@@ -196,3 +196,47 @@ BOOST_AUTO_TEST_CASE(crossing_pairs_are_the_same_below_and_above_the_sweep_size)
       BOOST_TEST(large[i].second == small[i].second);
     }
 }
+
+BOOST_AUTO_TEST_CASE(prepare_then_check_is_validate_in_two_steps)
+{
+  // intact-mesh prepares the surface (the part that changes it), then
+  // checks the triangles beside the Delaunay: the two lists appended must
+  // be validate_surface()'s, also when they pass the cap.
+  using K = SurfaceProblem::Kind;
+  SurfaceMesh s = tetrahedron();
+  for (int i = 0; i < 6; ++i)
+    s.points.push_back({0, 0, 1}); // vertices 4-9 repeat vertex 3: six warnings
+  for (int i = 0; i < 5; ++i)
+    s.points.push_back({9.0 + i, 9, 9}); // five unused vertices: five more
+  for (int i = 0; i < 4; ++i)
+    s.triangles.push_back({0, 1, 2}); // four copies of triangle 0, reversed: errors, and open edges none
+  s.triangles.push_back({0, 3, 4}); // a repeated corner once merged
+  for (const std::size_t cap : {std::size_t(3), std::size_t(8), std::size_t(100)})
+    {
+      SurfaceMesh once = s, twice = s;
+      const SurfaceValidation v = validate_surface(once, cap);
+      SurfaceValidation w = prepare_surface(twice, cap);
+      BOOST_TEST(w.n_warnings == 6u);
+      BOOST_TEST(w.valid());
+      const SurfaceMesh prepared = twice;
+      append_problems(w, check_surface(twice, cap), cap);
+      BOOST_TEST((twice.points == prepared.points && twice.triangles == prepared.triangles)); // read only
+      BOOST_TEST((once.points == twice.points && once.triangles == twice.triangles));
+      BOOST_TEST(w.n_errors == v.n_errors);
+      BOOST_TEST(w.n_warnings == v.n_warnings);
+      BOOST_TEST_REQUIRE(w.errors.size() == v.errors.size());
+      BOOST_TEST_REQUIRE(w.warnings.size() == v.warnings.size());
+      for (std::size_t i = 0; i < v.errors.size(); ++i)
+        BOOST_TEST(w.errors[i].message == v.errors[i].message);
+      for (std::size_t i = 0; i < v.warnings.size(); ++i)
+        BOOST_TEST(w.warnings[i].message == v.warnings[i].message);
+      BOOST_TEST(v.warnings.size() == std::min<std::size_t>(cap, 11));
+      BOOST_TEST(has(v.errors, K::duplicate_triangle, "repeats triangle 0"));
+    }
+  // Indices out of range: prepare_surface() stops, as validate_surface() does.
+  SurfaceMesh bad = tetrahedron();
+  bad.triangles[0] = {0, 7, 1};
+  const SurfaceValidation p = prepare_surface(bad);
+  BOOST_TEST(!p.valid());
+  BOOST_TEST(has(p.errors, K::index_out_of_range, "names vertex 7 of 4"));
+}

@@ -39,18 +39,35 @@ namespace intact
     return v;
   }
 
+  namespace
+  {
+    /// The error and warning lists of a validation, capped at @p max_reported each.
+    struct ProblemLists
+    {
+      SurfaceValidation &v;
+      std::size_t max_reported;
+      void
+      error(const SurfaceProblem::Kind kind, const std::string &m)
+      {
+        if (v.n_errors++ < max_reported)
+          v.errors.push_back({kind, m});
+      }
+      void
+      warning(const SurfaceProblem::Kind kind, const std::string &m)
+      {
+        if (v.n_warnings++ < max_reported)
+          v.warnings.push_back({kind, m});
+      }
+    };
+  } // namespace
+
   SurfaceValidation
-  validate_surface(SurfaceMesh &s, const std::size_t max_reported, const bool self_intersections)
+  prepare_surface(SurfaceMesh &s, const std::size_t max_reported)
   {
     SurfaceValidation v;
-    auto error = [&](SurfaceProblem::Kind kind, const std::string &m) {
-      if (v.n_errors++ < max_reported)
-        v.errors.push_back({kind, m});
-    };
-    auto warning = [&](SurfaceProblem::Kind kind, const std::string &m) {
-      if (v.n_warnings++ < max_reported)
-        v.warnings.push_back({kind, m});
-    };
+    ProblemLists lists{v, max_reported};
+    auto error = [&lists](SurfaceProblem::Kind kind, const std::string &m) { lists.error(kind, m); };
+    auto warning = [&lists](SurfaceProblem::Kind kind, const std::string &m) { lists.warning(kind, m); };
     using K = SurfaceProblem::Kind;
     for (std::size_t i = 0; i < s.points.size(); ++i)
       if (!std::isfinite(s.points[i][0]) || !std::isfinite(s.points[i][1]) || !std::isfinite(s.points[i][2]))
@@ -94,6 +111,17 @@ namespace intact
       for (VertexId &x : t)
         x = compact[to[x]];
     s.points.swap(kept);
+    return v;
+  }
+
+  SurfaceValidation
+  check_surface(const SurfaceMesh &s, const std::size_t max_reported, const bool self_intersections)
+  {
+    SurfaceValidation v;
+    ProblemLists lists{v, max_reported};
+    auto error = [&lists](SurfaceProblem::Kind kind, const std::string &m) { lists.error(kind, m); };
+    auto warning = [&lists](SurfaceProblem::Kind kind, const std::string &m) { lists.warning(kind, m); };
+    using K = SurfaceProblem::Kind;
 
     // The first earlier copy of each triangle, and the edges with a triangle each.
     std::vector<std::size_t> repeats(s.triangles.size(), s.triangles.size());
@@ -169,5 +197,27 @@ namespace intact
         warning(K::unused_vertex, "vertex " + std::to_string(i) + " at " + to_string(s.points[i]) +
                                     " is on no triangle: it will be meshed as an interior point if inside");
     return v;
+  }
+
+  SurfaceValidation
+  validate_surface(SurfaceMesh &s, const std::size_t max_reported, const bool self_intersections)
+  {
+    SurfaceValidation v = prepare_surface(s, max_reported);
+    if (v.valid())
+      append_problems(v, check_surface(s, max_reported, self_intersections), max_reported);
+    return v;
+  }
+
+  void
+  append_problems(SurfaceValidation &v, const SurfaceValidation &more, const std::size_t max_reported)
+  {
+    for (const SurfaceProblem &p : more.errors)
+      if (v.errors.size() < max_reported)
+        v.errors.push_back(p);
+    for (const SurfaceProblem &p : more.warnings)
+      if (v.warnings.size() < max_reported)
+        v.warnings.push_back(p);
+    v.n_errors += more.n_errors;
+    v.n_warnings += more.n_warnings;
   }
 } // namespace intact

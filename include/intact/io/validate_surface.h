@@ -75,6 +75,30 @@ namespace intact
   validate_surface(SurfaceMesh &surface, std::size_t max_reported = 20, bool self_intersections = true);
 
   /**
+   * The first part of validate_surface(), the only one that changes
+   * @p surface: non-finite coordinates and indices out of range (errors,
+   * after which nothing else can be checked), then the merging of exactly
+   * duplicate vertices (warnings).  A surface that passes holds distinct
+   * finite points, all a Delaunay tetrahedralization needs, so that
+   * check_surface() may run beside it (intact-mesh does).
+   */
+  SurfaceValidation
+  prepare_surface(SurfaceMesh &surface, std::size_t max_reported = 20);
+
+  /**
+   * The rest of validate_surface(), for a surface that prepare_surface()
+   * passed: degenerate and repeated triangles, open edges, crossings (with
+   * @p self_intersections), non-manifold vertices, and the warnings about
+   * near duplicates, orientation and unused vertices.  Reads @p surface only.
+   */
+  SurfaceValidation
+  check_surface(const SurfaceMesh &surface, std::size_t max_reported = 20, bool self_intersections = true);
+
+  /// Appends the problems of @p more to @p v, keeping each list capped at @p max_reported.
+  void
+  append_problems(SurfaceValidation &v, const SurfaceValidation &more, std::size_t max_reported = 20);
+
+  /**
    * The self-intersection errors of validate_surface() alone, for a
    * surface that passed the other checks (indices in range, no duplicate
    * vertices).  Reads @p surface only, so it may run while another thread

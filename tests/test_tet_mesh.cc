@@ -253,3 +253,44 @@ BOOST_AUTO_TEST_CASE(large_arrays_are_aligned_for_huge_pages)
   BOOST_TEST(d.mesh.tet_array_bytes() > huge_page);
   BOOST_TEST(check_validity(d.mesh).valid());
 }
+
+BOOST_AUTO_TEST_CASE(two_threads_report_what_one_thread_reports)
+{
+  DelaunayResult d = delaunay_tetrahedralize(testing::random_points(20000, 7));
+  TetMesh &mesh = d.mesh;
+  const TetId n = mesh.n_tet_slots();
+  BOOST_TEST_REQUIRE(n >= 2 * 65536u); // both halves are checked on their own
+  ValidityOptions one, two;
+  two.threads = 2;
+  two.delaunay = one.delaunay = true;
+  two.convex_hull = one.convex_hull = true;
+  BOOST_TEST(check_validity(mesh, two).valid());
+  BOOST_TEST(check_validity(mesh, two).n_real_tets == check_validity(mesh, one).n_real_tets);
+  // Invert real tets in both halves: each breaks its orientation and the
+  // matching of its faces with its neighbours.
+  std::vector<TetId> broken;
+  for (TetId t : {TetId(3), TetId(n / 2 - 2), TetId(n / 2 + 5), TetId(n - 9)})
+    {
+      while (mesh.is_deleted(t) || mesh.is_ghost(t))
+        ++t;
+      const VertexId a = mesh.vertex(t, 0), b = mesh.vertex(t, 1);
+      mesh.set_vertex(t, 0, b);
+      mesh.set_vertex(t, 1, a);
+      broken.push_back(t);
+    }
+  for (const std::size_t cap : {std::size_t(3), std::size_t(1000)})
+    {
+      one.max_reported = two.max_reported = cap;
+      const ValidityReport r1 = check_validity(mesh, one), r2 = check_validity(mesh, two);
+      BOOST_TEST(!r2.valid());
+      BOOST_TEST(r2.n_problems == r1.n_problems);
+      BOOST_TEST(r2.problems == r1.problems, boost::test_tools::per_element());
+      BOOST_TEST(r2.n_real_tets == r1.n_real_tets);
+      BOOST_TEST(r2.n_ghost_tets == r1.n_ghost_tets);
+      BOOST_TEST(r2.n_used_vertices == r1.n_used_vertices);
+      BOOST_TEST(r2.problems.size() == std::min<std::size_t>(cap, r1.n_problems));
+    }
+  // The last broken tet, in the upper half, is named.
+  two.max_reported = 1000;
+  BOOST_TEST(mentions(check_validity(mesh, two), "tet " + std::to_string(broken.back()) + " is inverted"));
+}

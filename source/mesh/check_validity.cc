@@ -4,6 +4,7 @@
 #include "mesh/orient_replacing.h"
 
 #include <algorithm>
+#include <future>
 
 namespace intact
 {
@@ -167,16 +168,20 @@ namespace intact
           }
       }
 
+      /// The structural checks of the tets in slots [first, last).
       void
-      run()
+      check_structure(const TetId first, const TetId last)
       {
-        for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+        for (TetId t = first; t < last; ++t)
           if (!mesh.is_deleted(t))
             check_tet(t);
-        check_vertices();
-        if (report.n_problems != 0)
-          return; // geometric checks assume a sound structure
-        for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+      }
+
+      /// The optional geometric checks of the tets in slots [first, last).
+      void
+      check_geometry(const TetId first, const TetId last)
+      {
+        for (TetId t = first; t < last; ++t)
           {
             if (mesh.is_deleted(t))
               continue;
@@ -196,11 +201,68 @@ namespace intact
     };
   } // namespace
 
+  namespace
+  {
+    /// Appends @p more to @p report: its problems after those already there, within max_reported.
+    void
+    append(ValidityReport &report, const ValidityReport &more, const std::size_t max_reported)
+    {
+      report.n_problems += more.n_problems;
+      for (const std::string &p : more.problems)
+        if (report.problems.size() < max_reported)
+          report.problems.push_back(p);
+      report.n_real_tets += more.n_real_tets;
+      report.n_ghost_tets += more.n_ghost_tets;
+      report.n_used_vertices += more.n_used_vertices;
+    }
+
+    /**
+     * @p check on the slots [0, n) as one range, or as two halves, the
+     * upper one on a second thread.  The check only reads the mesh, and
+     * each half has its own report; the halves' problems are appended in
+     * slot order, as one pass would list them.
+     */
+    template <typename Check>
+    void
+    over_slots(const TetMesh &mesh, const ValidityOptions &options, ValidityReport &report, const Check &check)
+    {
+      const TetId n = mesh.n_tet_slots();
+      // Below this a thread costs more than the half it checks.
+      constexpr TetId min_slots_to_split = 65536;
+      if (options.threads < 2 || n < min_slots_to_split)
+        {
+          Checker checker(mesh, options, report);
+          check(checker, TetId(0), n);
+          return;
+        }
+      const TetId middle = n / 2;
+      ValidityReport upper;
+      auto other = std::async(std::launch::async, [&] {
+        Checker checker(mesh, options, upper);
+        check(checker, middle, n);
+      });
+      ValidityReport lower;
+      {
+        Checker checker(mesh, options, lower);
+        check(checker, TetId(0), middle);
+      }
+      other.get();
+      append(report, lower, options.max_reported);
+      append(report, upper, options.max_reported);
+    }
+  } // namespace
+
   ValidityReport
   check_validity(const TetMesh &mesh, const ValidityOptions &options)
   {
     ValidityReport report;
-    Checker(mesh, options, report).run();
+    over_slots(mesh, options, report,
+               [](Checker &checker, const TetId first, const TetId last) { checker.check_structure(first, last); });
+    Checker(mesh, options, report).check_vertices();
+    if (report.n_problems != 0 || !(options.delaunay || options.convex_hull))
+      return report; // geometric checks assume a sound structure
+    over_slots(mesh, options, report,
+               [](Checker &checker, const TetId first, const TetId last) { checker.check_geometry(first, last); });
     return report;
   }
 } // namespace intact

@@ -27,6 +27,14 @@ namespace intact
     bool convex_hull = false;
     /// How many problems are described in full; all are counted.
     std::size_t max_reported = 20;
+    /**
+     * Threads the check may use: with 2 or more on a mesh of at least
+     * 65,536 tet slots, each half of the slots is checked on its own
+     * thread.  The report is the same either way: the halves' problems are
+     * listed in slot order.  1 by default, so that a caller inside MPI
+     * ranks or a thread pool gets no threads it did not ask for.
+     */
+    unsigned int threads = 1;
   };
 
   /// The outcome of check_validity().

@@ -2,6 +2,7 @@
 // models of the shared corpus; every result is checked from its arrays
 // alone (tests/mesh_properties.h).
 #define BOOST_TEST_MODULE recover_boundary
+#include <intact/io/read_obj.h>
 #include <intact/io/read_off.h>
 #include <intact/recovery/recover_boundary.h>
 
@@ -9,6 +10,7 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace intact;
@@ -84,6 +86,55 @@ BOOST_AUTO_TEST_CASE(bad_triangles_are_named)
   s = unit_cube();
   s.triangles[4] = {0, 1, 1};
   BOOST_CHECK_THROW(recover_boundary(s), Error);
+}
+
+// The hook a caller checks the triangles in while the Delaunay runs
+// (intact-mesh): called once per run, after the Delaunay's progress and
+// before any other phase's, and an exception from it ends the recovery.
+BOOST_AUTO_TEST_CASE(after_delaunay_hook_comes_between_the_delaunay_and_the_flips)
+{
+  const SurfaceMesh s = schoenhardt(30);
+  RecoveryOptions options;
+  std::vector<std::string> events;
+  options.progress = [&](const std::string &phase, std::size_t, std::size_t) {
+    if (events.empty() || events.back() != phase)
+      events.push_back(phase);
+  };
+  options.after_delaunay = [&] { events.push_back("hook"); };
+  const BoundaryRecovery r = recover_boundary(s, options);
+  BOOST_TEST_REQUIRE(r.report.success);
+  BOOST_TEST_REQUIRE(events.size() >= 2u);
+  BOOST_TEST(events[0] == "delaunay");
+  BOOST_TEST(events[1] == "hook");
+  BOOST_TEST(std::count(events.begin(), events.end(), "hook") == long(r.report.runs));
+  const BoundaryRecovery plain = recover_boundary(s);
+  BOOST_TEST(plain.mesh.tets == r.mesh.tets);
+
+  struct Stop
+  {};
+  events.clear();
+  options.after_delaunay = [&] {
+    events.push_back("hook");
+    throw Stop{};
+  };
+  BOOST_CHECK_THROW(recover_boundary(s, options), Stop);
+  BOOST_TEST((events == std::vector<std::string>{"delaunay", "hook"}));
+}
+
+// Two threads for the final check give the same mesh and report as one:
+// boot.obj's mesh has enough tet slots for the check to split.
+BOOST_AUTO_TEST_CASE(threads_change_nothing_but_the_time)
+{
+  const SurfaceMesh s = read_surface(std::string(INTACT_CORPUS_DIR) + "/odedstein/boot.obj");
+  RecoveryOptions one, two;
+  two.threads = 2;
+  const BoundaryRecovery a = recover_boundary(s, one), b = recover_boundary(s, two);
+  BOOST_TEST_REQUIRE(a.report.success);
+  BOOST_TEST_REQUIRE(b.report.success);
+  BOOST_TEST(a.mesh.points == b.mesh.points);
+  BOOST_TEST(a.mesh.tets == b.mesh.tets);
+  BOOST_TEST(a.report.failures == b.report.failures);
+  BOOST_TEST(a.report.tets > 65536u);
 }
 
 // Corpus models on which the whole pipeline succeeds today: each result

@@ -328,6 +328,8 @@ namespace intact
       dopt.progress = [&](std::size_t d, std::size_t n) { run.progress("delaunay", d, n); };
       run.mesh = std::move(delaunay_tetrahedralize(points_in_a_box(run.surface.points), dopt).mesh);
       run.phase_done("delaunay");
+      if (run.options.after_delaunay)
+        run.options.after_delaunay();
       run.bc = BoundaryConstraints::from_surface(run.surface);
       const MissingConstraints m0 = find_missing_constraints(run.mesh, run.surface, run.bc.edges, true);
       run.report.missing_edges_after_delaunay = m0.missing_edges.size();
@@ -753,7 +755,9 @@ namespace intact
           if (find_face(run.mesh, t[0], t[1], t[2], run.scratch) == invalid_face && report.failures.size() < 50)
             report.failures.push_back("input triangle " + std::to_string(k) + " is not a face");
         }
-      const ValidityReport v = check_validity(run.mesh);
+      ValidityOptions checks;
+      checks.threads = run.options.threads;
+      const ValidityReport v = check_validity(run.mesh, checks);
       if (!v.valid())
         report.failures.push_back("the mesh is invalid: " + v.summary());
       report.success = report.failures.empty();

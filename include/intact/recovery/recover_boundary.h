@@ -107,6 +107,22 @@ namespace intact
     std::vector<RegionMarker> regions;
     /// Called at each phase with (phase, done, total); never required.
     std::function<void(const std::string &, std::size_t, std::size_t)> progress;
+    /**
+     * Called in each run after the Delaunay tetrahedralization of the
+     * points (Step 1), before anything uses the triangles beyond the tests
+     * of their indices and degeneracy made first; never required.  The
+     * Delaunay needs only distinct finite points (prepare_surface()), so a
+     * caller may check the triangles (check_surface()) beside it and wait
+     * here; an exception thrown here ends the recovery.
+     */
+    std::function<void()> after_delaunay;
+    /**
+     * Threads the recovery may use for its final check of the mesh
+     * (ValidityOptions::threads): 1 by default, so that a caller inside MPI
+     * ranks or a thread pool gets no threads it did not ask for; intact-mesh
+     * passes 2.  The result is the same for any number.
+     */
+    unsigned int threads = 1;
   };
 
   /// The paper's Table 2 figures for one run, and how it ended.

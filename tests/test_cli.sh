@@ -120,6 +120,26 @@ expect 2 "self-intersection: triangle" -- "$mesh" crossing.off -o crossing.msh
 no_file crossing.msh
 expect 1 "--hole takes X,Y,Z" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --hole 1,2
 expect 0 "repeats vertex 3: merged" -- "$mesh" repeated_vertex.off -o repeated_vertex.msh
+# --threads: with two, an input of 2,048 triangles or more is checked on the
+# second core while the recovery runs, and the result is checked and
+# measured in two halves.  The mesh, the errors and the warnings are those
+# of one thread.  boot.obj has 39,906 triangles; cut open it is refused.
+boot="$corpus/odedstein/boot.obj"
+expect 0 "boundary recovered" -- "$mesh" "$boot" -o threads1.msh --threads 1 --stats threads1.json
+expect 0 "boundary recovered" -- "$mesh" "$boot" -o threads2.msh --threads 2 --stats threads2.json
+cmp -s threads1.msh threads2.msh || { echo "FAIL: --threads 1 and 2 wrote different meshes"; fail=1; }
+same_quality=$(python3 -c "import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); print(all(a[k]==b[k] for k in ('gamma_min','dihedral_min','sharp_angle_histogram','tets')))" threads1.json threads2.json)
+[ "$same_quality" = True ] || { echo "FAIL: --threads 1 and 2 report different quality figures"; fail=1; }
+awk '/^f /{last=NR} {line[NR]=$0} END{for (i = 1; i <= NR; ++i) if (i != last) print line[i]}' "$boot" > boot_open.obj
+printf 'v 100 100 100\n' >> boot_open.obj # a warning as well: a vertex on no triangle
+for t in 1 2; do
+  expect 2 "open boundary: edge" -- "$mesh" boot_open.obj -o boot_open$t.msh --threads $t
+  cp err.txt boot_open$t.txt
+  no_file boot_open$t.msh
+done
+cmp -s boot_open1.txt boot_open2.txt || { echo "FAIL: --threads 1 and 2 report the open boot differently"; fail=1; }
+grep -q "is on no triangle" boot_open2.txt || { echo "FAIL: the warning of the open boot is missing"; fail=1; }
+expect 1 "whole number from 1 to 1024" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --threads 0
 
 if command -v gmsh > /dev/null; then
   gmsh tower.msh -0 -o back.msh > gmsh.txt 2>&1 || { echo "FAIL: gmsh cannot read tower.msh"; cat gmsh.txt; fail=1; }

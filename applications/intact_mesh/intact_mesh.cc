@@ -11,6 +11,7 @@
 #include <intact/io/write_msh.h>
 #include <intact/geometry/mesh_quality.h>
 #include "common/read_any_surface.h"
+#include "common/tune_allocator.h"
 #include <intact/io/write_quality_plot.h>
 #include <intact/recovery/recover_boundary.h>
 #include <intact/refinement/refine_mesh.h>
@@ -24,6 +25,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <unistd.h>
 
 namespace
@@ -88,6 +90,10 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
   --size H              with --refine: target edge length (default: graded
                         from the boundary edges)
   --plot FILE.svg       draw the dihedral-angle distribution
+  --threads N           threads for the checks of the input and of the
+                        result and for the quality figures (default 2, or 1
+                        on a machine of one core); the mesh is the same
+                        for any N
   -q, --quiet           no progress and no summary
   -h, --help            this text
 
@@ -102,6 +108,8 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
     bool refine = false;
     intact::MeshRefinementOptions refinement;
     bool quiet = false;
+    /// 0: two, or one on a machine of one core.
+    unsigned int threads = 0;
   };
 
   double
@@ -205,6 +213,14 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
               }
             else if (arg == "--retries")
               a.options.suppression_retries = static_cast<unsigned int>(std::stoul(value()));
+            else if (arg == "--threads")
+              {
+                const std::string text = value();
+                const double n = parse_number(arg, text);
+                if (!(n >= 1 && n <= 1024 && n == std::floor(n)))
+                  throw std::invalid_argument("--threads takes a whole number from 1 to 1024, not '" + text + "'");
+                a.threads = static_cast<unsigned int>(n);
+              }
             else if (arg == "--seed")
               a.options.random_seed = static_cast<std::uint32_t>(std::stoul(value()));
             else if (arg == "--refine")
@@ -295,44 +311,66 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
     return 2;
   }
 
-  /// Raised through the recovery's progress callback to stop it.
-  struct Crossed
+  /// Raised through the recovery's callbacks to stop it.
+  struct Stopped
   {};
 
   /**
-   * recover_boundary() on the main thread while find_crossing_triangles()
-   * runs on another: the crossing test is the costly part of the input
-   * checks (a sixth of the run on hammer.obj), and this machine has two
-   * cores.  If triangles cross, the recovery is stopped at its next
-   * progress report and its result is thrown away; @p crossing says why.
-   * The result never depends on the timing: a mesh is only returned for
-   * an input without crossings.
+   * recover_boundary() on the main thread while the checks of the
+   * triangles run on another: check_surface() first, then
+   * find_crossing_triangles(), the costly part (a sixth of the run on
+   * hammer.obj).  This machine has two cores.  The recovery's Delaunay
+   * needs only the prepared points, and the recovery waits after it for
+   * check_surface(); if triangles cross, it is stopped at its next
+   * progress report.  A stopped or invalid run's result is thrown away,
+   * and @p checks and @p crossing say why.  The result never depends on
+   * the timing: a mesh is only returned for an input that passed both.
    */
   intact::BoundaryRecovery
-  recover_while_checking_crossings(const intact::SurfaceMesh &surface, intact::RecoveryOptions options,
-                                   intact::SurfaceValidation &crossing)
+  recover_while_checking(const intact::SurfaceMesh &surface, intact::RecoveryOptions options,
+                         intact::SurfaceValidation &checks, intact::SurfaceValidation &crossing)
   {
-    // On a small input the check is cheaper than a second thread: run in
+    // On a small input the checks are cheaper than a second thread: run in
     // turn, regular_tetrahedron.off with --refine takes 10.4-10.8 ms
     // against 11.1-11.8 ms with the thread (perf stat -r 100); helmet.off,
     // 1,000 triangles, is the same either way.  hand.off, 2,390 triangles,
     // with --refine: 119-127 ms in turn, 107-108 ms with the thread (perf
     // stat -r 20, two rounds; the bound was 4,096 until session 15).
-    if (surface.triangles.size() < 2048)
+    if (surface.triangles.size() < 2048 || options.threads < 2)
       {
+        checks = intact::check_surface(surface, 20, false);
         crossing = intact::find_crossing_triangles(surface);
-        return crossing.valid() ? intact::recover_boundary(surface, options) : intact::BoundaryRecovery{};
+        return checks.valid() && crossing.valid() ? intact::recover_boundary(surface, options)
+                                                  : intact::BoundaryRecovery{};
       }
-    std::atomic<bool> crossed{false};
-    auto check = std::async(std::launch::async, [&surface, &crossed] {
+    std::atomic<bool> failed{false};
+    std::promise<intact::SurfaceValidation> checked;
+    std::shared_future<intact::SurfaceValidation> checks_done = checked.get_future().share();
+    auto crossings_done = std::async(std::launch::async, [&surface, &failed, &checked] {
+      try
+        {
+          intact::SurfaceValidation v = intact::check_surface(surface, 20, false);
+          failed = !v.valid();
+          checked.set_value(std::move(v));
+        }
+      catch (...)
+        {
+          checked.set_exception(std::current_exception()); // else the recovery would wait forever
+          throw;
+        }
       intact::SurfaceValidation v = intact::find_crossing_triangles(surface);
-      crossed = !v.valid();
+      if (!v.valid())
+        failed = true;
       return v;
     });
+    options.after_delaunay = [&checks_done, &failed] {
+      if (!checks_done.get().valid() || failed)
+        throw Stopped{};
+    };
     const auto shown = options.progress;
-    options.progress = [&crossed, shown](const std::string &phase, std::size_t done, std::size_t total) {
-      if (crossed)
-        throw Crossed{};
+    options.progress = [&failed, shown](const std::string &phase, std::size_t done, std::size_t total) {
+      if (failed)
+        throw Stopped{};
       if (shown)
         shown(phase, done, total);
     };
@@ -341,17 +379,19 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
       {
         result = intact::recover_boundary(surface, options);
       }
-    catch (const Crossed &)
+    catch (const Stopped &)
       {
         result = {};
       }
     catch (...)
       {
-        crossing = check.get();
+        checks = checks_done.get();
+        crossing = crossings_done.get();
         throw;
       }
-    crossing = check.get();
-    if (!crossing.valid())
+    checks = checks_done.get();
+    crossing = crossings_done.get();
+    if (!checks.valid() || !crossing.valid())
       result = {};
     return result;
   }
@@ -360,6 +400,7 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
 int
 main(int argc, char **argv)
 {
+  intact::tools::keep_freed_memory();
   Arguments args;
   std::string error;
   if (!parse(argc, argv, args, error))
@@ -367,6 +408,8 @@ main(int argc, char **argv)
       std::cerr << "intact-mesh: " << error << "\n\n" << usage;
       return 1;
     }
+  // Two: the tool's parallel work is two-way (its checks beside the recovery).
+  args.options.threads = args.threads > 0 ? args.threads : std::thread::hardware_concurrency() > 1 ? 2 : 1;
   const bool show_progress = !args.quiet && ::isatty(STDERR_FILENO);
   if (show_progress)
     args.options.progress = [last = std::string()](const std::string &phase, std::size_t done,
@@ -397,28 +440,34 @@ main(int argc, char **argv)
   args.options.regions.insert(args.options.regions.begin(), surface.regions.begin(), surface.regions.end());
   const double reading = seconds_since(start);
   const Clock::time_point validation_start = Clock::now();
-  const intact::SurfaceValidation validation = intact::validate_surface(surface, 20, false);
+  intact::SurfaceValidation validation = intact::prepare_surface(surface);
   const double validating = seconds_since(validation_start);
-  if (!args.quiet)
-    for (const auto &w : validation.warnings)
-      std::cerr << "intact-mesh: warning: " << w.message << "\n";
   if (!validation.valid())
-    return report_invalid(args.input, validation, intact::find_crossing_triangles(surface));
+    return report_invalid(args.input, validation, {});
   intact::BoundaryRecovery result;
-  intact::SurfaceValidation crossing;
+  intact::SurfaceValidation checks, crossing;
+  const auto report_checks = [&] {
+    intact::append_problems(validation, checks);
+    if (show_progress)
+      std::fprintf(stderr, "\r%-60s\r", "");
+    if (!args.quiet)
+      for (const auto &w : validation.warnings)
+        std::cerr << "intact-mesh: warning: " << w.message << "\n";
+    return validation.valid() && crossing.valid() ? 0 : report_invalid(args.input, validation, crossing);
+  };
   try
     {
-      result = recover_while_checking_crossings(surface, args.options, crossing);
+      result = recover_while_checking(surface, args.options, checks, crossing);
     }
   catch (const intact::Error &e)
     {
-      if (!crossing.valid()) // the crossings explain it better
-        return report_invalid(args.input, crossing, {});
+      if (const int code = report_checks(); code != 0) // the checks explain it better
+        return code;
       std::cerr << "\nintact-mesh: invalid input '" << args.input << "': " << e.what() << "\n";
       return 2;
     }
-  if (!crossing.valid())
-    return report_invalid(args.input, crossing, {});
+  if (const int code = report_checks(); code != 0)
+    return code;
   intact::MeshRefinementReport refinement;
   if (result.report.success && args.refine)
     {
@@ -450,21 +499,28 @@ main(int argc, char **argv)
       result.report.points = result.mesh.points.size();
       result.report.interior_points = result.report.points - surface.points.size();
     }
-  // The quality is for the summary, the report and the plot only.
+  // The quality is for the summary, the report and the plot only.  It is
+  // measured on the second core while the mesh is written.
   const bool need_quality = !args.quiet || !args.stats.empty() || !args.plot.empty();
-  const intact::QualityStatistics quality =
-    need_quality ? intact::measure_quality(result.mesh.points, result.mesh.tets) : intact::QualityStatistics{};
-  {
-    // The tool's phases around the library's: its total is the whole run.
-    auto &seconds = result.report.seconds;
-    seconds["reading"] = reading;
-    seconds["input validation"] = validating;
-    seconds["total"] = seconds_since(start);
-  }
+  std::future<intact::QualityStatistics> measured;
+  if (need_quality)
+    measured = std::async(args.options.threads > 1 ? std::launch::async : std::launch::deferred,
+                          [&mesh = result.mesh] { return intact::measure_quality(mesh.points, mesh.tets); });
   if (show_progress)
     std::fprintf(stderr, "\r%-60s\r", "");
+  intact::QualityStatistics quality;
   try
     {
+      if (result.report.success)
+        intact::write_volume_mesh(args.output, result.mesh, surface);
+      if (need_quality)
+        quality = measured.get();
+      // The tool's phases around the library's: its total is the whole
+      // run, the mesh file written.
+      auto &seconds = result.report.seconds;
+      seconds["reading"] = reading;
+      seconds["input validation"] = validating;
+      seconds["total"] = seconds_since(start);
       if (!args.stats.empty())
         intact::write_atomically(args.stats, [&](std::ostream &o) {
           std::string json = result.report.to_json();
@@ -485,12 +541,8 @@ main(int argc, char **argv)
             << "  \"optimization_polish_flips\": " << refinement.optimization.polish_flips << ",\n"
             << quality.json_fields() << "\n}\n";
         });
-      if (result.report.success)
-        {
-          intact::write_volume_mesh(args.output, result.mesh, surface);
-          if (!args.plot.empty())
-            intact::write_quality_plot(args.plot, quality, args.input);
-        }
+      if (result.report.success && !args.plot.empty())
+        intact::write_quality_plot(args.plot, quality, args.input);
     }
   catch (const std::exception &e)
     {

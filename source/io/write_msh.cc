@@ -8,30 +8,51 @@
 #include <charconv>
 #include <tuple>
 #include <map>
-#include <unordered_map>
 
 namespace intact
 {
   namespace
   {
-    /// Per input triangle: the regions of the tets on its two sides (0 = none).
+    /**
+     * Per input triangle: the regions of the tets on its two sides (0 =
+     * none).  The triangles are indexed by their smallest vertex in sorted
+     * runs, so that each face of each tet is a short scan; a hash map of
+     * the triangles was a quarter of writing hammer.obj's mesh (perf).
+     */
     std::vector<std::array<int, 2>>
     triangle_sides(const VolumeMesh &volume, const SurfaceMesh &surface)
     {
-      std::unordered_map<FaceKey, std::uint32_t, FaceKeyHash> index;
-      for (std::uint32_t k = 0; k < surface.triangles.size(); ++k)
+      const std::size_t n = surface.points.size(), m = surface.triangles.size();
+      std::vector<FaceKey> key(m);
+      std::vector<std::uint32_t> start(n + 1, 0), by_vertex(m);
+      for (std::uint32_t k = 0; k < m; ++k)
         {
           const auto &t = surface.triangles[k];
-          index[make_face_key(t[0], t[1], t[2])] = k;
+          key[k] = make_face_key(t[0], t[1], t[2]);
+          ++start[key[k][0] + 1];
         }
-      std::vector<std::array<int, 2>> sides(surface.triangles.size(), {0, 0});
+      for (std::size_t v = 0; v < n; ++v)
+        start[v + 1] += start[v];
+      {
+        std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+        for (std::uint32_t k = 0; k < m; ++k)
+          by_vertex[next[key[k][0]]++] = k; // ascending k within each run
+      }
+      std::vector<std::array<int, 2>> sides(m, {0, 0});
       for (std::size_t i = 0; i < volume.tets.size(); ++i)
         for (const auto &fv : tet_numbering::face_vertex)
           {
             const auto &t = volume.tets[i];
-            const auto it = index.find(make_face_key(t[fv[0]], t[fv[1]], t[fv[2]]));
-            if (it != index.end())
-              sides[it->second][sides[it->second][0] != 0] = volume.regions[i];
+            const FaceKey f = make_face_key(t[fv[0]], t[fv[1]], t[fv[2]]);
+            if (f[2] >= n)
+              continue; // an interior point: on no input triangle
+            // The last copy of a repeated triangle, as a map would keep it.
+            std::uint32_t found = std::uint32_t(m);
+            for (std::uint32_t j = start[f[0]]; j < start[f[0] + 1]; ++j)
+              if (key[by_vertex[j]] == f)
+                found = by_vertex[j];
+            if (found < m)
+              sides[found][sides[found][0] != 0] = volume.regions[i];
           }
       return sides;
     }

@@ -37,6 +37,7 @@ add_library(intact_objects OBJECT
   recovery/remove_vertex_by_flips.cc
   recovery/remove_edge_recursively.cc
   recovery/find_missing_constraints.cc
+  recovery/triangle_index.cc
   recovery/recover_edge_by_flips.cc
   recovery/recover_edge_by_volume_point.cc
   recovery/recover_face_by_flips.cc

@@ -3,6 +3,7 @@
 #include <intact/io/write_msh.h>
 #include <intact/io/write_vtu.h>
 #include <intact/recovery/boundary_constraints.h>
+#include <intact/recovery/triangle_index.h>
 
 #include <algorithm>
 #include <charconv>
@@ -15,44 +16,20 @@ namespace intact
   {
     /**
      * Per input triangle: the regions of the tets on its two sides (0 =
-     * none).  The triangles are indexed by their smallest vertex in sorted
-     * runs, so that each face of each tet is a short scan; a hash map of
+     * none).  A TriangleIndex finds each face of each tet; a hash map of
      * the triangles was a quarter of writing hammer.obj's mesh (perf).
      */
     std::vector<std::array<int, 2>>
     triangle_sides(const VolumeMesh &volume, const SurfaceMesh &surface)
     {
-      const std::size_t n = surface.points.size(), m = surface.triangles.size();
-      std::vector<FaceKey> key(m);
-      std::vector<std::uint32_t> start(n + 1, 0), by_vertex(m);
-      for (std::uint32_t k = 0; k < m; ++k)
-        {
-          const auto &t = surface.triangles[k];
-          key[k] = make_face_key(t[0], t[1], t[2]);
-          ++start[key[k][0] + 1];
-        }
-      for (std::size_t v = 0; v < n; ++v)
-        start[v + 1] += start[v];
-      {
-        std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
-        for (std::uint32_t k = 0; k < m; ++k)
-          by_vertex[next[key[k][0]]++] = k; // ascending k within each run
-      }
-      std::vector<std::array<int, 2>> sides(m, {0, 0});
+      const TriangleIndex index(surface);
+      std::vector<std::array<int, 2>> sides(surface.triangles.size(), {0, 0});
       for (std::size_t i = 0; i < volume.tets.size(); ++i)
         for (const auto &fv : tet_numbering::face_vertex)
           {
             const auto &t = volume.tets[i];
-            const FaceKey f = make_face_key(t[fv[0]], t[fv[1]], t[fv[2]]);
-            if (f[2] >= n)
-              continue; // an interior point: on no input triangle
-            // The last copy of a repeated triangle, as a map would keep it.
-            std::uint32_t found = std::uint32_t(m);
-            for (std::uint32_t j = start[f[0]]; j < start[f[0] + 1]; ++j)
-              if (key[by_vertex[j]] == f)
-                found = by_vertex[j];
-            if (found < m)
-              sides[found][sides[found][0] != 0] = volume.regions[i];
+            if (const std::int64_t k = index.find(make_face_key(t[fv[0]], t[fv[1]], t[fv[2]])); k >= 0)
+              sides[k][sides[k][0] != 0] = volume.regions[i];
           }
       return sides;
     }

@@ -1,6 +1,7 @@
 #include <intact/mesh/constraints.h>
 #include <intact/recovery/boundary_constraints.h>
 #include <intact/recovery/find_missing_constraints.h>
+#include <intact/recovery/triangle_index.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -17,53 +18,33 @@ namespace intact
      */
     struct InputIndex
     {
-      std::vector<std::uint32_t> edge_start, face_start;
+      std::vector<std::uint32_t> edge_start;
       /// The input edges, sorted (smaller vertex first): the rows of edge_start.
       std::vector<std::array<VertexId, 2>> edge_list;
-      /// Per face: its two larger vertices and its triangle.
-      std::vector<std::array<VertexId, 2>> face_others;
-      std::vector<std::uint32_t> face_triangle;
+      TriangleIndex faces;
 
       /// With @p sorted_edges null, the edges are collected and sorted here.
       InputIndex(const SurfaceMesh &surface, const std::vector<std::array<VertexId, 2>> *sorted_edges)
+        : faces(surface)
       {
         const std::size_t n = surface.points.size();
         std::vector<std::array<VertexId, 2>> &edges = edge_list;
-        std::vector<std::pair<FaceKey, std::uint32_t>> faces;
-        faces.reserve(surface.triangles.size());
-        if (!sorted_edges)
-          edges.reserve(3 * surface.triangles.size());
-        for (std::uint32_t k = 0; k < surface.triangles.size(); ++k)
-          {
-            const auto &t = surface.triangles[k];
-            faces.emplace_back(make_face_key(t[0], t[1], t[2]), k);
-            for (unsigned int i = 0; i < 3 && !sorted_edges; ++i)
-              edges.push_back({std::min(t[i], t[(i + 1) % 3]), std::max(t[i], t[(i + 1) % 3])});
-          }
         if (sorted_edges)
           edges = *sorted_edges;
         else
           {
+            edges.reserve(3 * surface.triangles.size());
+            for (const auto &t : surface.triangles)
+              for (unsigned int i = 0; i < 3; ++i)
+                edges.push_back({std::min(t[i], t[(i + 1) % 3]), std::max(t[i], t[(i + 1) % 3])});
             std::sort(edges.begin(), edges.end());
             edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
           }
-        // A repeated triangle maps to its first copy, as before.
-        std::stable_sort(faces.begin(), faces.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
         edge_start.assign(n + 1, 0);
         for (const auto &e : edges)
           ++edge_start[e[0] + 1];
         for (std::size_t v = 0; v < n; ++v)
           edge_start[v + 1] += edge_start[v];
-        face_start.assign(n + 1, 0);
-        for (const auto &f : faces)
-          ++face_start[f.first[0] + 1];
-        for (std::size_t v = 0; v < n; ++v)
-          face_start[v + 1] += face_start[v];
-        for (const auto &f : faces)
-          {
-            face_others.push_back({f.first[1], f.first[2]});
-            face_triangle.push_back(f.second);
-          }
       }
 
       /// The index of input edge a-b in edge_list, or -1.
@@ -84,12 +65,7 @@ namespace intact
       std::int64_t
       face(const FaceKey &k) const
       {
-        if (k[2] >= face_start.size() - 1)
-          return -1;
-        for (std::uint32_t i = face_start[k[0]]; i < face_start[k[0] + 1]; ++i)
-          if (face_others[i][0] == k[1] && face_others[i][1] == k[2])
-            return face_triangle[i];
-        return -1;
+        return faces.find(k);
       }
     };
 

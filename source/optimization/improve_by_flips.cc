@@ -22,7 +22,7 @@ namespace intact
     }
 
     bool
-    try_edge_removals(TetMesh &mesh, const TetId t, EdgeRing &ring, PoorTetCache *cache)
+    try_edge_removals(TetMesh &mesh, const TetId t, EdgeRing &ring, PoorTetCache *cache, std::vector<TetId> *made)
     {
       for (unsigned int e = 0; e < 6; ++e)
         {
@@ -40,6 +40,8 @@ namespace intact
               if (cache)
                 for (const TetId u : r.tets)
                   cache->forget(u);
+              if (made)
+                *made = r.tets;
               return true;
             }
         }
@@ -48,7 +50,7 @@ namespace intact
 
     /// The 2-3 flip of face @p f of @p t if its three tets beat the two.
     bool
-    try_flip_23(TetMesh &mesh, const TetId t, const unsigned int f, PoorTetCache *cache)
+    try_flip_23(TetMesh &mesh, const TetId t, const unsigned int f, PoorTetCache *cache, std::vector<TetId> *made)
     {
       const FaceRef r = make_face(t, f);
       const TetId u = tet_of(mesh.neighbor(t, f));
@@ -73,9 +75,22 @@ namespace intact
       if (cache)
         for (const TetId w : flipped.tets)
           cache->forget(w);
+      if (made)
+        made->assign(flipped.tets.begin(), flipped.tets.end());
       return true;
     }
   } // namespace
+
+  TetFlip
+  improve_tet_by_flips(TetMesh &mesh, const TetId t, EdgeRing &ring, PoorTetCache *cache, std::vector<TetId> *made)
+  {
+    if (try_edge_removals(mesh, t, ring, cache, made))
+      return TetFlip::edge_removal;
+    for (unsigned int f = 0; f < 4; ++f)
+      if (try_flip_23(mesh, t, f, cache, made))
+        return TetFlip::flip_23;
+    return TetFlip::none;
+  }
 
   FlipImprovement
   improve_by_flips(TetMesh &mesh, const double dihedral_bound, const std::vector<char> *active, PoorTetCache *cache)
@@ -93,17 +108,9 @@ namespace intact
         if (mesh.is_deleted(t) || mesh.is_ghost(t) || (active && !has_touched_vertex(mesh, t, *active)) ||
             !poor(t))
           continue;
-        if (try_edge_removals(mesh, t, ring, cache))
-          {
-            ++done.edge_removals;
-            continue;
-          }
-        for (unsigned int f = 0; f < 4; ++f)
-          if (try_flip_23(mesh, t, f, cache))
-            {
-              ++done.flips_23;
-              break;
-            }
+        const TetFlip flip = improve_tet_by_flips(mesh, t, ring, cache);
+        done.edge_removals += flip == TetFlip::edge_removal;
+        done.flips_23 += flip == TetFlip::flip_23;
       }
     return done;
   }

@@ -6,6 +6,7 @@
  */
 #pragma once
 
+#include <intact/mesh/edge_ring.h>
 #include <intact/mesh/tet_mesh.h>
 #include <intact/optimization/poor_tet_cache.h>
 
@@ -18,6 +19,19 @@ namespace intact
   {
     std::size_t edge_removals = 0, flips_23 = 0;
   };
+
+  enum class TetFlip { none, edge_removal, flip_23 };
+
+  /**
+   * The flip improve_by_flips() makes for the poor tet @p t: the removal of
+   * one of its unconstrained edges whose ring's best triangulation beats
+   * the ring's worst dihedral angle, else the 2-3 flip of one of its
+   * unconstrained faces whose three tets beat the two.  @p made, if given,
+   * gets the new tets.  @p ring is scratch.
+   */
+  TetFlip
+  improve_tet_by_flips(TetMesh &mesh, TetId t, EdgeRing &ring, PoorTetCache *cache = nullptr,
+                       std::vector<TetId> *made = nullptr);
 
   /**
    * One sweep, in slot order, over the real tets whose smallest dihedral

@@ -59,6 +59,13 @@ intact_test(test_steiner_suppression)
 intact_test(test_recover_boundary)
 target_compile_definitions(test_recover_boundary PRIVATE INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}" INTACT_MESHES_DIR="${PROJECT_SOURCE_DIR}/meshes")
 
+# The optimisation's worst angle, round by round, on corpus models.
+add_executable(test_corpus_optimization test_corpus_optimization.cc)
+target_link_libraries(test_corpus_optimization PRIVATE intact Boost::unit_test_framework)
+target_compile_definitions(test_corpus_optimization PRIVATE BOOST_TEST_DYN_LINK INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")
+add_test(NAME test_corpus_optimization COMMAND test_corpus_optimization --color_output=no --log_level=message)
+set_tests_properties(test_corpus_optimization PROPERTIES LABELS "corpus")
+
 add_executable(test_corpus_recovery test_corpus_recovery.cc)
 target_link_libraries(test_corpus_recovery PRIVATE intact Boost::unit_test_framework)
 target_compile_definitions(test_corpus_recovery PRIVATE BOOST_TEST_DYN_LINK INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")

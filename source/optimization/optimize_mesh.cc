@@ -8,6 +8,7 @@
 #include <intact/optimization/smooth_vertex.h>
 #include <intact/recovery/collapse_point.h>
 #include <intact/recovery/relocate_suppressed.h>
+#include <intact/relocation/star.h>
 
 #include "base/assert.h"
 #include "optimization/tet_angle.h"
@@ -89,14 +90,52 @@ namespace intact
     }
 
     /**
+     * collapse_point() of the free vertex @p v when the cone beats its
+     * star's worst gamma-quality and has no dihedral angle sharper than the
+     * star's sharpest; else the mesh is left as it was.  The gamma test
+     * alone let a collapse lower the mesh's worst angle (spool.off: 2.145
+     * to 1.814 degrees in the fourth round, doc/quality.md, session 18);
+     * every other step of the optimisation judges by the worst angle.
+     */
+    bool
+    collapse_if_no_sharper(TetMesh &mesh, const VertexId v, std::vector<TetId> &scratch)
+    {
+      // A free vertex is on no ghost: the ghosts' faces are input triangles.
+      const StarBoundary star = star_boundary(mesh, v, scratch);
+      const Point3 here = mesh.point(v);
+      const double floor = min_dihedral(star, here);
+      mesh.begin_journal();
+      const Collapse c = collapse_point(mesh, v, 0, min_quality(star, here));
+      if (!c.done)
+        {
+          mesh.end_journal(); // nothing changed
+          return false;
+        }
+      // The new tets: the cone from the vertex collapsed onto over the
+      // faces of the star that do not hold it.
+      const Point3 &apex = mesh.point(c.onto);
+      double sharpest = 180;
+      for (const Triangle3 &f : star.faces)
+        if (f[0] != apex && f[1] != apex && f[2] != apex)
+          sharpest = std::min(sharpest, min_dihedral_angle(f[0], f[1], f[2], apex));
+      if (sharpest >= floor)
+        {
+          mesh.end_journal();
+          return true;
+        }
+      mesh.rollback();
+      return false;
+    }
+
+    /**
      * A free point still in a sliver after smoothing is trapped (its star
      * has no better position): it leaves, if the cone that fills its star
-     * from a neighbour is better than the star.  Not the points refinement
-     * placed for a size: beside big boundary faces they are poor by
-     * necessity (tests/test_refinement.cc).  A point that cannot leave is
-     * moved into its star grown by a layer or two, re-meshed as its cone
-     * (relocate_in_cavity()).  Only points set in @p active; counts the
-     * points collapsed and moved.
+     * from a neighbour is better than the star (collapse_if_no_sharper()).
+     * Not the points refinement placed for a size: beside big boundary
+     * faces they are poor by necessity (tests/test_refinement.cc).  A point
+     * that cannot leave is moved into its star grown by a layer or two,
+     * re-meshed as its cone (relocate_in_cavity()).  Only points set in
+     * @p active; counts the points collapsed and moved.
      */
     std::array<std::size_t, 2>
     collapse_trapped_points(DomainMesh &domain, const OptimizationOptions &options, const std::vector<char> &active,
@@ -107,15 +146,11 @@ namespace intact
         {
           if (domain.mesh.vertex_tet(v) == invalid_tet)
             continue;
-          if (v < domain.n_recovered || options.collapse_refinement_points)
+          if ((v < domain.n_recovered || options.collapse_refinement_points) &&
+              collapse_if_no_sharper(domain.mesh, v, scratch))
             {
-              // A free vertex is on no ghost: the ghosts' faces are input triangles.
-              const double worst = min_quality(star_boundary(domain.mesh, v, scratch), domain.mesh.point(v));
-              if (collapse_point(domain.mesh, v, 0, worst).done)
-                {
-                  ++done[0];
-                  continue;
-                }
+              ++done[0];
+              continue;
             }
           done[1] += relocate_in_cavity(domain.mesh, v, solver, scratch) ? 1 : 0;
         }
@@ -166,8 +201,18 @@ namespace intact
       *seconds[step] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return done;
     };
-    for (unsigned int round = 0; round < options.rounds; ++round)
+    double worst = 0;
+    for (unsigned int round = 0; round < options.rounds + options.extra_rounds; ++round)
       {
+        if (round + 1 >= options.rounds)
+          {
+            // Past the regular rounds only while the round before raised
+            // the worst angle: helmet.off still gained in a fifth round.
+            const double now = internal::mesh_worst_min_dihedral(domain.mesh);
+            if (round >= options.rounds && !(now > worst))
+              break;
+            worst = now;
+          }
         ++report.rounds;
         FlipImprovement flips;
         run(flip_step, [&](const std::vector<char> &active) {

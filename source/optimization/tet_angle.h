@@ -35,6 +35,17 @@ namespace intact::internal
     return dihedral_degrees(largest);
   }
 
+  /// The smallest dihedral angle (degrees) of the real tets of @p mesh; 180 for none.
+  inline double
+  mesh_worst_min_dihedral(const TetMesh &mesh)
+  {
+    double largest = -1;
+    for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+      if (!mesh.is_deleted(t) && !mesh.is_ghost(t))
+        largest = std::max(largest, tet_min_dihedral_cosine(mesh, t));
+    return dihedral_degrees(largest);
+  }
+
   /// Has tet @p t a dihedral angle below the angle of cosine @p cos_bound (has_dihedral_below())?
   inline bool
   tet_dihedral_below(const TetMesh &mesh, const TetId t, const double cos_bound)

@@ -30,6 +30,9 @@ namespace intact
     bool collapse_refinement_points = true;
     /// Rounds of (flips, smoothing); a round that changes nothing ends early.
     unsigned int rounds = 4;
+    /// Rounds past @c rounds, each only while the round before raised the
+    /// mesh's worst dihedral angle.
+    unsigned int extra_rounds = 4;
     /// A last sweep of 3-2 and 4-4 flips for the mean gamma (polish_by_flips()).
     bool polish = true;
   };

@@ -68,6 +68,8 @@ add_library(intact_objects OBJECT
   optimization/insert_in_cavity.cc
   optimization/relocate_in_cavity.cc
   optimization/mesh_changes.cc
+  optimization/climb_vertex.cc
+  optimization/raise_worst_tets.cc
   optimization/optimize_mesh.cc
   refinement/refine_mesh.cc
   remesh/remesh_state.cc

@@ -41,6 +41,7 @@ intact_test(test_validate_surface)
 intact_test(test_quality)
 intact_test(test_refinement)
 intact_test(test_insert_in_cavity)
+intact_test(test_worst_tets)
 intact_test(test_mesh_changes)
 # Tests read the shared corpus in place (never copied into the repository).
 get_filename_component(INTACT_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" ABSOLUTE)

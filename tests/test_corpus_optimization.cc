@@ -4,7 +4,8 @@
 // session 19 the collapse of trapped points judged by gamma alone, and
 // spool.off's worst angle fell from 2.145 to 1.814 degrees in round 4
 // (doc/quality.md).  On corpus models whose meshes have trapped points;
-// the whole optimisation, its extra rounds included, must end at least as high as the plain rounds, with the
+// the whole optimisation, its extra rounds and its last step on the worst
+// tets included, must end at least as high as the plain rounds, with the
 // boundary intact.
 #define BOOST_TEST_MODULE corpus_optimization
 #include <intact/geometry/mesh_quality.h>
@@ -25,7 +26,7 @@ namespace
 {
   const std::vector<std::string> models = {"cgal/spool.off", "cgal/helmet.off", "cgal/part.off", "cgal/dragknob.off"};
 
-  /// The mesh's worst dihedral angle after refinement and @p rounds plain rounds (no extra rounds).
+  /// The mesh's worst dihedral angle after refinement and @p rounds plain rounds (no extra rounds, no last step).
   double
   worst_after_rounds(const SurfaceMesh &s, const VolumeMesh &recovered, const unsigned int rounds)
   {
@@ -34,6 +35,7 @@ namespace
     o.refinement.radius_edge_bound = 1.4;
     o.optimization.rounds = rounds;
     o.optimization.extra_rounds = 0;
+    o.optimization.worst_tet_changes = 0;
     o.optimization.polish = false;
     refine_mesh(s, m, o);
     return measure_quality(m.points, m.tets).dihedral_min;
@@ -62,7 +64,8 @@ BOOST_DATA_TEST_CASE(each_round_keeps_or_raises_the_worst_angle, boost::unit_tes
   const MeshRefinementReport report = refine_mesh(s, m, o);
   const double full = measure_quality(m.points, m.tets).dihedral_min;
   BOOST_TEST_MESSAGE(model << ": worst angle after 1 to 6 rounds" << angles.str() << "; with everything " << full
-                           << " (" << report.optimization.rounds << " rounds)");
+                           << " (" << report.optimization.rounds << " rounds, " << report.optimization.worst_climbed
+                           << " climbs, " << report.optimization.worst_inserted << " points at the end)");
   BOOST_TEST(full >= worst_after_rounds(s, r.mesh, 4));
   testing::check_recovered_mesh(s, m);
 }

@@ -493,6 +493,7 @@ main(int argc, char **argv)
       seconds["optimization: insertion"] = o.seconds_insertion;
       seconds["optimization: smoothing"] = o.seconds_smoothing;
       seconds["optimization: collapse"] = o.seconds_collapse;
+      seconds["optimization: worst tets"] = o.seconds_worst;
       seconds["optimization: polish"] = o.seconds_polish;
       seconds["total"] += refinement.seconds_refinement + refinement.seconds_optimization;
       result.report.tets = result.mesh.tets.size();
@@ -538,6 +539,10 @@ main(int argc, char **argv)
             << "  \"optimization_insertions\": " << refinement.optimization.inserted << ",\n"
             << "  \"optimization_collapsed\": " << refinement.optimization.collapsed << ",\n"
             << "  \"optimization_cavity_relocations\": " << refinement.optimization.relocated_in_cavity << ",\n"
+            << "  \"optimization_rounds\": " << refinement.optimization.rounds << ",\n"
+            << "  \"optimization_worst_tet_moves\": " << refinement.optimization.worst_climbed << ",\n"
+            << "  \"optimization_worst_tet_flips\": " << refinement.optimization.worst_flipped << ",\n"
+            << "  \"optimization_worst_tet_insertions\": " << refinement.optimization.worst_inserted << ",\n"
             << "  \"optimization_polish_flips\": " << refinement.optimization.polish_flips << ",\n"
             << quality.json_fields() << "\n}\n";
         });

@@ -4,6 +4,7 @@
 #include <intact/optimization/mesh_changes.h>
 #include <intact/optimization/optimize_mesh.h>
 #include <intact/optimization/polish_by_flips.h>
+#include <intact/optimization/raise_worst_tets.h>
 #include <intact/optimization/relocate_in_cavity.h>
 #include <intact/optimization/smooth_vertex.h>
 #include <intact/recovery/collapse_point.h>
@@ -244,6 +245,15 @@ namespace intact
         moved += collapsed;
         if (moved == 0 && inserted == 0 && flips.edge_removals == 0 && flips.flips_23 == 0)
           break;
+      }
+    if (options.worst_tet_changes > 0)
+      {
+        const auto start = std::chrono::steady_clock::now();
+        const WorstTetsReport w = raise_worst_tets(domain, options.dihedral_bound, solver, options.worst_tet_changes);
+        report.worst_climbed = w.climbed;
+        report.worst_flipped = w.flipped;
+        report.worst_inserted = w.inserted;
+        report.seconds_worst = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       }
     if (options.polish)
       {

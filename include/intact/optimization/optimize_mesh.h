@@ -33,6 +33,9 @@ namespace intact
     /// Rounds past @c rounds, each only while the round before raised the
     /// mesh's worst dihedral angle.
     unsigned int extra_rounds = 4;
+    /// After the rounds, the worst tet made better one at a time, at most
+    /// this many changes (raise_worst_tets()); 0 turns it off.
+    std::size_t worst_tet_changes = 1000;
     /// A last sweep of 3-2 and 4-4 flips for the mean gamma (polish_by_flips()).
     bool polish = true;
   };
@@ -46,24 +49,31 @@ namespace intact
     std::size_t collapsed = 0;
     /// Free vertices moved into a grown cavity instead (relocate_in_cavity()).
     std::size_t relocated_in_cavity = 0;
+    /// Vertices moved, flips and points put in by raise_worst_tets().
+    std::size_t worst_climbed = 0, worst_flipped = 0, worst_inserted = 0;
     /// Flips of the last sweep for the mean gamma (polish_by_flips()).
     std::size_t polish_flips = 0;
     /// Wall seconds spent in each step over all rounds: flips, insertion,
     /// smoothing, collapse and relocation, and the last polish.  They show
     /// where a model's optimisation time goes (doc/quality.md).
     double seconds_flips = 0, seconds_insertion = 0, seconds_smoothing = 0, seconds_collapse = 0,
-           seconds_polish = 0;
+           seconds_worst = 0, seconds_polish = 0;
   };
 
   /**
    * Alternates improve_by_flips(), remove_by_insertion() on the tets below
    * the bound with four fixed vertices (below insertion_bound_free_vertex
-   * with three), and smooth_vertex() on every
-   * free vertex (id >= n_fixed) of a tet below the bound, in id order;
-   * a recovery point still in a tet below collapse_bound then collapses
-   * onto a neighbour if that raises its star's worst gamma-quality.  The boundary
-   * is untouched: input vertices never move and constrained faces are
-   * never flipped.
+   * with three), and smooth_vertex() on every free vertex (id >= n_fixed)
+   * of a tet below the bound, in id order; a recovery point still in a tet
+   * below collapse_bound then collapses onto a neighbour if that raises its
+   * star's worst gamma-quality and leaves no sharper dihedral angle than
+   * the star had.  After the rounds (and the extra ones, while the worst
+   * angle rises), raise_worst_tets() works on the worst tet alone, then
+   * polish_by_flips() on the mean gamma.  Every step judges its change by
+   * the worst dihedral angle of what it replaces, so the mesh's worst angle
+   * never falls (tests/test_corpus_optimization.cc).  The boundary is
+   * untouched: input vertices never move and constrained faces are never
+   * flipped.
    */
   OptimizationReport
   optimize_mesh(DomainMesh &domain, const OptimizationOptions &options = {});

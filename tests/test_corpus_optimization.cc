@@ -58,14 +58,20 @@ BOOST_DATA_TEST_CASE(each_round_keeps_or_raises_the_worst_angle, boost::unit_tes
                                           << rounds - 1 << " gave " << previous);
       previous = worst;
     }
-  VolumeMesh m = r.mesh;
-  MeshRefinementOptions o;
-  o.refinement.radius_edge_bound = 1.4;
-  const MeshRefinementReport report = refine_mesh(s, m, o);
-  const double full = measure_quality(m.points, m.tets).dihedral_min;
-  BOOST_TEST_MESSAGE(model << ": worst angle after 1 to 6 rounds" << angles.str() << "; with everything " << full
-                           << " (" << report.optimization.rounds << " rounds, " << report.optimization.worst_climbed
-                           << " climbs, " << report.optimization.worst_inserted << " points at the end)");
-  BOOST_TEST(full >= worst_after_rounds(s, r.mesh, 4));
-  testing::check_recovered_mesh(s, m);
+  // The defaults, and two extra rounds while the worst angle rises.
+  for (const unsigned int extra : {0u, 2u})
+    {
+      VolumeMesh m = r.mesh;
+      MeshRefinementOptions o;
+      o.refinement.radius_edge_bound = 1.4;
+      o.optimization.extra_rounds = extra;
+      const MeshRefinementReport report = refine_mesh(s, m, o);
+      const double full = measure_quality(m.points, m.tets).dihedral_min;
+      BOOST_TEST_MESSAGE(model << ": worst angle after 1 to 6 rounds" << angles.str() << "; with everything and "
+                               << extra << " extra rounds " << full << " (" << report.optimization.rounds
+                               << " rounds, " << report.optimization.worst_climbed << " climbs, "
+                               << report.optimization.worst_inserted << " points at the end)");
+      BOOST_TEST(full >= worst_after_rounds(s, r.mesh, 4));
+      testing::check_recovered_mesh(s, m);
+    }
 }

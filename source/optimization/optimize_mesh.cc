@@ -205,7 +205,7 @@ namespace intact
     double worst = 0;
     for (unsigned int round = 0; round < options.rounds + options.extra_rounds; ++round)
       {
-        if (round + 1 >= options.rounds)
+        if (options.extra_rounds > 0 && round + 1 >= options.rounds)
           {
             // Past the regular rounds only while the round before raised
             // the worst angle: helmet.off still gained in a fifth round.

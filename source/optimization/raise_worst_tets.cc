@@ -4,6 +4,7 @@
 #include <intact/optimization/insert_in_cavity.h>
 #include <intact/optimization/raise_worst_tets.h>
 
+#include "base/assert.h"
 #include "optimization/tet_angle.h"
 
 #include <array>
@@ -123,6 +124,8 @@ namespace intact
             break;
           }
         ++changes;
+        Assert(internal::worst_min_dihedral(mesh, changed) > dihedral_degrees(std::get<0>(top)),
+               dealii::ExcMessage("a change of raise_worst_tets() must raise the worst angle of what it touches"));
         for (const TetId t : changed)
           if (!mesh.is_ghost(t))
             if (const auto e = entry_if_poor(mesh, t, cos_bound))

@@ -3,8 +3,11 @@
 #include <intact/optimization/climb_vertex.h>
 #include <intact/relocation/star.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 namespace intact
 {
@@ -67,8 +70,8 @@ namespace intact
       return gradients;
     }
 
-    /// The point of least norm on the affine hull of @p g[i] for i in @p subset (1 to 3 of them), if
-    /// its weights are all positive.
+    /// The point of least norm on the affine hull of @p g[i] for i in the first @p n of @p subset (1 to
+    /// 3), if it lies in their convex hull (no negative weight).
     std::optional<Vec3>
     affine_min_norm(const std::vector<Vec3> &g, const std::array<std::size_t, 3> &subset, const unsigned int n)
     {
@@ -99,8 +102,8 @@ namespace intact
           s = (bu * ww - bw * uw) / det;
           t = (bw * uu - bu * uw) / det;
         }
-      if (!(s > 0 && t >= 0 && s + t < 1) && !(n == 3 && t > 0 && s >= 0 && s + t < 1))
-        return std::nullopt;
+      if (!(s >= 0 && t >= 0 && s + t <= 1))
+        return std::nullopt; // outside the hull of the subset
       return Vec3{g0[0] + s * u[0] + t * w[0], g0[1] + s * u[1] + t * w[1], g0[2] + s * u[2] + t * w[2]};
     }
 

@@ -1,7 +1,8 @@
 #include <intact/geometry/quality.h>
-#include <intact/mesh/vertex_star.h>
 #include <intact/optimization/climb_vertex.h>
 #include <intact/relocation/star.h>
+
+#include "optimization/interior_star.h"
 
 #include <algorithm>
 #include <array>
@@ -244,18 +245,10 @@ namespace intact
   bool
   climb_vertex(TetMesh &mesh, const VertexId v, std::vector<TetId> &scratch, const unsigned int max_steps)
   {
-    scratch.clear();
-    collect_vertex_star(mesh, v, scratch);
-    StarBoundary star;
-    star.faces.reserve(scratch.size());
-    for (const TetId t : scratch)
-      {
-        if (mesh.is_ghost(t))
-          return false;
-        const auto &fv = tet_numbering::face_vertex[mesh.local_index(t, v)];
-        star.faces.push_back({mesh.point(mesh.vertex(t, fv[0])), mesh.point(mesh.vertex(t, fv[1])),
-                              mesh.point(mesh.vertex(t, fv[2]))});
-      }
+    const std::optional<StarBoundary> interior = internal::interior_star(mesh, v, scratch);
+    if (!interior)
+      return false;
+    const StarBoundary &star = *interior;
     const Point3 start = mesh.point(v);
     Point3 p = start;
     double worst = min_dihedral(star, p);

@@ -1,26 +1,19 @@
 #include <intact/geometry/quality.h>
-#include <intact/mesh/vertex_star.h>
 #include <intact/optimization/smooth_vertex.h>
 #include <intact/relocation/relocate_point.h>
 #include <intact/relocation/smart_laplacian.h>
+
+#include "optimization/interior_star.h"
 
 namespace intact
 {
   bool
   smooth_vertex(TetMesh &mesh, const VertexId v, std::vector<TetId> &scratch, FeasibleRegionSolver &solver)
   {
-    scratch.clear();
-    collect_vertex_star(mesh, v, scratch);
-    StarBoundary star;
-    star.faces.reserve(scratch.size());
-    for (const TetId t : scratch)
-      {
-        if (mesh.is_ghost(t))
-          return false;
-        const auto &fv = tet_numbering::face_vertex[mesh.local_index(t, v)];
-        star.faces.push_back({mesh.point(mesh.vertex(t, fv[0])), mesh.point(mesh.vertex(t, fv[1])),
-                              mesh.point(mesh.vertex(t, fv[2]))});
-      }
+    const std::optional<StarBoundary> interior = internal::interior_star(mesh, v, scratch);
+    if (!interior)
+      return false;
+    const StarBoundary &star = *interior;
     // Both tries are judged by the worst dihedral angle of the star, the
     // objective of the whole optimisation (gamma alone let a move trade a
     // needle for a sliver: hole.off went from 9.3 to 1.2 degrees).

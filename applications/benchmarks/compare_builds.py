@@ -6,7 +6,11 @@ quality benchmark's ratios against TetGen are compared across runs (the
 same build gave median ratios from 0.81 to 0.92 in one session).  This
 script runs the builds alternately on each model, keeps each build's
 fastest of N runs, and prints each model's time ratio to the first build,
-then the median of those ratios and the ratio of the summed times.
+then the median of those ratios and the ratio of the summed times.  Each
+run's wait blocks (bench_recovery_vs_tetgen.run()): until session 20 this
+script used subprocess.run(timeout=...), whose polling rounded every time
+up to its sleeps of up to 50 ms, so the smaller models' ratios were mostly
+the poll's.
 
 usage: compare_builds.py [--runs N] [--all] [--args "..."] INTACT_MESH_A INTACT_MESH_B [...]
 
@@ -16,13 +20,11 @@ arguments are those of the quality benchmark: --refine --quality 1.4.
 """
 import os
 import statistics
-import subprocess
 import sys
 import tempfile
-import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from bench_recovery_vs_tetgen import corpus_models  # noqa: E402
+from bench_recovery_vs_tetgen import corpus_models, run  # noqa: E402
 
 LARGE = ("boot", "hammer", "nefertiti", "cheese")
 
@@ -56,10 +58,8 @@ def main():
             best = {b: float("inf") for b in builds}
             for _ in range(runs):
                 for b in builds:
-                    start = time.perf_counter()
-                    subprocess.run([b, m, "-o", out, "-q"] + extra, stdout=subprocess.DEVNULL,
-                                   stderr=subprocess.DEVNULL, timeout=600)
-                    best[b] = min(best[b], time.perf_counter() - start)
+                    seconds, _ = run([b, m, "-o", out, "-q"] + extra, 600)
+                    best[b] = min(best[b], seconds)
             for b in builds:
                 times[b].append(best[b])
             print("%-28s %s  %s" % (os.path.basename(m), " ".join("%8.4f" % best[b] for b in builds),

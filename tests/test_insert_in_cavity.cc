@@ -221,6 +221,89 @@ BOOST_AUTO_TEST_CASE(a_trapped_vertex_moves_into_its_opened_star_or_nothing_chan
   BOOST_TEST(moved > 5);
 }
 
+namespace
+{
+  /// The worst dihedral angle of the tets (as vertex lists) in @p a that
+  /// are not in @p b or that hold @p v, which moved: what a relocation of
+  /// v replaced (a = before) or made (a = after).
+  double
+  worst_angle_of_changed(const std::vector<std::array<VertexId, 4>> &a, const std::vector<std::array<VertexId, 4>> &b,
+                         const VertexId v, const std::vector<Point3> &points)
+  {
+    const auto sorted = [](std::array<VertexId, 4> t) {
+      std::sort(t.begin(), t.end());
+      return t;
+    };
+    std::vector<std::array<VertexId, 4>> in_b;
+    for (const auto &t : b)
+      in_b.push_back(sorted(t));
+    std::sort(in_b.begin(), in_b.end());
+    double worst = 180;
+    for (const auto &t : a) // as stored: positively oriented
+      if (std::find(t.begin(), t.end(), v) != t.end() || !std::binary_search(in_b.begin(), in_b.end(), sorted(t)))
+        worst = std::min(worst, min_dihedral_angle(points[t[0]], points[t[1]], points[t[2]], points[t[3]]));
+    return worst;
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(a_relocation_with_a_climb_raises_what_it_remeshes_or_changes_nothing)
+{
+  // As above, with the climb of the last step (raise_worst_tets()): the
+  // vertex is put in the cavity whatever its first cone is worth and then
+  // climbs, so a refusal must take back a move as well.  Either every
+  // point and tet is as it was, or the new tets' worst angle beats that
+  // of the tets they replaced; and the climb must beat the relocation
+  // alone on some vertices (it moves some that it refuses, or ends higher).
+  DelaunayResult d = delaunay_tetrahedralize(testing::random_points(200, 21));
+  TetMesh &mesh = d.mesh;
+  FeasibleRegionSolver solver;
+  std::vector<TetId> star, scratch;
+  std::mt19937 g(23);
+  int moved = 0, refused = 0, higher_than_plain = 0;
+  for (int trial = 0; trial < 300; ++trial)
+    {
+      const VertexId v = g() % mesh.n_vertices();
+      star.clear();
+      collect_vertex_star(mesh, v, star);
+      if (std::any_of(star.begin(), star.end(), [&](TetId t) { return mesh.is_ghost(t); }))
+        continue; // a hull vertex
+      const VertexId w = mesh.vertex(star[0], (mesh.local_index(star[0], v) + 1) % 4);
+      const Point3 p = mesh.point(v), q = mesh.point(w);
+      const double push = trial % 3 == 0 ? 0.0 : 0.9; // some stars as Delaunay made them
+      mesh.set_point(v, {p[0] + push * (q[0] - p[0]), p[1] + push * (q[1] - p[1]), p[2] + push * (q[2] - p[2])});
+      if (!check_validity(mesh).valid())
+        {
+          mesh.set_point(v, p);
+          continue;
+        }
+      const auto before = tets_of(mesh);
+      const std::vector<Point3> points_before = mesh.points();
+      TetMesh plain = mesh;
+      const bool plain_moved = relocate_in_cavity(plain, v, solver, scratch);
+      if (!relocate_in_cavity(mesh, v, solver, scratch, true))
+        {
+          ++refused;
+          BOOST_REQUIRE((tets_of(mesh) == before));
+          BOOST_REQUIRE((mesh.points() == points_before));
+          continue;
+        }
+      ++moved;
+      const ValidityReport r = check_validity(mesh);
+      BOOST_REQUIRE_MESSAGE(r.valid(), r.summary());
+      const auto after = tets_of(mesh);
+      const double replaced = worst_angle_of_changed(before, after, v, points_before);
+      const double made = worst_angle_of_changed(after, before, v, mesh.points());
+      BOOST_REQUIRE_MESSAGE(made > replaced, "vertex " << v << ": " << replaced << " -> " << made << " degrees");
+      if (!plain_moved || made > worst_angle_of_changed(tets_of(plain), before, v, plain.points()))
+        ++higher_than_plain;
+    }
+  BOOST_TEST_MESSAGE("moved " << moved << " (" << higher_than_plain << " higher than without the climb), refused "
+                              << refused);
+  BOOST_TEST(moved > 5);
+  BOOST_TEST(higher_than_plain > 0);
+  BOOST_TEST(refused > 0); // the rollback is exercised
+}
+
 BOOST_AUTO_TEST_CASE(polish_raises_the_mean_gamma_and_keeps_the_worst_angle)
 {
   // A random Delaunay mesh has many poor tets that 3-2 and 4-4 flips can

@@ -543,6 +543,7 @@ main(int argc, char **argv)
             << "  \"optimization_worst_tet_moves\": " << refinement.optimization.worst_climbed << ",\n"
             << "  \"optimization_worst_tet_flips\": " << refinement.optimization.worst_flipped << ",\n"
             << "  \"optimization_worst_tet_insertions\": " << refinement.optimization.worst_inserted << ",\n"
+            << "  \"optimization_worst_tet_relocations\": " << refinement.optimization.worst_relocated << ",\n"
             << "  \"optimization_polish_flips\": " << refinement.optimization.polish_flips << ",\n"
             << quality.json_fields() << "\n}\n";
         });

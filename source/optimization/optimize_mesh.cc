@@ -253,6 +253,7 @@ namespace intact
         report.worst_climbed = w.climbed;
         report.worst_flipped = w.flipped;
         report.worst_inserted = w.inserted;
+        report.worst_relocated = w.relocated;
         report.seconds_worst = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       }
     if (options.polish)

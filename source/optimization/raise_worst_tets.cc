@@ -3,6 +3,7 @@
 #include <intact/optimization/improve_by_flips.h>
 #include <intact/optimization/insert_in_cavity.h>
 #include <intact/optimization/raise_worst_tets.h>
+#include <intact/optimization/relocate_in_cavity.h>
 
 #include "base/assert.h"
 #include "optimization/tet_angle.h"
@@ -63,7 +64,8 @@ namespace intact
 
     /**
      * One change that raises tet @p t: a free vertex climbs, else a flip,
-     * else a point goes in.  @p changed gets the tets made or moved.
+     * else a point goes in, else a free vertex moves to a larger cavity and
+     * climbs there.  @p changed gets the tets made or moved.
      */
     bool
     help_tet(DomainMesh &domain, const TetId t, FeasibleRegionSolver &solver, std::vector<TetId> &changed,
@@ -87,11 +89,20 @@ namespace intact
           return true;
         }
       const VertexId added = remove_by_insertion(mesh, t, solver, fixed == 4);
-      if (added == invalid_vertex)
-        return false;
-      ++report.inserted;
-      collect_star(mesh, added, changed);
-      return true;
+      if (added != invalid_vertex)
+        {
+          ++report.inserted;
+          collect_star(mesh, added, changed);
+          return true;
+        }
+      for (const VertexId u : v)
+        if (u >= domain.n_fixed && relocate_in_cavity(mesh, u, solver, changed, true))
+          {
+            ++report.relocated;
+            collect_star(mesh, u, changed);
+            return true;
+          }
+      return false;
     }
   } // namespace
 

@@ -1,4 +1,5 @@
 #include <intact/mesh/vertex_star.h>
+#include <intact/optimization/climb_vertex.h>
 #include <intact/optimization/insert_in_cavity.h>
 #include <intact/optimization/relocate_in_cavity.h>
 
@@ -7,14 +8,54 @@
 
 namespace intact
 {
-  bool
-  relocate_in_cavity(TetMesh &mesh, const VertexId v, FeasibleRegionSolver &solver, std::vector<TetId> &scratch)
+  namespace
   {
-    scratch.clear();
-    collect_vertex_star(mesh, v, scratch);
-    for (const TetId t : scratch)
-      if (mesh.is_ghost(t))
-        return false;
+    /// v's star, and false if it has a ghost: v is then on the boundary.
+    bool
+    star_without_ghost(TetMesh &mesh, const VertexId v, std::vector<TetId> &star)
+    {
+      star.clear();
+      collect_vertex_star(mesh, v, star);
+      for (const TetId t : star)
+        if (mesh.is_ghost(t))
+          return false;
+      return true;
+    }
+
+    /**
+     * @p v moved to @p p as the apex of @p cavity, then climbed; kept if its
+     * new star's worst dihedral angle beats @p worst, else taken back.
+     */
+    bool
+    move_and_climb(TetMesh &mesh, const std::vector<TetId> &cavity, const Point3 &p, const VertexId v,
+                   const double worst, std::vector<TetId> &scratch)
+    {
+      mesh.begin_journal();
+      if (insert_in_cavity(mesh, cavity, p, v) == v)
+        {
+          // The centre of the largest ball is where the cone has room, not
+          // where its worst angle peaks; each climb ends at a local peak.
+          for (unsigned int i = 0; i < 8 && climb_vertex(mesh, v, scratch); ++i)
+            {
+            }
+          star_without_ghost(mesh, v, scratch);
+          if (internal::worst_min_dihedral(mesh, scratch) > worst)
+            {
+              mesh.end_journal();
+              return true;
+            }
+        }
+      mesh.rollback();
+      return false;
+    }
+  } // namespace
+
+  bool
+  relocate_in_cavity(TetMesh &mesh, const VertexId v, FeasibleRegionSolver &solver, std::vector<TetId> &scratch,
+                     const bool climb)
+  {
+    if (!star_without_ghost(mesh, v, scratch))
+      return false;
     // The star opened at its sharpest edge, a whole edge star at a time,
     // until a cone over it could beat its worst tet: a sliver of the star
     // makes an edge of the star's boundary as sharp as itself, and no
@@ -29,8 +70,10 @@ namespace intact
         if (sharp.bound + 1e-9 >= worst)
           {
             const CavityPoint c = best_cavity_point(mesh, cavity, 0, solver, 96, false);
-            if (!c.cavity.empty() && c.min_dihedral > worst)
+            if (!climb && !c.cavity.empty() && c.min_dihedral > worst)
               return insert_in_cavity(mesh, c.cavity, c.point, v) == v;
+            if (climb && !c.cavity.empty() && move_and_climb(mesh, c.cavity, c.point, v, worst, scratch))
+              return true;
           }
         if (internal::add_edge_star(mesh, cavity, sharp.a, sharp.b) == 0)
           break;

@@ -52,8 +52,9 @@ namespace intact
     std::size_t collapsed = 0;
     /// Free vertices moved into a grown cavity instead (relocate_in_cavity()).
     std::size_t relocated_in_cavity = 0;
-    /// Vertices moved, flips and points put in by raise_worst_tets().
-    std::size_t worst_climbed = 0, worst_flipped = 0, worst_inserted = 0;
+    /// Vertices moved, flips, points put in and vertices moved to a larger
+    /// cavity by raise_worst_tets().
+    std::size_t worst_climbed = 0, worst_flipped = 0, worst_inserted = 0, worst_relocated = 0;
     /// Flips of the last sweep for the mean gamma (polish_by_flips()).
     std::size_t polish_flips = 0;
     /// Wall seconds spent in each step over all rounds: flips, insertion,

@@ -27,9 +27,19 @@ namespace intact
    * the new tets' worst dihedral angle beats the cavity's.  The cavity is
    * v's star, opened at its sharpest boundary edge by that edge's whole
    * star until cone_dihedral_bound() allows a better cone (at most 6
-   * times, 96 tets).  Nothing changes otherwise.  @return whether @p v
-   * moved.
+   * times, 96 tets).  Nothing changes otherwise.
+   *
+   * With @p climb, v goes to that centre whatever its cone's worst angle,
+   * then climbs (climb_vertex(), up to 8 times); the move is kept if v's
+   * new star beats the cavity's worst angle, else the journal takes it
+   * back and the next larger cavity is tried.  For the last step on the
+   * worst tet (raise_worst_tets()), where a vertex that no climb in its
+   * own star can help may have a better peak in a star of another shape
+   * (dragknob.off, doc/quality.md, session 20).
+   *
+   * @return whether @p v moved.
    */
   bool
-  relocate_in_cavity(TetMesh &mesh, VertexId v, FeasibleRegionSolver &solver, std::vector<TetId> &scratch);
+  relocate_in_cavity(TetMesh &mesh, VertexId v, FeasibleRegionSolver &solver, std::vector<TetId> &scratch,
+                     bool climb = false);
 } // namespace intact

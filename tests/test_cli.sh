@@ -41,6 +41,13 @@ for step in flips insertion smoothing collapse polish; do
   grep -q "\"optimization: $step\": [0-9]" sliver20.json || { echo "FAIL: no time for the optimisation's $step"; fail=1; }
 done
 expect 1 "from 0 to below 60" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --refine --min-dihedral 75
+# --extra-rounds 0: the four regular rounds at most, as --stats counts them.
+expect 0 "refinement" -- "$mesh" "$meshes/twisted_tower.off" -o plain.msh --refine --quality 1.4 --extra-rounds 0 \
+  --stats plain.json
+rounds=$(sed -n 's/.*"optimization_rounds": \([0-9]*\).*/\1/p' plain.json)
+[ -n "$rounds" ] && [ "$rounds" -le 4 ] || { echo "FAIL: --extra-rounds 0 ran '$rounds' rounds"; fail=1; }
+expect 1 "whole number from 0 to 100" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --refine --extra-rounds 2.5
+expect 1 "whole number from 0 to 100" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --refine --extra-rounds -1
 expect 1 "takes a number" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --refine --size big
 expect 1 "positive length" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --refine --size -1
 expect 0 "usage" -- "$mesh" --help

@@ -6,7 +6,7 @@
 // (doc/quality.md).  On corpus models whose meshes have trapped points;
 // the whole optimisation, its extra rounds and its last step on the worst
 // tets included, must end at least as high as the plain rounds, with the
-// boundary intact.
+// boundary intact, and so must the extra rounds alone.
 #define BOOST_TEST_MODULE corpus_optimization
 #include <intact/geometry/mesh_quality.h>
 #include <intact/io/read_obj.h>
@@ -58,8 +58,9 @@ BOOST_DATA_TEST_CASE(each_round_keeps_or_raises_the_worst_angle, boost::unit_tes
                                           << rounds - 1 << " gave " << previous);
       previous = worst;
     }
-  // The defaults, and two extra rounds while the worst angle rises.
-  for (const unsigned int extra : {0u, 2u})
+  // No extra rounds, the defaults (four extra rounds while the worst angle
+  // rises, on the tets below three times it), and eight.
+  for (const unsigned int extra : {0u, 4u, 8u})
     {
       VolumeMesh m = r.mesh;
       MeshRefinementOptions o;
@@ -73,5 +74,13 @@ BOOST_DATA_TEST_CASE(each_round_keeps_or_raises_the_worst_angle, boost::unit_tes
                                << report.optimization.worst_inserted << " points at the end)");
       BOOST_TEST(full >= worst_after_rounds(s, r.mesh, 4));
       testing::check_recovered_mesh(s, m);
+      // The extra rounds alone, without the last step, keep or raise what
+      // the regular rounds left: they only look at fewer tets.
+      VolumeMesh rounds_only = r.mesh;
+      o.optimization.worst_tet_changes = 0;
+      o.optimization.polish = false;
+      refine_mesh(s, rounds_only, o);
+      const double after_rounds = measure_quality(rounds_only.points, rounds_only.tets).dihedral_min;
+      BOOST_TEST(after_rounds >= worst_after_rounds(s, r.mesh, 4));
     }
 }

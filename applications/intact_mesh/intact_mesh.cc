@@ -89,6 +89,10 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
                         degrees is refined too (default 10; 0 turns it off)
   --size H              with --refine: target edge length (default: graded
                         from the boundary edges)
+  --extra-rounds N      with --refine: up to N optimisation rounds past the
+                        four (default 4), each only while the one before
+                        raised the worst dihedral angle, on the tets below
+                        three times it; 0 saves a little time
   --plot FILE.svg       draw the dihedral-angle distribution
   --threads N           threads for the checks of the input and of the
                         result and for the quality figures (default 2, or 1
@@ -242,6 +246,14 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                 a.refinement.refinement.size = parse_number(arg, value());
                 if (!(a.refinement.refinement.size > 0) || !std::isfinite(a.refinement.refinement.size))
                   throw std::invalid_argument("--size must be a positive length");
+              }
+            else if (arg == "--extra-rounds")
+              {
+                const std::string text = value();
+                const double n = parse_number(arg, text);
+                if (!(n >= 0 && n <= 100 && n == std::floor(n)))
+                  throw std::invalid_argument("--extra-rounds takes a whole number from 0 to 100, not '" + text + "'");
+                a.refinement.optimization.extra_rounds = static_cast<unsigned int>(n);
               }
             else if (arg == "--plot")
               a.plot = value();

@@ -157,6 +157,25 @@ namespace intact
         }
       return done;
     }
+
+    /**
+     * The vertices of the real tets whose smallest dihedral angle is below
+     * @p degrees, as flags.  The extra rounds look only at them: their aim
+     * is the mesh's worst angle, and the steps on tets far above it, which
+     * the regular rounds made as good as they could, cost time there
+     * without raising it (doc/quality.md, session 20).
+     */
+    std::vector<char>
+    vertices_of_tets_below(const TetMesh &mesh, const double degrees)
+    {
+      const double c = internal::cosine_of_degrees(degrees);
+      std::vector<char> flags(mesh.n_vertices(), 0);
+      for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+        if (!mesh.is_deleted(t) && !mesh.is_ghost(t) && internal::tet_dihedral_below(mesh, t, c))
+          for (unsigned int i = 0; i < 4; ++i)
+            flags[mesh.vertex(t, i)] = 1;
+      return flags;
+    }
   } // namespace
 
   OptimizationReport
@@ -180,11 +199,29 @@ namespace intact
     // Runs @p step: clears its worklist, and sets what it changed in every one.
     std::array<double *, n_steps> seconds{&report.seconds_flips, &report.seconds_insertion,
                                            &report.seconds_smoothing, &report.seconds_collapse};
+    // In the extra rounds, the vertices a step may look at (else empty: all).
+    std::vector<char> focus, focused;
     auto run = [&](const Step step, const auto &work) {
       const auto start = std::chrono::steady_clock::now();
       changes.snapshot(domain.mesh);
-      const std::size_t done = work(touched[step]);
-      std::fill(touched[step].begin(), touched[step].end(), 0);
+      std::size_t done = 0;
+      if (focus.empty())
+        {
+          done = work(touched[step]);
+          std::fill(touched[step].begin(), touched[step].end(), 0);
+        }
+      else
+        {
+          // What the focus hides stays set, for a later round that looks at it.
+          std::vector<char> &t = touched[step];
+          focused.assign(t.size(), 0);
+          for (std::size_t v = 0; v < t.size(); ++v)
+            focused[v] = t[v] && v < focus.size() && focus[v];
+          done = work(focused);
+          for (std::size_t v = 0; v < t.size(); ++v)
+            if (focused[v])
+              t[v] = 0;
+        }
       if (done > 0)
         {
           std::vector<char> changed;
@@ -213,6 +250,8 @@ namespace intact
             if (round >= options.rounds && !(now > worst))
               break;
             worst = now;
+            if (round >= options.rounds)
+              focus = vertices_of_tets_below(domain.mesh, std::min(options.dihedral_bound, 3 * worst));
           }
         ++report.rounds;
         FlipImprovement flips;

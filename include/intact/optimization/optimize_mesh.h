@@ -31,11 +31,12 @@ namespace intact
     /// Rounds of (flips, smoothing); a round that changes nothing ends early.
     unsigned int rounds = 4;
     /// Rounds past @c rounds, each only while the round before raised the
-    /// mesh's worst dihedral angle.  Off by default: on the corpus, 2 raise
-    /// the worst angle further on 9 of the 33 smaller models (dragknob.off
-    /// 5.2 to 8.3 degrees) for some 3% more time per model (doc/quality.md,
-    /// session 19), where the time target has little room.
-    unsigned int extra_rounds = 0;
+    /// mesh's worst dihedral angle, and each looking only at the vertices
+    /// of tets below three times that angle (or dihedral_bound, if lower).
+    /// On the corpus they raise the worst angle on 12 models (dragknob.off
+    /// 5.1 to 8.7 degrees) for about 2% more time at the median; without
+    /// that focus, two cost 7% (doc/quality.md, sessions 19 and 20).
+    unsigned int extra_rounds = 4;
     /// After the rounds, the worst tet made better one at a time, at most
     /// this many changes (raise_worst_tets()); 0 turns it off.
     std::size_t worst_tet_changes = 1000;

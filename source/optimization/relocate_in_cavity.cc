@@ -70,10 +70,13 @@ namespace intact
         if (sharp.bound + 1e-9 >= worst)
           {
             const CavityPoint c = best_cavity_point(mesh, cavity, 0, solver, 96, false);
-            if (!climb && !c.cavity.empty() && c.min_dihedral > worst)
+            // With the climb, the first such cavity only: on the corpus the
+            // larger ones raised no worst angle further, and this one try is
+            // what the last step pays where nothing helps (once per model).
+            if (climb)
+              return !c.cavity.empty() && move_and_climb(mesh, c.cavity, c.point, v, worst, scratch);
+            if (!c.cavity.empty() && c.min_dihedral > worst)
               return insert_in_cavity(mesh, c.cavity, c.point, v) == v;
-            if (climb && !c.cavity.empty() && move_and_climb(mesh, c.cavity, c.point, v, worst, scratch))
-              return true;
           }
         if (internal::add_edge_star(mesh, cavity, sharp.a, sharp.b) == 0)
           break;

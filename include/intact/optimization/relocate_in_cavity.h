@@ -29,10 +29,11 @@ namespace intact
    * star until cone_dihedral_bound() allows a better cone (at most 6
    * times, 96 tets).  Nothing changes otherwise.
    *
-   * With @p climb, v goes to that centre whatever its cone's worst angle,
-   * then climbs (climb_vertex(), up to 8 times); the move is kept if v's
-   * new star beats the cavity's worst angle, else the journal takes it
-   * back and the next larger cavity is tried.  For the last step on the
+   * With @p climb, v goes to the centre for the first cavity a cone could
+   * beat (often v's own star) whatever its cone's worst angle, then climbs
+   * (climb_vertex(), up to 8 times): a new start for the climb, from the
+   * middle of the room.  The move is kept if v's new star beats the
+   * cavity's worst angle, else the journal takes it back.  For the last step on the
    * worst tet (raise_worst_tets()), where a vertex that no climb in its
    * own star can help may have a better peak in a star of another shape
    * (dragknob.off, doc/quality.md, session 20).

@@ -23,7 +23,9 @@ usage: bench_quality_vs_tetgen.py BUILD_DIR [--quality R] [--repeat N] [--plots 
 """
 import json
 import os
+import shutil
 import statistics
+import subprocess
 import sys
 import tempfile
 
@@ -40,6 +42,16 @@ def check(intact_check, surface, volume, work, plot=None, against=None):
         command += ["--plot", plot, "--against", against]
     run(command, 600)
     return json.load(open(out)) if os.path.exists(out) else {}
+
+
+def plot(intact_check, name, off, mine, theirs, work, svg):
+    """The dihedral-angle plot, its title and legend naming the model and the tools, not temporary files."""
+    shutil.copyfile(off, os.path.join(work, name + ".off"))
+    shutil.copyfile(theirs, os.path.join(work, "tetgen.mesh"))
+    subprocess.run([intact_check, name + ".off", os.path.relpath(mine, work), "--plot", svg, "--against",
+                    "tetgen.mesh"], cwd=work, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.remove(os.path.join(work, name + ".off"))
+    os.remove(os.path.join(work, "tetgen.mesh"))
 
 
 def main():
@@ -96,7 +108,7 @@ def main():
             a = check(intact_check, off, mine, work) if code == 0 else {}
             b = check(intact_check, off, theirs, work) if os.path.exists(theirs) else {}
             if plots and a and b:
-                check(intact_check, off, mine, work, os.path.join(plots, name + ".svg"), theirs)
+                plot(intact_check, name, off, mine, theirs, work, os.path.abspath(os.path.join(plots, name + ".svg")))
             qa, qb = a.get("quality", {}), b.get("quality", {})
             ok_a, ok_b = a.get("valid", False), b.get("valid", False)
             ratio = seconds / t_seconds if t_seconds > 0 else float("nan")

@@ -173,6 +173,25 @@ namespace
                                                  mesh.point(mesh.vertex(t, 2)), mesh.point(mesh.vertex(t, 3))));
     return worst;
   }
+
+  /// A random vertex of @p mesh moved @p push of the way to a neighbour, if
+  /// it is not on the hull and the mesh stays valid; else invalid_vertex.
+  VertexId
+  pushed_interior_vertex(TetMesh &mesh, std::mt19937 &g, const double push)
+  {
+    const VertexId v = g() % mesh.n_vertices();
+    std::vector<TetId> star;
+    collect_vertex_star(mesh, v, star);
+    if (std::any_of(star.begin(), star.end(), [&](TetId t) { return mesh.is_ghost(t); }))
+      return invalid_vertex;
+    const VertexId w = mesh.vertex(star[0], (mesh.local_index(star[0], v) + 1) % 4);
+    const Point3 p = mesh.point(v), q = mesh.point(w);
+    mesh.set_point(v, {p[0] + push * (q[0] - p[0]), p[1] + push * (q[1] - p[1]), p[2] + push * (q[2] - p[2])});
+    if (check_validity(mesh).valid())
+      return v;
+    mesh.set_point(v, p);
+    return invalid_vertex;
+  }
 } // namespace
 
 BOOST_AUTO_TEST_CASE(a_trapped_vertex_moves_into_its_opened_star_or_nothing_changes)
@@ -185,24 +204,14 @@ BOOST_AUTO_TEST_CASE(a_trapped_vertex_moves_into_its_opened_star_or_nothing_chan
   DelaunayResult d = delaunay_tetrahedralize(testing::random_points(200, 21));
   TetMesh &mesh = d.mesh;
   FeasibleRegionSolver solver;
-  std::vector<TetId> star, scratch;
+  std::vector<TetId> scratch;
   std::mt19937 g(22);
   int moved = 0, refused = 0;
   for (int trial = 0; trial < 300; ++trial)
     {
-      const VertexId v = g() % mesh.n_vertices();
-      star.clear();
-      collect_vertex_star(mesh, v, star);
-      if (std::any_of(star.begin(), star.end(), [&](TetId t) { return mesh.is_ghost(t); }))
-        continue; // a hull vertex
-      const VertexId w = mesh.vertex(star[0], (mesh.local_index(star[0], v) + 1) % 4);
-      const Point3 p = mesh.point(v), q = mesh.point(w);
-      mesh.set_point(v, {p[0] + 0.9 * (q[0] - p[0]), p[1] + 0.9 * (q[1] - p[1]), p[2] + 0.9 * (q[2] - p[2])});
-      if (!check_validity(mesh).valid())
-        {
-          mesh.set_point(v, p);
-          continue;
-        }
+      const VertexId v = pushed_interior_vertex(mesh, g, 0.9);
+      if (v == invalid_vertex)
+        continue;
       const auto before = tets_of(mesh);
       const double worst_before = mesh_worst_angle(mesh);
       if (!relocate_in_cavity(mesh, v, solver, scratch))
@@ -257,25 +266,15 @@ BOOST_AUTO_TEST_CASE(a_relocation_with_a_climb_raises_what_it_remeshes_or_change
   DelaunayResult d = delaunay_tetrahedralize(testing::random_points(200, 21));
   TetMesh &mesh = d.mesh;
   FeasibleRegionSolver solver;
-  std::vector<TetId> star, scratch;
+  std::vector<TetId> scratch;
   std::mt19937 g(23);
   int moved = 0, refused = 0, higher_than_plain = 0;
   for (int trial = 0; trial < 300; ++trial)
     {
-      const VertexId v = g() % mesh.n_vertices();
-      star.clear();
-      collect_vertex_star(mesh, v, star);
-      if (std::any_of(star.begin(), star.end(), [&](TetId t) { return mesh.is_ghost(t); }))
-        continue; // a hull vertex
-      const VertexId w = mesh.vertex(star[0], (mesh.local_index(star[0], v) + 1) % 4);
-      const Point3 p = mesh.point(v), q = mesh.point(w);
-      const double push = trial % 3 == 0 ? 0.0 : 0.9; // some stars as Delaunay made them
-      mesh.set_point(v, {p[0] + push * (q[0] - p[0]), p[1] + push * (q[1] - p[1]), p[2] + push * (q[2] - p[2])});
-      if (!check_validity(mesh).valid())
-        {
-          mesh.set_point(v, p);
-          continue;
-        }
+      // Some stars as Delaunay made them, where the relocation may refuse.
+      const VertexId v = pushed_interior_vertex(mesh, g, trial % 3 == 0 ? 0.0 : 0.9);
+      if (v == invalid_vertex)
+        continue;
       const auto before = tets_of(mesh);
       const std::vector<Point3> points_before = mesh.points();
       TetMesh plain = mesh;

@@ -192,19 +192,24 @@ namespace
     mesh.set_point(v, p);
     return invalid_vertex;
   }
+
+  /// A Delaunay mesh of 200 random points, for the relocation tests.
+  struct RandomMesh
+  {
+    DelaunayResult d = delaunay_tetrahedralize(testing::random_points(200, 21));
+    TetMesh &mesh = d.mesh;
+    FeasibleRegionSolver solver;
+    std::vector<TetId> scratch;
+  };
 } // namespace
 
-BOOST_AUTO_TEST_CASE(a_trapped_vertex_moves_into_its_opened_star_or_nothing_changes)
+BOOST_FIXTURE_TEST_CASE(a_trapped_vertex_moves_into_its_opened_star_or_nothing_changes, RandomMesh)
 {
   // Interior vertices of a random Delaunay mesh pushed almost onto a
   // neighbour, so that their stars hold slivers: relocate_in_cavity()
   // either moves the vertex, keeps the mesh valid and raises the worst
   // angle of what it re-meshed (so the mesh's worst cannot fall below
   // what it was), or changes nothing.
-  DelaunayResult d = delaunay_tetrahedralize(testing::random_points(200, 21));
-  TetMesh &mesh = d.mesh;
-  FeasibleRegionSolver solver;
-  std::vector<TetId> scratch;
   std::mt19937 g(22);
   int moved = 0, refused = 0;
   for (int trial = 0; trial < 300; ++trial)
@@ -255,7 +260,7 @@ namespace
   }
 } // namespace
 
-BOOST_AUTO_TEST_CASE(a_relocation_with_a_climb_raises_what_it_remeshes_or_changes_nothing)
+BOOST_FIXTURE_TEST_CASE(a_relocation_with_a_climb_raises_what_it_remeshes_or_changes_nothing, RandomMesh)
 {
   // As above, with the climb of the last step (raise_worst_tets()): the
   // vertex is put in the cavity whatever its first cone is worth and then
@@ -263,10 +268,6 @@ BOOST_AUTO_TEST_CASE(a_relocation_with_a_climb_raises_what_it_remeshes_or_change
   // point and tet is as it was, or the new tets' worst angle beats that
   // of the tets they replaced; and the climb must beat the relocation
   // alone on some vertices (it moves some that it refuses, or ends higher).
-  DelaunayResult d = delaunay_tetrahedralize(testing::random_points(200, 21));
-  TetMesh &mesh = d.mesh;
-  FeasibleRegionSolver solver;
-  std::vector<TetId> scratch;
   std::mt19937 g(23);
   int moved = 0, refused = 0, higher_than_plain = 0;
   for (int trial = 0; trial < 300; ++trial)

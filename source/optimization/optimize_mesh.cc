@@ -199,7 +199,8 @@ namespace intact
     // Runs @p step: clears its worklist, and sets what it changed in every one.
     std::array<double *, n_steps> seconds{&report.seconds_flips, &report.seconds_insertion,
                                            &report.seconds_smoothing, &report.seconds_collapse};
-    // In the extra rounds, the vertices a step may look at (else empty: all).
+    // In the extra rounds, the vertices a step may look at (else empty: all);
+    // a vertex made during a round waits for the next round's focus.
     std::vector<char> focus, focused;
     auto run = [&](const Step step, const auto &work) {
       const auto start = std::chrono::steady_clock::now();

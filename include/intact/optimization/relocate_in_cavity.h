@@ -30,13 +30,13 @@ namespace intact
    * times, 96 tets).  Nothing changes otherwise.
    *
    * With @p climb, v goes to the centre for the first cavity a cone could
-   * beat (often v's own star) whatever its cone's worst angle, then climbs
-   * (climb_vertex(), up to 8 times): a new start for the climb, from the
-   * middle of the room.  The move is kept if v's new star beats the
-   * cavity's worst angle, else the journal takes it back.  For the last step on the
-   * worst tet (raise_worst_tets()), where a vertex that no climb in its
-   * own star can help may have a better peak in a star of another shape
-   * (dragknob.off, doc/quality.md, session 20).
+   * beat (v's own star, if one could there), whatever its cone's worst
+   * angle, then climbs (climb_vertex(), up to 8 times): a new start for
+   * the climb, from the middle of the room.  The move is kept if v's new
+   * star beats the cavity's worst angle, else the journal takes it back.
+   * For the last step on the worst tet (raise_worst_tets()), where a
+   * vertex that no climb in its own star can help may have a better peak
+   * from another start (dragknob.off, doc/quality.md, session 20).
    *
    * @return whether @p v moved.
    */

@@ -199,8 +199,8 @@ namespace intact
     // Runs @p step: clears its worklist, and sets what it changed in every one.
     std::array<double *, n_steps> seconds{&report.seconds_flips, &report.seconds_insertion,
                                            &report.seconds_smoothing, &report.seconds_collapse};
-    // In the extra rounds, the vertices a step may look at (else empty: all);
-    // a vertex made during a round waits for the next round's focus.
+    // In the extra rounds, the vertices a step may look at (else empty: all),
+    // and those made since the focus was taken: points put into poor tets.
     std::vector<char> focus, focused;
     auto run = [&](const Step step, const auto &work) {
       const auto start = std::chrono::steady_clock::now();
@@ -217,7 +217,7 @@ namespace intact
           std::vector<char> &t = touched[step];
           focused.assign(t.size(), 0);
           for (std::size_t v = 0; v < t.size(); ++v)
-            focused[v] = t[v] && v < focus.size() && focus[v];
+            focused[v] = t[v] && (v >= focus.size() || focus[v]);
           done = work(focused);
           for (std::size_t v = 0; v < t.size(); ++v)
             if (focused[v])

@@ -4,24 +4,13 @@
 #include <intact/optimization/relocate_in_cavity.h>
 
 #include "optimization/cavity_edges.h"
+#include "optimization/interior_star.h"
 #include "optimization/tet_angle.h"
 
 namespace intact
 {
   namespace
   {
-    /// v's star, and false if it has a ghost: v is then on the boundary.
-    bool
-    star_without_ghost(TetMesh &mesh, const VertexId v, std::vector<TetId> &star)
-    {
-      star.clear();
-      collect_vertex_star(mesh, v, star);
-      for (const TetId t : star)
-        if (mesh.is_ghost(t))
-          return false;
-      return true;
-    }
-
     /**
      * @p v moved to @p p as the apex of @p cavity, then climbed; kept if its
      * new star's worst dihedral angle beats @p worst, else taken back.
@@ -38,7 +27,7 @@ namespace intact
           for (unsigned int i = 0; i < 8 && climb_vertex(mesh, v, scratch); ++i)
             {
             }
-          star_without_ghost(mesh, v, scratch);
+          internal::collect_interior_star(mesh, v, scratch);
           if (internal::worst_min_dihedral(mesh, scratch) > worst)
             {
               mesh.end_journal();
@@ -54,7 +43,7 @@ namespace intact
   relocate_in_cavity(TetMesh &mesh, const VertexId v, FeasibleRegionSolver &solver, std::vector<TetId> &scratch,
                      const bool climb)
   {
-    if (!star_without_ghost(mesh, v, scratch))
+    if (!internal::collect_interior_star(mesh, v, scratch))
       return false;
     // The star opened at its sharpest edge, a whole edge star at a time,
     // until a cone over it could beat its worst tet: a sliver of the star

@@ -35,8 +35,7 @@ namespace intact
     /// of tets below three times that angle (or dihedral_bound, if lower).
     /// On the corpus they raise the worst angle on 9 models (dragknob.off
     /// 5.1 to 8.7 degrees) for about 1.5% more time at the median, spent
-    /// where they gain; without that focus, two cost 7% (doc/quality.md,
-    /// sessions 19 and 20).
+    /// where they gain (doc/quality.md, session 20).
     unsigned int extra_rounds = 4;
     /// After the rounds, the worst tet made better one at a time, at most
     /// this many changes (raise_worst_tets()); 0 turns it off.

@@ -16,10 +16,20 @@ trade-off is a measured fact and not a guess (doc/quality.md).
       The tets joining point X,Y,Z to every triangle of SURFACE (.off or
       .obj), if all have one orientation: their number, mean gamma and worst
       dihedral angle.
+  ilp MESH.msh FLOOR [X,Y,Z ...]
+      The best mean gamma over *every* triangulation of MESH's domain whose
+      tets all have a smallest dihedral angle of at least FLOOR degrees and
+      whose vertices are MESH's nodes and the extra points given (each may
+      be used or not), solved exactly as a 0-1 programme with GLPK: "none"
+      if no such triangulation exists.  A single-region mesh: its boundary
+      is the faces with one tet.  "extra points used" lists them by their
+      place in the list, from 0.  The number of candidate tets grows as
+      n^4, so this is for meshes of a few dozen points.
 
 Floating-point geometry with a relative volume tolerance: an analysis aid,
 not part of intact, whose combinatorial decisions rest on exact predicates.
 """
+import ctypes
 import itertools
 import math
 import sys
@@ -181,12 +191,125 @@ def probe_cone(path, apex):
                                                                  min(min_dihedral(p) for p in tets)))
 
 
+class Glpk:
+    """The few GLPK calls a 0-1 programme with equality rows needs, via ctypes."""
+
+    def __init__(self):
+        self.lib = ctypes.CDLL("libglpk.so.40")
+        self.lib.glp_create_prob.restype = ctypes.c_void_p
+        self.lib.glp_mip_col_val.restype = ctypes.c_double
+        self.lib.glp_term_out(0)
+
+    def maximise(self, n_rows, rhs, columns, weights):
+        """max sum w_j x_j, x binary, sum_j a_ij x_j = rhs_i; columns[j] = [(i, a_ij)] (0-based).
+
+        Returns the chosen columns, or None if the programme is infeasible."""
+        lib, d = self.lib, ctypes.c_double
+        prob = ctypes.c_void_p(lib.glp_create_prob())
+        lib.glp_set_obj_dir(prob, 2)  # GLP_MAX
+        lib.glp_add_rows(prob, n_rows)
+        for i in range(n_rows):
+            lib.glp_set_row_bnds(prob, i + 1, 5, d(rhs[i]), d(rhs[i]))  # GLP_FX
+        lib.glp_add_cols(prob, len(columns))
+        ia, ja, ar = [0], [0], [0.0]
+        for j, column in enumerate(columns):
+            lib.glp_set_col_kind(prob, j + 1, 3)  # GLP_BV
+            lib.glp_set_obj_coef(prob, j + 1, d(weights[j]))
+            for i, a in column:
+                ia.append(i + 1), ja.append(j + 1), ar.append(float(a))
+        n = len(ia) - 1
+        lib.glp_load_matrix(prob, n, (ctypes.c_int * (n + 1))(*ia), (ctypes.c_int * (n + 1))(*ja),
+                            (ctypes.c_double * (n + 1))(*ar))
+        # The parameter structs are opaque here: a generous buffer, defaults, and msg_lev (the first
+        # int) set to GLP_MSG_OFF. Without presolve, glp_intopt needs the LP relaxation solved first.
+        try:
+            for init, solve in (("glp_init_smcp", "glp_simplex"), ("glp_init_iocp", "glp_intopt")):
+                parm = ctypes.create_string_buffer(4096)
+                getattr(lib, init)(parm)
+                ctypes.cast(parm, ctypes.POINTER(ctypes.c_int))[0] = 0
+                if getattr(lib, solve)(prob, parm) != 0:
+                    raise RuntimeError("GLPK: %s failed" % solve)
+                if solve == "glp_simplex" and lib.glp_get_status(prob) == 4:  # GLP_NOFEAS
+                    return None
+            status = lib.glp_mip_status(prob)
+            if status == 4:
+                return None
+            if status != 5:  # GLP_OPT: only a proven optimum answers the question
+                raise RuntimeError("GLPK: no proven optimum (status %d)" % status)
+            return [j for j in range(len(columns)) if lib.glp_mip_col_val(prob, j + 1) > 0.5]
+        finally:
+            lib.glp_delete_prob(prob)
+
+
+def probe_ilp(path, floor, extra):
+    """Every triangulation is a 0-1 choice of positively oriented candidate tets whose oriented faces
+    cancel inside and add up to the boundary: sum over the tets on one side of each triangle minus
+    those on the other equals 0, or +-1 on a boundary triangle. Such a chain covers every point of the
+    domain exactly once, since all its tets are positive, and every face of a chosen tet is matched on
+    its other side by a tet with the same face, so the choice is a face-to-face triangulation. The mean
+    gamma, a ratio, is maximised by Dinkelbach's iteration: max sum (gamma - mean) x, until the mean
+    stops rising."""
+    nodes, tets = read_msh(path)
+    ids = sorted(nodes)
+    points = [nodes[i] for i in ids] + extra
+    index = {v: k for k, v in enumerate(ids)}
+    side = {}
+    for t in tets:
+        t = [index[v] for v in t]
+        for f in itertools.combinations(sorted(t), 3):
+            d = [v for v in t if v not in f][0]
+            s = 1 if volume([points[f[0]], points[f[1]], points[f[2]], points[d]]) > 0 else -1
+            side[f] = None if f in side else s
+    boundary = {f: s for f, s in side.items() if s is not None}
+    domain = sum(abs(volume([points[index[v]] for v in t])) for t in tets)
+    scale = max(abs(c) for q in points for c in q) ** 3
+    candidates, rows = [], {}
+    for c in itertools.combinations(range(len(points)), 4):
+        p = [points[i] for i in c]
+        if abs(volume(p)) <= 1e-12 * scale or min_dihedral(p) < floor:
+            continue
+        column = []
+        for f in itertools.combinations(c, 3):
+            d = [v for v in c if v not in f][0]
+            s = 1 if volume([points[f[0]], points[f[1]], points[f[2]], points[d]]) > 0 else -1
+            column.append((rows.setdefault(f, len(rows)), s))
+        candidates.append((c, column, gamma(p), min_dihedral(p), abs(volume(p))))
+    if any(f not in rows for f in boundary):
+        print("none: a boundary triangle is in no candidate tet (%d candidates)" % len(candidates))
+        return
+    rhs = [0] * len(rows)
+    for f, s in boundary.items():
+        rhs[rows[f]] = s
+    # The start mesh is a lower bound when it keeps the floor: starting there, the first programme
+    # already prices out most tets, and Dinkelbach needs fewer rounds.
+    start = [[points[index[v]] for v in t] for t in tets]
+    start_mean = sum(gamma(p) for p in start) / len(start)
+    glpk, best = Glpk(), None
+    mean = start_mean if min(min_dihedral(p) for p in start) >= floor else 0.0
+    while True:
+        chosen = glpk.maximise(len(rows), rhs, [c[1] for c in candidates], [c[2] - mean for c in candidates])
+        if chosen is None:
+            print("none: no triangulation at this floor (%d candidates)" % len(candidates))
+            return
+        new_mean = sum(candidates[j][2] for j in chosen) / len(chosen)
+        if best is not None and new_mean <= mean + 1e-12:
+            break
+        best, mean = chosen, new_mean
+    used = sorted(set(v for j in best for v in candidates[j][0]))
+    print("candidates %d, start: %d tets, mean gamma %.5f" % (len(candidates), len(tets), start_mean))
+    print("best: %d tets, mean gamma %.5f, worst dihedral %.4f, volume %.9g of %.9g, extra points used %s" % (
+        len(best), mean, min(candidates[j][3] for j in best), sum(candidates[j][4] for j in best), domain,
+        [v - len(ids) for v in used if v >= len(ids)]))
+
+
 def main(args):
     if len(args) >= 3 and args[0] == "flips":
         max_states = int(args[args.index("--max-states") + 1]) if "--max-states" in args else 100000
         probe_flips(args[1], float(args[2]), max_states)
     elif len(args) == 3 and args[0] == "cone":
         probe_cone(args[1], tuple(map(float, args[2].split(","))))
+    elif len(args) >= 3 and args[0] == "ilp":
+        probe_ilp(args[1], float(args[2]), [tuple(map(float, a.split(","))) for a in args[3:]])
     else:
         print(__doc__.split("\n\n")[2], file=sys.stderr)
         return 1

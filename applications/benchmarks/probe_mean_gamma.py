@@ -241,6 +241,13 @@ class Glpk:
             lib.glp_delete_prob(prob)
 
 
+def sides(points, tet):
+    """Each triangle of tet (sorted ids) with the side of it that the fourth vertex is on, +-1."""
+    for f in itertools.combinations(sorted(tet), 3):
+        d = [v for v in tet if v not in f][0]
+        yield f, 1 if volume([points[f[0]], points[f[1]], points[f[2]], points[d]]) > 0 else -1
+
+
 def probe_ilp(path, floor, extra):
     """Every triangulation is a 0-1 choice of positively oriented candidate tets whose oriented faces
     cancel inside and add up to the boundary: sum over the tets on one side of each triangle minus
@@ -255,10 +262,7 @@ def probe_ilp(path, floor, extra):
     index = {v: k for k, v in enumerate(ids)}
     side = {}
     for t in tets:
-        t = [index[v] for v in t]
-        for f in itertools.combinations(sorted(t), 3):
-            d = [v for v in t if v not in f][0]
-            s = 1 if volume([points[f[0]], points[f[1]], points[f[2]], points[d]]) > 0 else -1
+        for f, s in sides(points, [index[v] for v in t]):
             side[f] = None if f in side else s
     boundary = {f: s for f, s in side.items() if s is not None}
     domain = sum(abs(volume([points[index[v]] for v in t])) for t in tets)
@@ -268,11 +272,7 @@ def probe_ilp(path, floor, extra):
         p = [points[i] for i in c]
         if abs(volume(p)) <= 1e-12 * scale or min_dihedral(p) < floor:
             continue
-        column = []
-        for f in itertools.combinations(c, 3):
-            d = [v for v in c if v not in f][0]
-            s = 1 if volume([points[f[0]], points[f[1]], points[f[2]], points[d]]) > 0 else -1
-            column.append((rows.setdefault(f, len(rows)), s))
+        column = [(rows.setdefault(f, len(rows)), s) for f, s in sides(points, c)]
         candidates.append((c, column, gamma(p), min_dihedral(p), abs(volume(p))))
     if any(f not in rows for f in boundary):
         print("none: a boundary triangle is in no candidate tet (%d candidates)" % len(candidates))

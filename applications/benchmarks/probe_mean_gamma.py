@@ -270,10 +270,14 @@ def probe_ilp(path, floor, extra):
     candidates, rows = [], {}
     for c in itertools.combinations(range(len(points)), 4):
         p = [points[i] for i in c]
-        if abs(volume(p)) <= 1e-12 * scale or min_dihedral(p) < floor:
+        v = abs(volume(p))
+        if v <= 1e-12 * scale:
+            continue
+        angle = min_dihedral(p)
+        if angle < floor:
             continue
         column = [(rows.setdefault(f, len(rows)), s) for f, s in sides(points, c)]
-        candidates.append((c, column, gamma(p), min_dihedral(p), abs(volume(p))))
+        candidates.append((c, column, gamma(p), angle, v))
     if any(f not in rows for f in boundary):
         print("none: a boundary triangle is in no candidate tet (%d candidates)" % len(candidates))
         return

@@ -15,6 +15,8 @@
                     around a smaller one (6 x 1 x 1): the outer caps' cavities
                     wrap the inner solid, and no single apex sees them (a known
                     failure until plane flips, session 8).
+  touching_parts    four cubes of a 2 x 2 x 2 checkerboard, faces split 3 x 3:
+                    solids touching along edges, as in CAD assemblies.
 
 Known failures would be written to OUTPUT_DIR/known_failures/ (intact must
 refuse them honestly, exit code 3 and no output); there are none now.
@@ -150,9 +152,27 @@ def fan_cylinders_nested():
     return outer_points + inner_points, outer + inner
 
 
+def touching_parts():
+    """The four black cells of a 2 x 2 x 2 board, each face split 3 x 3: parts of an
+    assembly that touch along six edges and all meet at (1, 1, 1)."""
+    points, index, faces = [], {}, []
+    box_points, box_faces = grid_box((1, 1, 1), 3)
+    for offset in ((0, 0, 0), (1, 1, 0), (1, 0, 1), (0, 1, 1)):
+        ids = []
+        for p in box_points:
+            q = [p[k] + offset[k] for k in range(3)]
+            key = tuple(round(x, 12) for x in q)
+            if key not in index:
+                index[key] = len(points)
+                points.append(q)
+            ids.append(index[key])
+        faces += [tuple(ids[i] for i in t) for t in box_faces]
+    return points, faces
+
+
 CASES = {"schonhardt_tiny": schonhardt_tiny, "wedge": wedge, "needle": needle,
          "stretched_sphere": stretched_sphere, "thin_slab": thin_slab, "fan_cylinder": fan_cylinder,
-         "fan_cylinders_nested": fan_cylinders_nested}
+         "fan_cylinders_nested": fan_cylinders_nested, "touching_parts": touching_parts}
 # Inputs that intact cannot mesh yet, written to known_failures/ (none now:
 # fan_cylinders_nested was one until plane flips, session 8).
 KNOWN_FAILURES = {}

@@ -6,6 +6,7 @@ add_library(intact_objects OBJECT
   base/exceptions.cc
   base/large_array_allocator.cc
   geometry/predicates.cc
+  geometry/order_around_edge.cc
   mesh/tet_mesh.cc
   mesh/build_from_tets.cc
   mesh/check_validity.cc

@@ -10,10 +10,13 @@
 #include <deal.II/grid/tria_accessor.h>
 #include <deal.II/grid/tria_iterator.h>
 
+#include "test_support.h"
+
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
 #include <map>
+#include <string>
 
 using namespace intact;
 
@@ -105,4 +108,32 @@ BOOST_AUTO_TEST_CASE(nested_cubes_make_two_regions_and_an_interface)
   const double inner = 0.4 * 0.4 * 0.4;
   for (const auto &[id, v] : volume)
     BOOST_TEST((std::abs(v - inner) < 1e-12 || std::abs(v - (1 - inner)) < 1e-12));
+}
+
+// Solids touching along edges: deal.II takes the mesh (edges may have any
+// number of cells round them), every input triangle is a boundary face,
+// and each solid is a material of its own with its volume.
+BOOST_AUTO_TEST_CASE(touching_solids_are_materials_of_their_own)
+{
+  for (const std::string kind : {"edge", "checkerboard"})
+    BOOST_TEST_CONTEXT(kind)
+    {
+      const SurfaceMesh s = testing::touching_solids(kind);
+      const BoundaryRecovery r = recover_boundary(s);
+      BOOST_TEST_REQUIRE(r.report.success);
+      dealii::Triangulation<3> tria;
+      triangulation_from_mesh(r.mesh, s, tria);
+      unsigned int boundary = 0;
+      std::map<unsigned int, double> volume;
+      for (const auto &cell : tria.active_cell_iterators())
+        {
+          volume[cell->material_id()] += cell->measure();
+          for (const unsigned int f : cell->face_indices())
+            boundary += cell->face(f)->at_boundary();
+        }
+      BOOST_TEST(boundary == s.triangles.size());
+      BOOST_TEST(volume.size() == r.report.regions);
+      for (const auto &[id, v] : volume)
+        BOOST_TEST(v == 1.0, boost::test_tools::tolerance(1e-12));
+    }
 }

@@ -4,6 +4,7 @@
  * sign (including the many zeros of grid input) can be checked.
  */
 #define BOOST_TEST_MODULE predicates
+#include <intact/geometry/order_around_edge.h>
 #include <intact/geometry/predicates.h>
 #include <intact/geometry/projection.h>
 
@@ -226,6 +227,34 @@ BOOST_AUTO_TEST_CASE(collinearity)
 {
   BOOST_TEST(collinear(Point3{0, 0, 0}, Point3{1, 1, 1}, Point3{1e9, 1e9, 1e9}));
   BOOST_TEST(!collinear(Point3{0, 0, 0}, Point3{1, 1, 1}, Point3{1, 1, std::nextafter(1.0, 2.0)}));
+}
+
+// Coplanar orientation: the side of line a-b in the plane of a, b, c.
+BOOST_AUTO_TEST_CASE(coplanar_orientation_sides)
+{
+  const Point3 a{0, 0, 0}, b{0, 0, 1}, c{1, 0, 0};
+  BOOST_TEST(coplanar_orientation(a, b, c, {3, 0, -2}) == 1);
+  BOOST_TEST(coplanar_orientation(a, b, c, {-1e-300, 0, 4}) == -1);
+  BOOST_TEST(coplanar_orientation(a, b, c, {0, 0, 7}) == 0);
+}
+
+// Half-planes round the z axis, given out of order, two at one angle and
+// two at exactly 0 and 180 degrees from the first (decided in its plane):
+// sorted counterclockwise seen from +z, or clockwise round the reversed axis.
+BOOST_AUTO_TEST_CASE(half_planes_ordered_round_an_edge)
+{
+  const std::vector<Point3> apexes = {{1, 0, 0},  {-1, 0, 5}, {0, 1, 0},  {0, -1, 0},
+                                      {1, 1, 3},  {2, 0, 7},  {-1, -1, 0}, {1, -1, 0}};
+  const Point3 a{0, 0, 0}, b{0, 0, 1};
+  BOOST_TEST(order_around_edge(a, b, apexes) == (std::vector<std::size_t>{0, 5, 4, 2, 1, 6, 3, 7}),
+             boost::test_tools::per_element());
+  BOOST_TEST(order_around_edge(b, a, apexes) == (std::vector<std::size_t>{0, 5, 7, 3, 6, 1, 2, 4}),
+             boost::test_tools::per_element());
+  // Starting elsewhere rotates the cycle.
+  std::vector<Point3> from_90 = apexes;
+  std::swap(from_90[0], from_90[2]);
+  BOOST_TEST(order_around_edge(a, b, from_90) == (std::vector<std::size_t>{0, 1, 6, 3, 7, 2, 5, 4}),
+             boost::test_tools::per_element());
 }
 
 BOOST_AUTO_TEST_CASE(regression_cocircular_quad_from_cheese)

@@ -7,11 +7,15 @@
 #include <intact/recovery/recover_boundary.h>
 
 #include "mesh_properties.h"
+#include "test_support.h"
 
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
+#include <tuple>
 
 using namespace intact;
 
@@ -212,6 +216,39 @@ BOOST_AUTO_TEST_CASE(nested_shells_regions_and_holes)
   BOOST_TEST(!bad.report.success);
   BOOST_TEST(bad.mesh.tets.empty());
   BOOST_TEST(bad.report.failures.front().find("hole point 0") != std::string::npos);
+}
+
+// Solids that touch along edges (CAD assemblies; TetGen meshes them too):
+// the exterior reaches a shared edge in several wedges.  Every input
+// triangle is a face, each solid is a region of its own with its volume,
+// and the recovery's own final check of the mesh passes.
+BOOST_AUTO_TEST_CASE(solids_touching_along_edges)
+{
+  const double prism = std::sqrt(3.0) / 4; // area of the 60 degree triangle, height 1
+  const std::vector<std::tuple<std::string, unsigned int, double>> cases = {
+    {"edge", 2, 1.0}, {"checkerboard", 4, 1.0}, {"fan", 3, prism}};
+  for (const auto &[kind, n_regions, volume] : cases)
+    BOOST_TEST_CONTEXT(kind)
+    {
+      const SurfaceMesh s = testing::touching_solids(kind);
+      const BoundaryRecovery r = recover_boundary(s);
+      const std::string failure = r.report.failures.empty() ? "" : r.report.failures.front();
+      BOOST_TEST_INFO(failure);
+      BOOST_TEST_REQUIRE(r.report.success);
+      testing::check_recovered_mesh(s, r.mesh);
+      BOOST_TEST(r.report.boundary_steiner_points_remaining == 0u);
+      BOOST_TEST(r.report.regions == n_regions);
+      std::map<int, double> by_region;
+      for (std::size_t i = 0; i < r.mesh.tets.size(); ++i)
+        {
+          const auto &t = r.mesh.tets[i];
+          by_region[r.mesh.regions[i]] +=
+            signed_volume(r.mesh.points[t[0]], r.mesh.points[t[1]], r.mesh.points[t[2]], r.mesh.points[t[3]]);
+        }
+      BOOST_TEST(by_region.size() == n_regions);
+      for (const auto &[region, v] : by_region)
+        BOOST_TEST(v == volume, boost::test_tools::tolerance(1e-12));
+    }
 }
 
 // Region points (TetGen's region list, --region): the region holding each

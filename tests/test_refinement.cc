@@ -9,11 +9,13 @@
 #include <intact/refinement/refine_mesh.h>
 
 #include "mesh_properties.h"
+#include "test_support.h"
 
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
 #include <map>
+#include <string>
 
 using namespace intact;
 
@@ -172,6 +174,27 @@ BOOST_AUTO_TEST_CASE(nested_regions_keep_their_volumes)
     BOOST_TEST(after.at(region) == volume, boost::test_tools::tolerance(1e-9));
   BOOST_TEST(after.at(m.regions[0]) > 0);
   BOOST_TEST(m.points.size() > s.points.size() + 100);
+}
+
+// Solids touching along edges: refinement and optimisation keep each
+// solid's volume and every input triangle, and add points strictly inside.
+BOOST_AUTO_TEST_CASE(touching_solids_keep_their_volumes)
+{
+  for (const std::string kind : {"edge", "checkerboard", "fan"})
+    BOOST_TEST_CONTEXT(kind)
+    {
+      const SurfaceMesh s = testing::touching_solids(kind);
+      VolumeMesh m = recovered(s);
+      const auto before = region_volumes(m);
+      const MeshRefinementReport r = refine_mesh(s, m, with_size(0.25));
+      testing::check_recovered_mesh(s, m);
+      BOOST_TEST(!r.refinement.point_limit_reached);
+      BOOST_TEST(m.points.size() > s.points.size() + 20);
+      const auto after = region_volumes(m);
+      BOOST_TEST_REQUIRE(after.size() == before.size());
+      for (const auto &[region, volume] : before)
+        BOOST_TEST(after.at(region) == volume, boost::test_tools::tolerance(1e-9));
+    }
 }
 
 BOOST_AUTO_TEST_CASE(twisted_tower_quality_rises)

@@ -15,6 +15,7 @@
 #include <array>
 #include <random>
 #include <set>
+#include <string>
 #include <vector>
 
 namespace intact::testing
@@ -172,5 +173,79 @@ namespace intact::testing
         it->second = u(g);
       return it->second;
     });
+  }
+
+  /// Appends the triangles @p tris over @p points to @p s, welding points
+  /// equal to one already there into one vertex.
+  inline void
+  add_welded(SurfaceMesh &s, const std::vector<Point3> &points, const std::vector<std::array<VertexId, 3>> &tris)
+  {
+    std::vector<VertexId> id(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+      {
+        const auto it = std::find(s.points.begin(), s.points.end(), points[i]);
+        id[i] = static_cast<VertexId>(it - s.points.begin());
+        if (it == s.points.end())
+          s.points.push_back(points[i]);
+      }
+    for (const auto &t : tris)
+      s.triangles.push_back({id[t[0]], id[t[1]], id[t[2]]});
+  }
+
+  /// The 12 outward triangles of the box [lo, hi], welded into @p s.
+  inline void
+  add_welded_box(SurfaceMesh &s, const Point3 &lo, const Point3 &hi)
+  {
+    std::vector<Point3> p;
+    for (int i = 0; i < 8; ++i)
+      p.push_back({i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]});
+    add_welded(s, p,
+               {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}});
+  }
+
+  /**
+   * Solids that touch along edges, as the parts of a CAD assembly do, in
+   * one welded surface:
+   * - "edge": two unit cubes sharing the edge x = y = 1 (four faces on it);
+   * - "checkerboard": the four black cells of a 2 x 2 x 2 board, touching
+   *   along six edges and all meeting at (1, 1, 1);
+   * - "fan": three triangular prisms of 60 degrees round the z axis with
+   *   gaps of 60 degrees between them (six faces on the axis).
+   */
+  inline SurfaceMesh
+  touching_solids(const std::string &kind)
+  {
+    SurfaceMesh s;
+    if (kind == "edge")
+      {
+        add_welded_box(s, {0, 0, 0}, {1, 1, 1});
+        add_welded_box(s, {1, 1, 0}, {2, 2, 1});
+      }
+    else if (kind == "checkerboard")
+      for (const Point3 &lo : std::vector<Point3>{{0, 0, 0}, {1, 1, 0}, {1, 0, 1}, {0, 1, 1}})
+        add_welded_box(s, lo, {lo[0] + 1, lo[1] + 1, lo[2] + 1});
+    else
+      for (int k = 0; k < 3; ++k)
+        {
+          const double a = k * 2 * std::acos(-1.0) / 3, b = a + std::acos(-1.0) / 3;
+          std::vector<Point3> p;
+          for (const double z : {0.0, 1.0})
+            {
+              p.push_back({0, 0, z});
+              p.push_back({std::cos(a), std::sin(a), z});
+              p.push_back({std::cos(b), std::sin(b), z});
+            }
+          // The prism's 8 triangles: bottom, top, and each side split.
+          std::vector<std::array<VertexId, 3>> t = {{0, 2, 1}, {3, 4, 5}};
+          for (VertexId i = 0; i < 3; ++i)
+            {
+              const VertexId j = (i + 1) % 3;
+              t.push_back({i, j, VertexId(3 + j)});
+              t.push_back({i, VertexId(3 + j), VertexId(3 + i)});
+            }
+          add_welded(s, p, t);
+        }
+    return s;
   }
 } // namespace intact::testing

@@ -97,6 +97,126 @@ BOOST_AUTO_TEST_CASE(face_shared_by_three_tets_is_named)
     }
 }
 
+namespace
+{
+  /// The 6 Kuhn tets of the unit cube at @p o (each has the diagonal from
+  /// o to o + (1, 1, 1)), over points welded into @p p.
+  void
+  add_kuhn_cube(std::vector<Point3> &p, std::vector<std::array<VertexId, 4>> &tets, const Point3 &o)
+  {
+    auto id = [&](const Point3 &x) {
+      const auto it = std::find(p.begin(), p.end(), x);
+      if (it != p.end())
+        return static_cast<VertexId>(it - p.begin());
+      p.push_back(x);
+      return static_cast<VertexId>(p.size() - 1);
+    };
+    int axes[3] = {0, 1, 2};
+    do
+      {
+        Point3 x = o;
+        std::array<VertexId, 4> t;
+        t[0] = id(x);
+        for (int k = 0; k < 3; ++k)
+          {
+            x[axes[k]] += 1;
+            t[k + 1] = id(x);
+          }
+        tets.push_back(t);
+      }
+    while (std::next_permutation(axes, axes + 3));
+  }
+
+  /// The tets met walking once round edge (a, b) from tet @p t, across the
+  /// faces holding the edge, until back at @p t.
+  std::vector<TetId>
+  walk_round_edge(const TetMesh &mesh, const TetId t, const VertexId a, const VertexId b)
+  {
+    std::vector<TetId> met = {t};
+    FaceRef entered = invalid_face;
+    TetId x = t;
+    for (;;)
+      {
+        unsigned int exit = 0;
+        while (mesh.vertex(x, exit) == a || mesh.vertex(x, exit) == b || make_face(x, exit) == entered)
+          ++exit;
+        const FaceRef next = mesh.neighbor(x, exit);
+        x = tet_of(next);
+        entered = next;
+        if (x == t || met.size() > 100)
+          return met;
+        met.push_back(x);
+      }
+  }
+} // namespace
+
+// Two solids touching along an edge (a CAD assembly): four boundary faces
+// on the edge.  Their ghosts are linked across the two exterior wedges, so
+// one walk round the edge meets both cubes' tets and the four ghosts, and
+// the star of an end of the edge is one piece.
+BOOST_AUTO_TEST_CASE(solids_touching_along_an_edge_keep_one_ring)
+{
+  std::vector<Point3> p;
+  std::vector<std::array<VertexId, 4>> tets;
+  add_kuhn_cube(p, tets, {0, 0, 0});
+  add_kuhn_cube(p, tets, {1, 1, 0});
+  BOOST_TEST_REQUIRE(p.size() == 14u);
+  TetMesh mesh = build_from_tets(p, tets);
+  const ValidityReport r = check_validity(mesh);
+  BOOST_TEST_INFO(r.summary());
+  BOOST_TEST(r.valid());
+  const VertexId a = static_cast<VertexId>(std::find(p.begin(), p.end(), Point3{1, 1, 0}) - p.begin());
+  const VertexId b = static_cast<VertexId>(std::find(p.begin(), p.end(), Point3{1, 1, 1}) - p.begin());
+  std::size_t real_on_edge = 0;
+  TetId start = invalid_tet;
+  for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+    if (!mesh.is_ghost(t) && mesh.has_vertex(t, a) && mesh.has_vertex(t, b))
+      {
+        ++real_on_edge;
+        start = t;
+      }
+  BOOST_TEST_REQUIRE(real_on_edge == 4u); // two Kuhn tets of each cube
+  const std::vector<TetId> ring = walk_round_edge(mesh, start, a, b);
+  const auto ghosts = std::count_if(ring.begin(), ring.end(), [&](TetId t) { return mesh.is_ghost(t); });
+  BOOST_TEST(ring.size() == 8u);
+  BOOST_TEST(ghosts == 4);
+  // Around the ring the cubes alternate with pairs of ghosts: real tets of
+  // the two cubes are never next to each other.
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    {
+      const TetId u = ring[i], w = ring[(i + 1) % ring.size()];
+      if (!mesh.is_ghost(u) && !mesh.is_ghost(w))
+        BOOST_TEST((u < 6) == (w < 6));
+    }
+  for (const VertexId v : {a, b})
+    {
+      std::vector<TetId> star;
+      collect_vertex_star(mesh, v, star);
+      std::size_t expected = 0;
+      for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+        expected += mesh.has_vertex(t, v);
+      BOOST_TEST(star.size() == expected);
+    }
+}
+
+// Two tets whose wedges round a shared edge overlap: the faces there do not
+// alternate between solid and exterior, and the list is refused by name.
+BOOST_AUTO_TEST_CASE(overlapping_wedges_round_an_edge_are_refused)
+{
+  const std::vector<Point3> p = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0.5}, {0, 1, 0.5}, {1, 1, 0.5}, {-1, 1, 0.5}};
+  try
+    {
+      build_from_tets(p, {{0, 1, 2, 3}, {0, 1, 4, 5}});
+      BOOST_FAIL("overlapping tets were accepted");
+    }
+  catch (const InvalidTetListError &e)
+    {
+      BOOST_TEST(e.tets == (std::vector<std::size_t>{0, 1}));
+      BOOST_TEST(std::string(e.what()).find("boundary edge 0-1 is shared by 4 boundary faces that do not alternate") !=
+                  std::string::npos);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(checker_detects_a_non_delaunay_face_and_a_reflex_hull)
 {
   // Apexes close to the base plane: each apex is inside the other tet's

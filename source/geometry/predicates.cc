@@ -65,4 +65,12 @@ namespace intact
   {
     return CGAL::collinear(exact::to_cgal(a), exact::to_cgal(b), exact::to_cgal(c));
   }
+
+  int
+  coplanar_orientation(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
+  {
+    Assert(orient3d(a, b, c, d) == 0, dealii::ExcMessage("coplanar_orientation() of points not in one plane"));
+    return static_cast<int>(
+      CGAL::coplanar_orientation(exact::to_cgal(a), exact::to_cgal(b), exact::to_cgal(c), exact::to_cgal(d)));
+  }
 } // namespace intact

@@ -1,3 +1,4 @@
+#include <intact/geometry/order_around_edge.h>
 #include <intact/geometry/predicates.h>
 #include <intact/mesh/build_from_tets.h>
 
@@ -54,6 +55,50 @@ namespace intact
       keys.swap(sorted);
     }
 
+    /**
+     * Links the ghost faces keys[i, j) of one boundary edge (a, b) that more
+     * than two boundary faces share, as where two solids touch along an
+     * edge: sorted round the edge (exactly), the faces alternate between
+     * the two sides of a solid sector and of an exterior wedge, and each
+     * ghost face is linked to the one across its exterior wedge, so that
+     * the ring round the edge, and the star of each end, stay connected.
+     * Returns false if the faces do not alternate so (overlapping tets).
+     */
+    bool
+    link_ghosts_round_edge(TetMesh &mesh, const std::vector<FaceKey> &keys, const std::size_t i, const std::size_t j)
+    {
+      const VertexId a = keys[i].v[0], b = keys[i].v[1];
+      std::vector<Point3> apexes;
+      std::vector<bool> solid_after;
+      for (std::size_t k = i; k < j; ++k)
+        {
+          const TetId ghost = tet_of(keys[k].face);
+          const FaceRef real = mesh.neighbor(ghost, mesh.local_index(ghost, infinite_vertex));
+          const Point3 &c = mesh.point(mesh.vertex(ghost, face_of(keys[k].face)));
+          const Point3 &d = mesh.point(mesh.vertex(tet_of(real), face_of(real)));
+          apexes.push_back(c);
+          solid_after.push_back(orient3d(mesh.point(a), mesh.point(b), c, d) > 0);
+        }
+      const std::vector<std::size_t> order = order_around_edge(mesh.point(a), mesh.point(b), apexes);
+      const std::size_t n = order.size();
+      // Start at a face whose solid lies before it: the wedges are then the
+      // pairs (0, 1), (2, 3), ... of the order from there.
+      std::size_t start = 0;
+      while (start < n && solid_after[order[start]])
+        ++start;
+      if (start == n)
+        return false;
+      for (std::size_t k = 0; k < n; k += 2)
+        {
+          const std::size_t p = order[(start + k) % n], q = order[(start + k + 1) % n];
+          const std::size_t next = order[(start + k + 2) % n];
+          if (solid_after[p] || !solid_after[q] || solid_after[next])
+            return false;
+          mesh.link(keys[i + p].face, keys[i + q].face);
+        }
+      return true;
+    }
+
     /// Links faces that share a sorted vertex key; returns the unmatched ones.
     std::vector<FaceRef>
     link_matching_faces(TetMesh &mesh, std::vector<FaceKey> &keys, const bool ghosts)
@@ -69,7 +114,7 @@ namespace intact
             unmatched.push_back(keys[i].face);
           else if (j - i == 2)
             mesh.link(keys[i].face, keys[i + 1].face);
-          else
+          else if (!ghosts || (j - i) % 2 != 0 || !link_ghosts_round_edge(mesh, keys, i, j))
             {
               std::vector<std::size_t> involved;
               for (std::size_t k = i; k < j; ++k)
@@ -83,8 +128,11 @@ namespace intact
                 }
               std::sort(involved.begin(), involved.end());
               involved.erase(std::unique(involved.begin(), involved.end()), involved.end());
-              throw InvalidTetListError(ghosts ? "a boundary edge is shared by " + std::to_string(j - i) +
-                                                   " boundary faces (non-manifold)"
+              throw InvalidTetListError(ghosts ? "boundary edge " + std::to_string(keys[i].v[0]) + "-" +
+                                                   std::to_string(keys[i].v[1]) + " is shared by " +
+                                                   std::to_string(j - i) +
+                                                   " boundary faces that do not alternate between solid and "
+                                                   "exterior round it (tets overlap there)"
                                                : "a face is shared by " + std::to_string(j - i) + " tets",
                                         involved);
             }
@@ -148,7 +196,7 @@ namespace intact
       }
     // The boundary of a set of tets is a 2-cycle: every boundary edge lies
     // in an even number of boundary faces, so no ghost face stays unmatched
-    // once non-manifold edges (4 or more faces) have been rejected.
+    // once the edges of 4 or more faces have been linked round the edge.
     const std::vector<FaceRef> open = link_matching_faces(mesh, keys, true);
     Assert(open.empty(), dealii::ExcInternalError());
     (void)open;

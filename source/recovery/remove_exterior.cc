@@ -3,6 +3,7 @@
 #include <intact/delaunay/locate_point.h>
 #include <intact/recovery/remove_exterior.h>
 
+#include "base/assert.h"
 #include "mesh/orient_replacing.h"
 
 #include "recovery/facet_plane.h"
@@ -59,6 +60,88 @@ namespace intact
       const auto &fv = tet_numbering::face_vertex[f];
       return {mesh.vertex(t, fv[0]), mesh.vertex(t, fv[2]), mesh.vertex(t, fv[1]), infinite_vertex};
     }
+    constexpr std::size_t no_partner = std::numeric_limits<std::size_t>::max();
+
+    /// The finite edge of ghost face @p f (0..2) of ghost vertices @p g:
+    /// the two finite vertices other than g[f].
+    std::array<VertexId, 2>
+    ghost_face_edge(const std::array<VertexId, 4> &g, const unsigned int f)
+    {
+      std::array<VertexId, 2> e{invalid_vertex, invalid_vertex};
+      for (const unsigned int i : tet_numbering::face_vertex[f])
+        if (g[i] != infinite_vertex)
+          (e[0] == invalid_vertex ? e[0] : e[1]) = g[i];
+      return e;
+    }
+
+    /**
+     * The domain face next to domain face @p inner around its edge (a, b),
+     * found by walking round the edge through the exterior tets (cell 0)
+     * on the far side of @p inner, seen from the domain tet it reaches.
+     * Purely combinatorial: the mesh is a triangulation before the exterior
+     * goes, so the walk ends at the other side of the exterior wedge.
+     */
+    FaceRef
+    next_domain_face_round_edge(const TetMesh &mesh, const std::vector<int> &cell, const FaceRef inner,
+                                const VertexId a, const VertexId b)
+    {
+      FaceRef across = mesh.opposite(inner);
+      for (;;)
+        {
+          const TetId x = tet_of(across);
+          unsigned int exit = 0;
+          while (exit == face_of(across) || mesh.vertex(x, exit) == a || mesh.vertex(x, exit) == b)
+            ++exit;
+          const FaceRef next = mesh.neighbor(x, exit);
+          if (cell[tet_of(next)] > 0)
+            return next;
+          across = next;
+        }
+    }
+
+    /**
+     * Where more than two domain faces meet at an edge (two solids that
+     * touch along it, as in CAD assemblies), the exterior reaches the edge
+     * in several wedges, and each ghost face on the edge must be linked to
+     * the ghost across its own wedge, not to any other.  Returns, for each
+     * entry of @p boundary and each of its ghost's faces 0..2, the entry
+     * whose ghost is its partner, or no_partner on edges of two domain
+     * faces (paired by key afterwards).  Runs before the exterior goes.
+     */
+    std::vector<std::array<std::size_t, 3>>
+    exterior_wedge_partners(const TetMesh &mesh, const std::vector<int> &cell,
+                            const std::vector<std::pair<FaceRef, std::array<VertexId, 4>>> &boundary)
+    {
+      std::vector<std::array<std::size_t, 3>> partner(boundary.size(), {no_partner, no_partner, no_partner});
+      std::vector<std::uint64_t> keys;
+      for (const auto &entry : boundary)
+        for (unsigned int f = 0; f < 3; ++f)
+          {
+            const auto e = ghost_face_edge(entry.second, f);
+            keys.push_back(make_edge_key(e[0], e[1]));
+          }
+      std::vector<std::uint64_t> sorted = keys;
+      std::sort(sorted.begin(), sorted.end());
+      for (std::size_t i = 0; i < boundary.size(); ++i)
+        for (unsigned int f = 0; f < 3; ++f)
+          {
+            const auto range = std::equal_range(sorted.begin(), sorted.end(), keys[3 * i + f]);
+            if (range.second - range.first <= 2)
+              continue;
+            const auto e = ghost_face_edge(boundary[i].second, f);
+            const FaceRef next = next_domain_face_round_edge(mesh, cell, boundary[i].first, e[0], e[1]);
+            // boundary is in increasing order of its inner faces.
+            const auto it = std::lower_bound(boundary.begin(), boundary.end(), next,
+                                             [](const auto &entry, FaceRef r) { return entry.first < r; });
+            Assert(it != boundary.end() && it->first == next, dealii::ExcInternalError());
+            const std::size_t j = static_cast<std::size_t>(it - boundary.begin());
+            for (unsigned int g = 0; g < 3; ++g)
+              if (keys[3 * j + g] == keys[3 * i + f])
+                partner[i][f] = j;
+          }
+      return partner;
+    }
+
     /// Cells holding a hole point become exterior (cell 0).  Returns the
     /// problem if a hole point lies on the surface, else "".
     std::string
@@ -207,15 +290,19 @@ namespace intact
         for (unsigned int f = 0; f < 4; ++f)
           if (cell[tet_of(mesh.neighbor(t, f))] == 0)
             boundary.emplace_back(make_face(t, f), ghost_on(mesh, t, f));
+    const std::vector<std::array<std::size_t, 3>> partner = exterior_wedge_partners(mesh, cell, boundary);
+    std::vector<TetId> ghost_of(boundary.size(), invalid_tet);
     for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
       if (!mesh.is_deleted(t) && cell[t] == 0)
         {
           mesh.delete_tet(t);
           ++result.n_removed_tets;
         }
-    for (const auto &[inner, g] : boundary)
+    for (std::size_t i = 0; i < boundary.size(); ++i)
       {
+        const auto &[inner, g] = boundary[i];
         const TetId ghost = mesh.create_tet(g[0], g[1], g[2], g[3]);
+        ghost_of[i] = ghost;
         mesh.link(make_face(ghost, 3), inner);
         set_face_constrained(mesh, inner);
         // Constrained edges are marked on every tet around them.
@@ -231,15 +318,22 @@ namespace intact
           }
         mesh.set_flags(ghost, flags);
         for (unsigned int f = 0; f < 3; ++f)
-          {
-            const auto &fv = tet_numbering::face_vertex[f];
-            VertexId a = invalid_vertex, b = invalid_vertex;
-            for (unsigned int i = 0; i < 3; ++i)
-              if (g[fv[i]] != infinite_vertex)
-                (a == invalid_vertex ? a : b) = g[fv[i]];
-            ghost_edges.push_back({make_edge_key(a, b), make_face(ghost, f)});
-          }
+          if (partner[i][f] == no_partner)
+            {
+              const auto e = ghost_face_edge(g, f);
+              ghost_edges.push_back({make_edge_key(e[0], e[1]), make_face(ghost, f)});
+            }
       }
+    // Across the exterior wedges of the edges where solids touch.
+    for (std::size_t i = 0; i < boundary.size(); ++i)
+      for (unsigned int f = 0; f < 3; ++f)
+        if (const std::size_t j = partner[i][f]; j != no_partner && i < j)
+          {
+            const auto e = ghost_face_edge(boundary[i].second, f);
+            const unsigned int h = mesh.local_index(ghost_of[j], e[0]) ^ mesh.local_index(ghost_of[j], e[1]) ^ 3u;
+            Assert(h < 3 && partner[j][h] == i, dealii::ExcInternalError());
+            mesh.link(make_face(ghost_of[i], f), make_face(ghost_of[j], h));
+          }
     std::sort(ghost_edges.begin(), ghost_edges.end(),
               [](const GhostEdge &a, const GhostEdge &b) { return a.key != b.key ? a.key < b.key : a.face < b.face; });
     for (std::size_t i = 0; i < ghost_edges.size(); i += 2)

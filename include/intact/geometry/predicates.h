@@ -80,6 +80,14 @@ namespace intact
   collinear(const Point3 &a, const Point3 &b, const Point3 &c);
 
   /**
+   * For four coplanar points, of which a, b, c are not collinear: +1 when c
+   * and d lie on the same side of the line a-b in their plane, -1 when on
+   * opposite sides, 0 when d lies on the line (CGAL's coplanar_orientation).
+   */
+  int
+  coplanar_orientation(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d);
+
+  /**
    * True when segment @p s - @p t passes through the closed triangle
    * (@p a, @p b, @p c) from one side of its plane to the other: s and t
    * strictly on opposite sides, and the segment's line meets the triangle

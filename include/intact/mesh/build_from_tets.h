@@ -32,9 +32,14 @@ namespace intact
    * convex: the ghosts then close a non-convex surface, which
    * check_validity() accepts unless asked to check the convex hull.
    *
+   * A boundary edge of more than two boundary faces (solids that touch
+   * along it) has its ghosts linked across the exterior wedges, in the
+   * exact order of the faces round the edge (order_around_edge()).
+   *
    * @throws InvalidTetListError naming the tets for a vertex index out of
    * range, a flat tet, a face shared by more than two tets, or a boundary
-   * edge shared by other than two boundary faces.
+   * edge whose faces do not alternate between solid and exterior (tets
+   * that overlap there).
    */
   TetMesh
   build_from_tets(const std::vector<Point3> &points, const std::vector<std::array<VertexId, 4>> &tets);

@@ -290,7 +290,14 @@ namespace intact
         for (unsigned int f = 0; f < 4; ++f)
           if (cell[tet_of(mesh.neighbor(t, f))] == 0)
             boundary.emplace_back(make_face(t, f), ghost_on(mesh, t, f));
-    const std::vector<std::array<std::size_t, 3>> partner = exterior_wedge_partners(mesh, cell, boundary);
+    // Only an input edge of more than two triangles can have more than two
+    // domain faces round it: on other surfaces the search is skipped.
+    bool shared_edges = false;
+    for (std::uint32_t e = 0; e < bc.edges.size() && !shared_edges; ++e)
+      shared_edges = bc.facets_of_edge(e).size() > 2;
+    const std::vector<std::array<std::size_t, 3>> partner =
+      shared_edges ? exterior_wedge_partners(mesh, cell, boundary)
+                   : std::vector<std::array<std::size_t, 3>>(boundary.size(), {no_partner, no_partner, no_partner});
     std::vector<TetId> ghost_of(boundary.size(), invalid_tet);
     for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
       if (!mesh.is_deleted(t) && cell[t] == 0)

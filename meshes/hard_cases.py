@@ -15,6 +15,8 @@
                     around a smaller one (6 x 1 x 1): the outer caps' cavities
                     wrap the inner solid, and no single apex sees them (a known
                     failure until plane flips, session 8).
+  structured_box    the unit cube, each face split 3 x 3: all 54 face diagonals
+                    are missing from the Delaunay of its points.
   touching_parts    four cubes of a 2 x 2 x 2 checkerboard, faces split 3 x 3:
                     solids touching along edges, as in CAD assemblies.
 
@@ -170,9 +172,15 @@ def touching_parts():
     return points, faces
 
 
+def structured_box():
+    """The unit cube, each face split 3 x 3 as a transfinite CAD mesh would be."""
+    return grid_box((1, 1, 1), 3)
+
+
 CASES = {"schonhardt_tiny": schonhardt_tiny, "wedge": wedge, "needle": needle,
          "stretched_sphere": stretched_sphere, "thin_slab": thin_slab, "fan_cylinder": fan_cylinder,
-         "fan_cylinders_nested": fan_cylinders_nested, "touching_parts": touching_parts}
+         "fan_cylinders_nested": fan_cylinders_nested, "touching_parts": touching_parts,
+         "structured_box": structured_box}
 # Inputs that intact cannot mesh yet, written to known_failures/ (none now:
 # fan_cylinders_nested was one until plane flips, session 8).
 KNOWN_FAILURES = {}

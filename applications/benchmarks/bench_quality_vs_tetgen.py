@@ -19,7 +19,11 @@ milliseconds this VM's noise is as large as the times, and the median ratio
 over the corpus is mostly such models.  The outputs are the same each time
 (both tools are deterministic).
 
-usage: bench_quality_vs_tetgen.py BUILD_DIR [--quality R] [--repeat N] [--plots DIR] [--corpus DIR] [FILES...]
+--intact-args "..." adds options to intact-mesh's command (for example
+"--raise-worst on"); TetGen's stays the same.
+
+usage: bench_quality_vs_tetgen.py BUILD_DIR [--quality R] [--repeat N] [--plots DIR] [--corpus DIR]
+                                  [--intact-args "..."] [FILES...]
 """
 import json
 import os
@@ -63,7 +67,7 @@ def main():
     intact = os.path.join(build, "applications", "intact-mesh")
     intact_check = os.path.join(build, "applications", "intact-check")
     corpus = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared", "corpus")
-    quality, plots, files, repeat = "1.4", None, [], 5
+    quality, plots, files, repeat, extra = "1.4", None, [], 5, []
     while args:
         a = args.pop(0)
         if a == "--corpus":
@@ -72,6 +76,8 @@ def main():
             quality = args.pop(0)
         elif a == "--repeat":
             repeat = max(1, int(args.pop(0)))
+        elif a == "--intact-args":
+            extra = args.pop(0).split()
         elif a == "--plots":
             plots = args.pop(0)
             os.makedirs(plots, exist_ok=True)
@@ -95,7 +101,7 @@ def main():
             for f in (mine, theirs):
                 if os.path.exists(f):
                     os.remove(f)
-            mine_command = [intact, off, "-o", mine, "--refine", "--quality", quality, "-q"]
+            mine_command = [intact, off, "-o", mine, "--refine", "--quality", quality, "-q"] + extra
             their_command = ["tetgen", "-pYq" + quality, "-gQ", off]
             seconds, code = run(mine_command, 1800)
             t_seconds, t_code = run(their_command, 1800)

@@ -197,6 +197,40 @@ BOOST_AUTO_TEST_CASE(touching_solids_keep_their_volumes)
     }
 }
 
+// A box whose faces are 3 x 3 grids (a structured CAD box): the first
+// optimisation leaves no tet below its 20 degree bound, and the runs at a
+// raised bound take the worst angle well past it without lowering the
+// mean gamma.  A run that gains nothing is undone: on the plain cube the
+// mesh is exactly the one made without them.
+BOOST_AUTO_TEST_CASE(raised_bounds_lift_clean_meshes)
+{
+  const MeshRefinementOptions off;
+  MeshRefinementOptions on;
+  on.optimization.raise_step = 5;
+  const SurfaceMesh grid = testing::grid_box(3);
+  VolumeMesh a = recovered(grid), b = a;
+  refine_mesh(grid, a, off);
+  const MeshRefinementReport r = refine_mesh(grid, b, on);
+  testing::check_recovered_mesh(grid, b);
+  const QualityStatistics qa = measure_quality(a.points, a.tets), qb = measure_quality(b.points, b.tets);
+  BOOST_TEST_MESSAGE("grid box: worst " << qa.dihedral_min << " -> " << qb.dihedral_min << " degrees, mean gamma "
+                                        << qa.gamma_avg << " -> " << qb.gamma_avg << " in "
+                                        << r.optimization.raised_stages << " raised runs");
+  BOOST_TEST(qa.dihedral_min >= 20.0);
+  BOOST_TEST(r.optimization.raised_stages > 0u);
+  BOOST_TEST(qb.dihedral_min > qa.dihedral_min + 5);
+  BOOST_TEST(qb.gamma_avg >= qa.gamma_avg);
+
+  const SurfaceMesh cube = box({0, 0, 0}, {1, 1, 1});
+  VolumeMesh c = recovered(cube), d = c;
+  refine_mesh(cube, c, off);
+  BOOST_TEST_REQUIRE(measure_quality(c.points, c.tets).dihedral_min >= 20.0); // so a raised run is tried
+  const MeshRefinementReport rc = refine_mesh(cube, d, on);
+  BOOST_TEST(rc.optimization.raised_stages == 0u);
+  BOOST_TEST(c.points == d.points);
+  BOOST_TEST(c.tets == d.tets);
+}
+
 BOOST_AUTO_TEST_CASE(twisted_tower_quality_rises)
 {
   const SurfaceMesh s = read_off(INTACT_MESHES_DIR "/twisted_tower.off");

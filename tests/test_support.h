@@ -16,6 +16,7 @@
 #include <random>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace intact::testing
@@ -202,6 +203,40 @@ namespace intact::testing
     add_welded(s, p,
                {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}});
+  }
+
+  /**
+   * The unit cube with each face split into @p n x @p n squares, two
+   * triangles each, outward: the structured faces of a CAD box.
+   */
+  inline SurfaceMesh
+  grid_box(const int n)
+  {
+    SurfaceMesh s;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side = 0; side < 2; ++side)
+        {
+          // (u, v, axis) is right-handed: counter-clockwise in (u, v) faces +axis.
+          const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+          for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+              {
+                std::vector<Point3> corner;
+                for (const auto [di, dj] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}})
+                  {
+                    Point3 p{0, 0, 0};
+                    p[axis] = side;
+                    p[u] = double(i + di) / n;
+                    p[v] = double(j + dj) / n;
+                    corner.push_back(p);
+                  }
+                if (side == 1)
+                  add_welded(s, corner, {{0, 1, 2}, {0, 2, 3}});
+                else
+                  add_welded(s, corner, {{0, 2, 1}, {0, 3, 2}});
+              }
+        }
+    return s;
   }
 
   /**

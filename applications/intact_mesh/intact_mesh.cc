@@ -93,6 +93,10 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
                         four (default 4), each only while the one before
                         raised the worst dihedral angle, on the tets below
                         three times it; 0 saves a little time
+  --raise-worst on|off  with --refine: off (default); on: when no tet is left
+                        below 20 degrees, optimise again with the bound 5
+                        degrees above the worst angle, while that raises it
+                        without lowering the mean gamma (slower)
   --plot FILE.svg       draw the dihedral-angle distribution
   --threads N           threads for the checks of the input and of the
                         result and for the quality figures (default 2, or 1
@@ -255,6 +259,8 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                   throw std::invalid_argument("--extra-rounds takes a whole number from 0 to 100, not '" + text + "'");
                 a.refinement.optimization.extra_rounds = static_cast<unsigned int>(n);
               }
+            else if (arg == "--raise-worst")
+              a.refinement.optimization.raise_step = parse_on_off(arg, value()) ? 5.0 : 0.0;
             else if (arg == "--plot")
               a.plot = value();
             else if (arg == "-q" || arg == "--quiet")
@@ -552,6 +558,7 @@ main(int argc, char **argv)
             << "  \"optimization_collapsed\": " << refinement.optimization.collapsed << ",\n"
             << "  \"optimization_cavity_relocations\": " << refinement.optimization.relocated_in_cavity << ",\n"
             << "  \"optimization_rounds\": " << refinement.optimization.rounds << ",\n"
+            << "  \"optimization_raised_stages\": " << refinement.optimization.raised_stages << ",\n"
             << "  \"optimization_worst_tet_moves\": " << refinement.optimization.worst_climbed << ",\n"
             << "  \"optimization_worst_tet_flips\": " << refinement.optimization.worst_flipped << ",\n"
             << "  \"optimization_worst_tet_insertions\": " << refinement.optimization.worst_inserted << ",\n"

@@ -176,131 +176,191 @@ namespace intact
             flags[mesh.vertex(t, i)] = 1;
       return flags;
     }
+
+    /// The rounds, the last step and the polish at options.dihedral_bound.
+    OptimizationReport
+    optimize_at_bound(DomainMesh &domain, const OptimizationOptions &options)
+    {
+      OptimizationReport report;
+      std::vector<TetId> scratch;
+      FeasibleRegionSolver solver(FeasibleRegionSolver::Method::active_set);
+      std::set<std::array<VertexId, 4>> refused;
+      PoorTetCache cache({options.dihedral_bound, options.collapse_bound});
+      std::vector<TetId> changed_slots;
+      // The worklist: touched[s][v] is set while the neighbourhood of v has
+      // changed since step s last ran (flips, insertion, smoothing, collapse).
+      // A step looks only at what is set, and what it skips would get the
+      // answer it got last time, so the mesh is the one full sweeps make.
+      enum Step : unsigned int { flip_step, insertion_step, smoothing_step, collapse_step, n_steps };
+      std::array<std::vector<char>, n_steps> touched;
+      for (auto &t : touched)
+        t.assign(domain.mesh.n_vertices(), 1);
+      MeshChanges changes;
+      // Runs @p step: clears its worklist, and sets what it changed in every one.
+      std::array<double *, n_steps> seconds{&report.seconds_flips, &report.seconds_insertion,
+                                             &report.seconds_smoothing, &report.seconds_collapse};
+      // In the extra rounds, the vertices a step may look at (else empty: all),
+      // and those made since the focus was taken: points put into poor tets.
+      std::vector<char> focus, focused;
+      auto run = [&](const Step step, const auto &work) {
+        const auto start = std::chrono::steady_clock::now();
+        changes.snapshot(domain.mesh);
+        std::size_t done = 0;
+        if (focus.empty())
+          {
+            done = work(touched[step]);
+            std::fill(touched[step].begin(), touched[step].end(), 0);
+          }
+        else
+          {
+            // What the focus hides stays set, for a later round that looks at it.
+            std::vector<char> &t = touched[step];
+            focused.assign(t.size(), 0);
+            for (std::size_t v = 0; v < t.size(); ++v)
+              focused[v] = t[v] && (v >= focus.size() || focus[v]);
+            done = work(focused);
+            for (std::size_t v = 0; v < t.size(); ++v)
+              if (focused[v])
+                t[v] = 0;
+          }
+        if (done > 0)
+          {
+            std::vector<char> changed;
+            changed_slots.clear();
+            changes.mark_touched(domain.mesh, changed, &changed_slots);
+            for (const TetId t : changed_slots)
+              cache.forget(t);
+            for (auto &t : touched)
+              {
+                t.resize(changed.size(), 0);
+                for (std::size_t v = 0; v < changed.size(); ++v)
+                  t[v] |= changed[v];
+              }
+          }
+        *seconds[step] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return done;
+      };
+      double worst = 0;
+      for (unsigned int round = 0; round < options.rounds + options.extra_rounds; ++round)
+        {
+          if (options.extra_rounds > 0 && round + 1 >= options.rounds)
+            {
+              // Past the regular rounds only while the round before raised
+              // the worst angle: helmet.off still gained in a fifth round.
+              const double now = internal::mesh_worst_min_dihedral(domain.mesh);
+              if (round >= options.rounds && !(now > worst))
+                break;
+              worst = now;
+              if (round >= options.rounds)
+                focus = vertices_of_tets_below(domain.mesh, std::min(options.dihedral_bound, 3 * worst));
+            }
+          ++report.rounds;
+          FlipImprovement flips;
+          run(flip_step, [&](const std::vector<char> &active) {
+            flips = improve_by_flips(domain.mesh, options.dihedral_bound, &active, &cache);
+            return flips.edge_removals + flips.flips_23;
+          });
+          report.edge_removals += flips.edge_removals;
+          report.flips_23 += flips.flips_23;
+          const std::size_t inserted = run(insertion_step, [&](const std::vector<char> &active) {
+            return insert_in_poor_boundary_tets(domain, options.dihedral_bound, options.insertion_bound_free_vertex,
+                                                active, solver, refused);
+          });
+          domain.vertex_size.resize(domain.mesh.n_vertices(), 0.0);
+          report.inserted += inserted;
+          std::size_t moved = run(smoothing_step, [&](const std::vector<char> &active) {
+            std::size_t n = 0;
+            for (const VertexId v : free_vertices_of_poor_tets(domain, options.dihedral_bound, active, cache))
+              n += smooth_vertex(domain.mesh, v, scratch, solver) ? 1 : 0;
+            return n;
+          });
+          report.smoothed += moved;
+          std::array<std::size_t, 2> trapped{0, 0};
+          const std::size_t collapsed = run(collapse_step, [&](const std::vector<char> &active) {
+            trapped = collapse_trapped_points(domain, options, active, scratch, solver, cache);
+            return trapped[0] + trapped[1];
+          });
+          report.collapsed += trapped[0];
+          report.relocated_in_cavity += trapped[1];
+          moved += collapsed;
+          if (moved == 0 && inserted == 0 && flips.edge_removals == 0 && flips.flips_23 == 0)
+            break;
+        }
+      if (options.worst_tet_changes > 0)
+        {
+          const auto start = std::chrono::steady_clock::now();
+          const WorstTetsReport w = raise_worst_tets(domain, options.dihedral_bound, solver, options.worst_tet_changes);
+          report.worst_climbed = w.climbed;
+          report.worst_flipped = w.flipped;
+          report.worst_inserted = w.inserted;
+          report.worst_relocated = w.relocated;
+          report.seconds_worst = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        }
+      if (options.polish)
+        {
+          const auto start = std::chrono::steady_clock::now();
+          report.polish_flips = polish_by_flips(domain.mesh);
+          report.seconds_polish = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        }
+      return report;
+    }
+
+    /// Adds the times of @p stage to @p total, and its counts if it was @p kept.
+    void
+    add_stage(OptimizationReport &total, const OptimizationReport &stage, const bool kept)
+    {
+      for (auto member : {&OptimizationReport::seconds_flips, &OptimizationReport::seconds_insertion,
+                          &OptimizationReport::seconds_smoothing, &OptimizationReport::seconds_collapse,
+                          &OptimizationReport::seconds_worst, &OptimizationReport::seconds_polish})
+        total.*member += stage.*member;
+      if (!kept)
+        return;
+      for (auto member : {&OptimizationReport::edge_removals, &OptimizationReport::flips_23,
+                          &OptimizationReport::smoothed, &OptimizationReport::rounds, &OptimizationReport::inserted,
+                          &OptimizationReport::collapsed, &OptimizationReport::relocated_in_cavity,
+                          &OptimizationReport::worst_climbed, &OptimizationReport::worst_flipped,
+                          &OptimizationReport::worst_inserted, &OptimizationReport::worst_relocated,
+                          &OptimizationReport::polish_flips})
+        total.*member += stage.*member;
+    }
   } // namespace
 
   OptimizationReport
   optimize_mesh(DomainMesh &domain, const OptimizationOptions &options)
   {
-    OptimizationReport report;
-    std::vector<TetId> scratch;
-    FeasibleRegionSolver solver(FeasibleRegionSolver::Method::active_set);
-    std::set<std::array<VertexId, 4>> refused;
-    PoorTetCache cache({options.dihedral_bound, options.collapse_bound});
-    std::vector<TetId> changed_slots;
-    // The worklist: touched[s][v] is set while the neighbourhood of v has
-    // changed since step s last ran (flips, insertion, smoothing, collapse).
-    // A step looks only at what is set, and what it skips would get the
-    // answer it got last time, so the mesh is the one full sweeps make.
-    enum Step : unsigned int { flip_step, insertion_step, smoothing_step, collapse_step, n_steps };
-    std::array<std::vector<char>, n_steps> touched;
-    for (auto &t : touched)
-      t.assign(domain.mesh.n_vertices(), 1);
-    MeshChanges changes;
-    // Runs @p step: clears its worklist, and sets what it changed in every one.
-    std::array<double *, n_steps> seconds{&report.seconds_flips, &report.seconds_insertion,
-                                           &report.seconds_smoothing, &report.seconds_collapse};
-    // In the extra rounds, the vertices a step may look at (else empty: all),
-    // and those made since the focus was taken: points put into poor tets.
-    std::vector<char> focus, focused;
-    auto run = [&](const Step step, const auto &work) {
-      const auto start = std::chrono::steady_clock::now();
-      changes.snapshot(domain.mesh);
-      std::size_t done = 0;
-      if (focus.empty())
-        {
-          done = work(touched[step]);
-          std::fill(touched[step].begin(), touched[step].end(), 0);
-        }
-      else
-        {
-          // What the focus hides stays set, for a later round that looks at it.
-          std::vector<char> &t = touched[step];
-          focused.assign(t.size(), 0);
-          for (std::size_t v = 0; v < t.size(); ++v)
-            focused[v] = t[v] && (v >= focus.size() || focus[v]);
-          done = work(focused);
-          for (std::size_t v = 0; v < t.size(); ++v)
-            if (focused[v])
-              t[v] = 0;
-        }
-      if (done > 0)
-        {
-          std::vector<char> changed;
-          changed_slots.clear();
-          changes.mark_touched(domain.mesh, changed, &changed_slots);
-          for (const TetId t : changed_slots)
-            cache.forget(t);
-          for (auto &t : touched)
-            {
-              t.resize(changed.size(), 0);
-              for (std::size_t v = 0; v < changed.size(); ++v)
-                t[v] |= changed[v];
-            }
-        }
-      *seconds[step] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      return done;
-    };
-    double worst = 0;
-    for (unsigned int round = 0; round < options.rounds + options.extra_rounds; ++round)
+    OptimizationReport report = optimize_at_bound(domain, options);
+    // A mesh with no tet left below the bound has more to gain: the bound
+    // rises to a step above the worst angle, while that keeps rising.  A
+    // stage is kept only if it raises the worst angle by a hundredth of a
+    // degree or more and does not lower the mean gamma; else it is undone
+    // and the stages end.  Both figures by which users compare meshes then
+    // only rise: on the cube a stage took the worst angle from 35.3 to 45
+    // degrees but the mean gamma from 0.6656 to 0.6651 (session 22).
+    constexpr double min_stage_gain = 0.01;
+    if (options.raise_step <= 0)
+      return report;
+    double worst = internal::mesh_worst_min_dihedral(domain.mesh);
+    if (!(worst >= options.dihedral_bound))
+      return report;
+    double mean_gamma = internal::mesh_mean_gamma(domain.mesh);
+    OptimizationOptions raised = options;
+    while (worst + options.raise_step <= options.raise_up_to)
       {
-        if (options.extra_rounds > 0 && round + 1 >= options.rounds)
+        DomainMesh before = domain;
+        raised.dihedral_bound = worst + options.raise_step;
+        const OptimizationReport stage = optimize_at_bound(domain, raised);
+        const double now = internal::mesh_worst_min_dihedral(domain.mesh);
+        const double gamma_now = internal::mesh_mean_gamma(domain.mesh);
+        const bool kept = now >= worst + min_stage_gain && gamma_now >= mean_gamma;
+        add_stage(report, stage, kept);
+        if (!kept)
           {
-            // Past the regular rounds only while the round before raised
-            // the worst angle: helmet.off still gained in a fifth round.
-            const double now = internal::mesh_worst_min_dihedral(domain.mesh);
-            if (round >= options.rounds && !(now > worst))
-              break;
-            worst = now;
-            if (round >= options.rounds)
-              focus = vertices_of_tets_below(domain.mesh, std::min(options.dihedral_bound, 3 * worst));
+            domain = std::move(before);
+            break;
           }
-        ++report.rounds;
-        FlipImprovement flips;
-        run(flip_step, [&](const std::vector<char> &active) {
-          flips = improve_by_flips(domain.mesh, options.dihedral_bound, &active, &cache);
-          return flips.edge_removals + flips.flips_23;
-        });
-        report.edge_removals += flips.edge_removals;
-        report.flips_23 += flips.flips_23;
-        const std::size_t inserted = run(insertion_step, [&](const std::vector<char> &active) {
-          return insert_in_poor_boundary_tets(domain, options.dihedral_bound, options.insertion_bound_free_vertex, active,
-                                              solver, refused);
-        });
-        domain.vertex_size.resize(domain.mesh.n_vertices(), 0.0);
-        report.inserted += inserted;
-        std::size_t moved = run(smoothing_step, [&](const std::vector<char> &active) {
-          std::size_t n = 0;
-          for (const VertexId v : free_vertices_of_poor_tets(domain, options.dihedral_bound, active, cache))
-            n += smooth_vertex(domain.mesh, v, scratch, solver) ? 1 : 0;
-          return n;
-        });
-        report.smoothed += moved;
-        std::array<std::size_t, 2> trapped{0, 0};
-        const std::size_t collapsed = run(collapse_step, [&](const std::vector<char> &active) {
-          trapped = collapse_trapped_points(domain, options, active, scratch, solver, cache);
-          return trapped[0] + trapped[1];
-        });
-        report.collapsed += trapped[0];
-        report.relocated_in_cavity += trapped[1];
-        moved += collapsed;
-        if (moved == 0 && inserted == 0 && flips.edge_removals == 0 && flips.flips_23 == 0)
-          break;
-      }
-    if (options.worst_tet_changes > 0)
-      {
-        const auto start = std::chrono::steady_clock::now();
-        const WorstTetsReport w = raise_worst_tets(domain, options.dihedral_bound, solver, options.worst_tet_changes);
-        report.worst_climbed = w.climbed;
-        report.worst_flipped = w.flipped;
-        report.worst_inserted = w.inserted;
-        report.worst_relocated = w.relocated;
-        report.seconds_worst = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      }
-    if (options.polish)
-      {
-        const auto start = std::chrono::steady_clock::now();
-        report.polish_flips = polish_by_flips(domain.mesh);
-        report.seconds_polish = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        ++report.raised_stages;
+        worst = now;
+        mean_gamma = gamma_now;
       }
     return report;
   }

@@ -46,6 +46,22 @@ namespace intact::internal
     return dihedral_degrees(largest);
   }
 
+  /// The mean gamma-quality of the real tets of @p mesh; 0 for none.
+  inline double
+  mesh_mean_gamma(const TetMesh &mesh)
+  {
+    double sum = 0;
+    std::size_t n = 0;
+    for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+      if (!mesh.is_deleted(t) && !mesh.is_ghost(t))
+        {
+          const VertexId *v = mesh.vertices(t);
+          sum += gamma_quality(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
+          ++n;
+        }
+    return n == 0 ? 0 : sum / double(n);
+  }
+
   /// Has tet @p t a dihedral angle below the angle of cosine @p cos_bound (has_dihedral_below())?
   inline bool
   tet_dihedral_below(const TetMesh &mesh, const TetId t, const double cos_bound)

@@ -42,6 +42,21 @@ namespace intact
     std::size_t worst_tet_changes = 1000;
     /// A last sweep of 3-2 and 4-4 flips for the mean gamma (polish_by_flips()).
     bool polish = true;
+    /**
+     * When the optimisation leaves no tet below dihedral_bound, it runs
+     * again with the bound this many degrees above the mesh's worst angle,
+     * and again while the bound stays at most raise_up_to.  A run is kept
+     * only if it raises the worst angle (by 0.01 degrees or more) without
+     * lowering the mean gamma; else it is undone and the runs end.  0 (the
+     * default) turns it off: on the corpus it raised the worst angle of the
+     * models already above 20 degrees (sphere.off 20.3 to 30.6) but took
+     * the median time ratio to TetGen from about 1.0 to 1.12, past the
+     * target, so it is asked for (intact-mesh --raise-worst on).  On a box
+     * whose faces are 3 x 3 grids the optimisation stops at 21 degrees
+     * without it, 34 with it (TetGen: 35; doc/quality.md, session 22).
+     */
+    double raise_step = 0.0;
+    double raise_up_to = 50.0;
   };
 
   struct OptimizationReport
@@ -58,6 +73,8 @@ namespace intact
     std::size_t worst_climbed = 0, worst_flipped = 0, worst_inserted = 0, worst_relocated = 0;
     /// Flips of the last sweep for the mean gamma (polish_by_flips()).
     std::size_t polish_flips = 0;
+    /// Runs with a raised bound (OptimizationOptions::raise_step).
+    std::size_t raised_stages = 0;
     /// Wall seconds spent in each step over all rounds: flips, insertion,
     /// smoothing, collapse and relocation, and the last polish.  They show
     /// where a model's optimisation time goes (doc/quality.md).
@@ -74,7 +91,9 @@ namespace intact
    * star's worst gamma-quality and leaves no sharper dihedral angle than
    * the star had.  After the rounds (and the extra ones, while the worst
    * angle rises), raise_worst_tets() works on the worst tet alone, then
-   * polish_by_flips() on the mean gamma.  Every step judges its change by
+   * polish_by_flips() on the mean gamma; all of it again with a raised
+   * bound while no tet is left below the bound (raise_step).  Every step
+   * judges its change by
    * the worst dihedral angle of what it replaces, so the mesh's worst angle
    * never falls (tests/test_corpus_optimization.cc).  The boundary is
    * untouched: input vertices never move and constrained faces are never

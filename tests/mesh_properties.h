@@ -7,6 +7,8 @@
 #include <intact/recovery/boundary_constraints.h>
 #include <intact/recovery/recover_boundary.h>
 
+#include "test_support.h"
+
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
@@ -57,20 +59,6 @@ namespace intact::testing
     // exactly the enclosed volume.
     if (oriented_input)
       BOOST_CHECK_CLOSE(volume, std::abs(enclosed), 1e-6);
-  }
-  /// The 8 triangles of a prism whose bottom is points 0, 1, 2 and top 3, 4, 5
-  /// (each side quad split along the diagonal from i to 3 + i + 1).
-  inline std::vector<std::array<VertexId, 3>>
-  prism_triangles()
-  {
-    std::vector<std::array<VertexId, 3>> t = {{0, 2, 1}, {3, 4, 5}};
-    for (VertexId i = 0; i < 3; ++i)
-      {
-        const VertexId j = (i + 1) % 3;
-        t.push_back({i, j, VertexId(3 + j)});
-        t.push_back({i, VertexId(3 + j), VertexId(3 + i)});
-      }
-    return t;
   }
 
   /// The volume of the tets (floating-point sum).

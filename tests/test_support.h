@@ -176,19 +176,39 @@ namespace intact::testing
     });
   }
 
+  /// The 8 triangles of a prism whose bottom is points 0, 1, 2 and top 3, 4, 5
+  /// (each side quad split along the diagonal from i to 3 + i + 1).
+  inline std::vector<std::array<VertexId, 3>>
+  prism_triangles()
+  {
+    std::vector<std::array<VertexId, 3>> t = {{0, 2, 1}, {3, 4, 5}};
+    for (VertexId i = 0; i < 3; ++i)
+      {
+        const VertexId j = (i + 1) % 3;
+        t.push_back({i, j, VertexId(3 + j)});
+        t.push_back({i, VertexId(3 + j), VertexId(3 + i)});
+      }
+    return t;
+  }
+
+  /// The index of @p p in @p points, appended if no equal point is there.
+  inline VertexId
+  welded_index(std::vector<Point3> &points, const Point3 &p)
+  {
+    const auto index = static_cast<VertexId>(std::find(points.begin(), points.end(), p) - points.begin());
+    if (index == points.size())
+      points.push_back(p);
+    return index;
+  }
+
   /// Appends the triangles @p tris over @p points to @p s, welding points
   /// equal to one already there into one vertex.
   inline void
   add_welded(SurfaceMesh &s, const std::vector<Point3> &points, const std::vector<std::array<VertexId, 3>> &tris)
   {
-    std::vector<VertexId> id(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i)
-      {
-        const auto it = std::find(s.points.begin(), s.points.end(), points[i]);
-        id[i] = static_cast<VertexId>(it - s.points.begin());
-        if (it == s.points.end())
-          s.points.push_back(points[i]);
-      }
+    std::vector<VertexId> id;
+    for (const Point3 &p : points)
+      id.push_back(welded_index(s.points, p));
     for (const auto &t : tris)
       s.triangles.push_back({id[t[0]], id[t[1]], id[t[2]]});
   }
@@ -271,15 +291,7 @@ namespace intact::testing
               p.push_back({std::cos(a), std::sin(a), z});
               p.push_back({std::cos(b), std::sin(b), z});
             }
-          // The prism's 8 triangles: bottom, top, and each side split.
-          std::vector<std::array<VertexId, 3>> t = {{0, 2, 1}, {3, 4, 5}};
-          for (VertexId i = 0; i < 3; ++i)
-            {
-              const VertexId j = (i + 1) % 3;
-              t.push_back({i, j, VertexId(3 + j)});
-              t.push_back({i, VertexId(3 + j), VertexId(3 + i)});
-            }
-          add_welded(s, p, t);
+          add_welded(s, p, prism_triangles());
         }
     return s;
   }

@@ -8,6 +8,7 @@
 #include <intact/geometry/predicates.h>
 #include <intact/mesh/build_from_tets.h>
 #include <intact/mesh/check_validity.h>
+#include <intact/mesh/edge_ring.h>
 #include <intact/mesh/renumber_vertices.h>
 #include <intact/mesh/vertex_star.h>
 
@@ -104,50 +105,22 @@ namespace
   void
   add_kuhn_cube(std::vector<Point3> &p, std::vector<std::array<VertexId, 4>> &tets, const Point3 &o)
   {
-    auto id = [&](const Point3 &x) {
-      const auto it = std::find(p.begin(), p.end(), x);
-      if (it != p.end())
-        return static_cast<VertexId>(it - p.begin());
-      p.push_back(x);
-      return static_cast<VertexId>(p.size() - 1);
-    };
     int axes[3] = {0, 1, 2};
     do
       {
         Point3 x = o;
         std::array<VertexId, 4> t;
-        t[0] = id(x);
+        t[0] = testing::welded_index(p, x);
         for (int k = 0; k < 3; ++k)
           {
             x[axes[k]] += 1;
-            t[k + 1] = id(x);
+            t[k + 1] = testing::welded_index(p, x);
           }
         tets.push_back(t);
       }
     while (std::next_permutation(axes, axes + 3));
   }
 
-  /// The tets met walking once round edge (a, b) from tet @p t, across the
-  /// faces holding the edge, until back at @p t.
-  std::vector<TetId>
-  walk_round_edge(const TetMesh &mesh, const TetId t, const VertexId a, const VertexId b)
-  {
-    std::vector<TetId> met = {t};
-    FaceRef entered = invalid_face;
-    TetId x = t;
-    for (;;)
-      {
-        unsigned int exit = 0;
-        while (mesh.vertex(x, exit) == a || mesh.vertex(x, exit) == b || make_face(x, exit) == entered)
-          ++exit;
-        const FaceRef next = mesh.neighbor(x, exit);
-        x = tet_of(next);
-        entered = next;
-        if (x == t || met.size() > 100)
-          return met;
-        met.push_back(x);
-      }
-  }
 } // namespace
 
 // Two solids touching along an edge (a CAD assembly): four boundary faces
@@ -176,7 +149,11 @@ BOOST_AUTO_TEST_CASE(solids_touching_along_an_edge_keep_one_ring)
         start = t;
       }
   BOOST_TEST_REQUIRE(real_on_edge == 4u); // two Kuhn tets of each cube
-  const std::vector<TetId> ring = walk_round_edge(mesh, start, a, b);
+  std::vector<TetId> ring;
+  walk_edge_ring(mesh, start, a, b, [&](TetId t) {
+    ring.push_back(t);
+    return ring.size() < 100; // a broken ring would not come back
+  });
   const auto ghosts = std::count_if(ring.begin(), ring.end(), [&](TetId t) { return mesh.is_ghost(t); });
   BOOST_TEST(ring.size() == 8u);
   BOOST_TEST(ghosts == 4);

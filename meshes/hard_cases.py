@@ -59,16 +59,25 @@ def needle():
     return prism([(0, 0, 0), (0.01, 0, 0), (0, 0.01, 0)], [(0, 0, 10), (0.01, 0, 10), (0, 0.01, 10)])
 
 
-def grid_box(size, n):
-    """A box [0, size] with every face split into n x n squares, two triangles each, outward."""
-    points, index, faces = [], {}, []
+class Welder:
+    """Points by value: points equal to 12 decimals get one index."""
 
-    def vertex(p):
+    def __init__(self):
+        self.points, self.index = [], {}
+
+    def __call__(self, p):
         key = tuple(round(x, 12) for x in p)
-        if key not in index:
-            index[key] = len(points)
-            points.append(p)
-        return index[key]
+        if key not in self.index:
+            self.index[key] = len(self.points)
+            self.points.append(p)
+        return self.index[key]
+
+
+def grid_box(size, n, offset=(0, 0, 0), vertex=None):
+    """A box [offset, offset + size] with every face split into n x n squares, two triangles each,
+    outward; its points are welded by vertex (a Welder, a new one if None) to those it holds."""
+    vertex = vertex or Welder()
+    faces = []
 
     for axis in range(3):
         for side in (0, 1):
@@ -81,11 +90,11 @@ def grid_box(size, n):
                         p[axis] = side * size[axis]
                         p[u] = (i + di) * size[u] / n
                         p[v] = (j + dj) * size[v] / n
-                        corner.append(vertex(p))
+                        corner.append(vertex([p[k] + offset[k] for k in range(3)]))
                     a, b, c, d = corner
                     flip = (axis % 2 == 1) != (side == 1)
                     faces += [(a, c, b), (a, d, c)] if flip else [(a, b, c), (a, c, d)]
-    return points, faces
+    return vertex.points, faces
 
 
 def wedge():
@@ -157,19 +166,10 @@ def fan_cylinders_nested():
 def touching_parts():
     """The four black cells of a 2 x 2 x 2 board, each face split 3 x 3: parts of an
     assembly that touch along six edges and all meet at (1, 1, 1)."""
-    points, index, faces = [], {}, []
-    box_points, box_faces = grid_box((1, 1, 1), 3)
+    vertex, faces = Welder(), []
     for offset in ((0, 0, 0), (1, 1, 0), (1, 0, 1), (0, 1, 1)):
-        ids = []
-        for p in box_points:
-            q = [p[k] + offset[k] for k in range(3)]
-            key = tuple(round(x, 12) for x in q)
-            if key not in index:
-                index[key] = len(points)
-                points.append(q)
-            ids.append(index[key])
-        faces += [tuple(ids[i] for i in t) for t in box_faces]
-    return points, faces
+        faces += grid_box((1, 1, 1), 3, offset, vertex)[1]
+    return vertex.points, faces
 
 
 def structured_box():

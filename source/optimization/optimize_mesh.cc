@@ -305,7 +305,7 @@ namespace intact
       return report;
     }
 
-    /// Adds the times of @p stage to @p total, and its counts if it was @p kept.
+    /// Adds the times of a raised run @p stage to @p total, and its counts if it was @p kept.
     void
     add_stage(OptimizationReport &total, const OptimizationReport &stage, const bool kept)
     {
@@ -329,13 +329,10 @@ namespace intact
   optimize_mesh(DomainMesh &domain, const OptimizationOptions &options)
   {
     OptimizationReport report = optimize_at_bound(domain, options);
-    // A mesh with no tet left below the bound has more to gain: the bound
-    // rises to a step above the worst angle, while that keeps rising.  A
-    // stage is kept only if it raises the worst angle by a hundredth of a
-    // degree or more and does not lower the mean gamma; else it is undone
-    // and the stages end.  Both figures by which users compare meshes then
-    // only rise: on the cube a stage took the worst angle from 35.3 to 45
-    // degrees but the mean gamma from 0.6656 to 0.6651 (session 22).
+    // The runs at a raised bound (OptimizationOptions::raise_step).  The
+    // mean gamma is a condition too, so that both figures by which users
+    // compare meshes only rise: on the cube a run took the worst angle from
+    // 35.3 to 45 degrees but the mean gamma from 0.6656 to 0.6651.
     constexpr double min_stage_gain = 0.01;
     if (options.raise_step <= 0)
       return report;

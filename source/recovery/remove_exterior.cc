@@ -113,12 +113,13 @@ namespace intact
                             const std::vector<std::pair<FaceRef, std::array<VertexId, 4>>> &boundary)
     {
       std::vector<std::array<std::size_t, 3>> partner(boundary.size(), {no_partner, no_partner, no_partner});
+      std::vector<std::array<VertexId, 2>> edges;
       std::vector<std::uint64_t> keys;
       for (const auto &entry : boundary)
         for (unsigned int f = 0; f < 3; ++f)
           {
-            const auto e = ghost_face_edge(entry.second, f);
-            keys.push_back(make_edge_key(e[0], e[1]));
+            edges.push_back(ghost_face_edge(entry.second, f));
+            keys.push_back(make_edge_key(edges.back()[0], edges.back()[1]));
           }
       std::vector<std::uint64_t> sorted = keys;
       std::sort(sorted.begin(), sorted.end());
@@ -128,7 +129,7 @@ namespace intact
             const auto range = std::equal_range(sorted.begin(), sorted.end(), keys[3 * i + f]);
             if (range.second - range.first <= 2)
               continue;
-            const auto e = ghost_face_edge(boundary[i].second, f);
+            const auto &e = edges[3 * i + f];
             const FaceRef next = next_domain_face_round_edge(mesh, cell, boundary[i].first, e[0], e[1]);
             // boundary is in increasing order of its inner faces.
             const auto it = std::lower_bound(boundary.begin(), boundary.end(), next,

@@ -50,7 +50,7 @@ namespace intact
      * lowering the mean gamma; else it is undone and the runs end.  0 (the
      * default) turns it off: on the corpus it raised the worst angle of the
      * models already above 20 degrees (sphere.off 20.3 to 30.6) but took
-     * the median time ratio to TetGen from about 1.0 to 1.12, past the
+     * the median time ratio to TetGen from 0.98-1.09 to 1.12-1.16, past the
      * target, so it is asked for (intact-mesh --raise-worst on).  On a box
      * whose faces are 3 x 3 grids the optimisation stops at 21 degrees
      * without it, 34 with it (TetGen: 35; doc/quality.md, session 22).
@@ -93,9 +93,8 @@ namespace intact
    * angle rises), raise_worst_tets() works on the worst tet alone, then
    * polish_by_flips() on the mean gamma; all of it again with a raised
    * bound while no tet is left below the bound (raise_step).  Every step
-   * judges its change by
-   * the worst dihedral angle of what it replaces, so the mesh's worst angle
-   * never falls (tests/test_corpus_optimization.cc).  The boundary is
+   * judges its change by the worst dihedral angle of what it replaces, so
+   * the mesh's worst angle never falls (tests/test_corpus_optimization.cc).  The boundary is
    * untouched: input vertices never move and constrained faces are never
    * flipped.
    */

@@ -21,24 +21,13 @@ using namespace intact;
 
 namespace
 {
-  /// The 12 triangles of the box [lo, hi], outward, appended to @p s.
-  void
-  add_box(SurfaceMesh &s, const Point3 &lo, const Point3 &hi)
-  {
-    const VertexId o = static_cast<VertexId>(s.points.size());
-    for (int i = 0; i < 8; ++i)
-      s.points.push_back({i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]});
-    const std::array<VertexId, 3> t[12] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                                           {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-    for (const auto &f : t)
-      s.triangles.push_back({o + f[0], o + f[1], o + f[2]});
-  }
+  using testing::add_welded_box;
 
   SurfaceMesh
   box(const Point3 &lo, const Point3 &hi)
   {
     SurfaceMesh s;
-    add_box(s, lo, hi);
+    add_welded_box(s, lo, hi);
     return s;
   }
 
@@ -162,7 +151,7 @@ BOOST_AUTO_TEST_CASE(cube_refined_to_a_size_keeps_its_boundary)
 BOOST_AUTO_TEST_CASE(nested_regions_keep_their_volumes)
 {
   SurfaceMesh s = box({0, 0, 0}, {3, 3, 3});
-  add_box(s, {1, 1, 1}, {2, 2, 2});
+  add_welded_box(s, {1, 1, 1}, {2, 2, 2});
   VolumeMesh m = recovered(s);
   const auto before = region_volumes(m);
   BOOST_REQUIRE_EQUAL(before.size(), 2u);

@@ -120,7 +120,6 @@ namespace
       }
     while (std::next_permutation(axes, axes + 3));
   }
-
 } // namespace
 
 // Two solids touching along an edge (a CAD assembly): four boundary faces

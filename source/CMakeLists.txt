@@ -23,8 +23,10 @@ add_library(intact_objects OBJECT
   delaunay/shrink_cavity.cc
   delaunay/delaunay_tetrahedralize.cc
   geometry/quality.cc
+  geometry/apex_dihedral.cc
   geometry/mesh_quality.cc
   relocation/star.cc
+  relocation/star_angles.cc
   relocation/smart_laplacian.cc
   relocation/chebyshev_ball.cc
   relocation/feasible_region.cc

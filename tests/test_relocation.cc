@@ -9,6 +9,7 @@
 #include <intact/geometry/quality.h>
 #include <intact/relocation/relocate_point.h>
 #include <intact/relocation/smart_laplacian.h>
+#include <intact/relocation/star_angles.h>
 
 #include <boost/test/unit_test.hpp>
 
@@ -375,4 +376,47 @@ BOOST_AUTO_TEST_CASE(the_early_outs_of_star_quality_answer_as_the_full_measures)
   BOOST_TEST(higher > 100u);
   BOOST_TEST(lower > 100u);
   BOOST_TEST(below_floor > 100u);
+}
+
+BOOST_AUTO_TEST_CASE(star_angles_answer_bit_for_bit_as_the_star_functions)
+{
+  // StarAngles keeps each face's fixed part (ApexDihedral) and reorders
+  // the faces it tries; climb_vertex() relies on its answers being those
+  // of min_dihedral_cosine() and min_dihedral_exceeds(), to the last bit,
+  // whatever order the faces have reached.  Tiny and huge stars test the
+  // shared differences at both ends of the exponent range.
+  std::mt19937 g(23);
+  std::uniform_real_distribution<double> u(0.5, 1.5), step(-0.6, 0.6);
+  unsigned int higher = 0, lower = 0, flat = 0;
+  for (int trial = 0; trial < 300; ++trial)
+    {
+      std::vector<double> radii(64);
+      for (double &r : radii)
+        r = u(g);
+      auto radius = [&](const std::array<double, 3> &d) {
+        return radii[std::hash<double>{}(d[0] * 4.3 + d[1] * 2.7 + d[2] * 1.3) % radii.size()];
+      };
+      const double scale = trial % 3 == 0 ? 1e-7 : trial % 3 == 1 ? 1e7 : 1.0;
+      const StarBoundary star = radial_star(1 + trial % 2, radius, scale, Point3{scale, -scale, 0.5 * scale});
+      StarAngles angles(star);
+      Point3 p{scale * (1 + 0.3 * step(g)), scale * (-1 + 0.3 * step(g)), scale * (0.5 + 0.3 * step(g))};
+      for (int k = 0; k < 40; ++k)
+        {
+          const double cosine = min_dihedral_cosine(star, p), degrees = min_dihedral(star, p);
+          BOOST_TEST(angles.cosine(p) == cosine);
+          for (const Triangle3 &f : star.faces)
+            BOOST_TEST(ApexDihedral(f[0], f[1], f[2]).cosine(p) == min_dihedral_cosine(f[0], f[1], f[2], p));
+          const Point3 q{p[0] + scale * step(g), p[1] + scale * step(g), p[2] + scale * step(g)};
+          const bool exceeds = min_dihedral_exceeds(star, q, degrees, cosine);
+          BOOST_TEST(angles.exceeds(q, degrees, cosine) == exceeds);
+          (exceeds ? higher : lower) += 1;
+          flat += angles.cosine(q) == 1.0;
+          if (exceeds)
+            p = q; // a walk, as the searches make, so that the order changes along it
+        }
+    }
+  // Both answers, and flat or inverted positions, occur.
+  BOOST_TEST(higher > 100u);
+  BOOST_TEST(lower > 100u);
+  BOOST_TEST(flat > 100u);
 }

@@ -1,6 +1,7 @@
 #include <intact/geometry/quality.h>
 #include <intact/optimization/climb_vertex.h>
 #include <intact/relocation/star.h>
+#include <intact/relocation/star_angles.h>
 
 #include "optimization/interior_star.h"
 
@@ -172,7 +173,7 @@ namespace intact
      * from a quarter of @p length down to 1/4096 of that.
      */
     void
-    compass_search(const StarBoundary &star, Point3 &p, double &worst, const double length,
+    compass_search(const StarBoundary &star, StarAngles &angles, Point3 &p, double &worst, const double length,
                    const unsigned int max_steps)
     {
       static const std::array<Vec3, 26> directions = compass_directions();
@@ -181,17 +182,17 @@ namespace intact
       for (unsigned int k = 0; k < max_steps && step > first_step / 4096; ++k)
         {
           Point3 best = p;
-          double best_worst = worst, best_cosine = min_dihedral_cosine(star, p);
+          double best_worst = worst, best_cosine = angles.cosine(p);
           for (const Vec3 &d : directions)
             {
               const Point3 q = step_from(p, step, d);
               // The first tet no better than the best so far rejects q
-              // (min_dihedral_exceeds()).  The floating-point volumes only
+              // (StarAngles::exceeds()).  The floating-point volumes only
               // screen: the position is taken if exact orient3d agrees.
-              if (min_dihedral_exceeds(star, q, best_worst, best_cosine) && is_valid_position(star, q))
+              if (angles.exceeds(q, best_worst, best_cosine) && is_valid_position(star, q))
                 {
                   best = q;
-                  best_cosine = min_dihedral_cosine(star, q);
+                  best_cosine = angles.cosine(q);
                   best_worst = dihedral_degrees(best_cosine);
                 }
             }
@@ -213,7 +214,7 @@ namespace intact
      * between the compass's.
      */
     void
-    steepest_ascent(const StarBoundary &star, Point3 &p, double &worst, const double length,
+    steepest_ascent(const StarBoundary &star, StarAngles &angles, Point3 &p, double &worst, const double length,
                     const unsigned int max_steps)
     {
       for (unsigned int k = 0; k < max_steps; ++k)
@@ -224,12 +225,12 @@ namespace intact
           const auto d = ascent_direction(g);
           if (!d)
             return;
-          const double cosine = min_dihedral_cosine(star, p);
+          const double cosine = angles.cosine(p);
           bool moved = false;
           for (double s = 0.25 * length; s > 1e-9 * length && !moved; s *= 0.5)
             {
               const Point3 q = step_from(p, s, *d);
-              if (min_dihedral_exceeds(star, q, worst, cosine) && is_valid_position(star, q))
+              if (angles.exceeds(q, worst, cosine) && is_valid_position(star, q))
                 {
                   p = q;
                   worst = min_dihedral(star, q);
@@ -253,8 +254,9 @@ namespace intact
     Point3 p = start;
     double worst = min_dihedral(star, p);
     const double length = shortest_edge(star, p);
-    compass_search(star, p, worst, length, max_steps);
-    steepest_ascent(star, p, worst, length, max_steps);
+    StarAngles angles(star);
+    compass_search(star, angles, p, worst, length, max_steps);
+    steepest_ascent(star, angles, p, worst, length, max_steps);
     if (p == start)
       return false;
     mesh.set_point(v, p);

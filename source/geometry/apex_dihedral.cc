@@ -1,0 +1,67 @@
+#include <intact/geometry/apex_dihedral.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace intact
+{
+  namespace
+  {
+    using Vec = std::array<double, 3>;
+
+    Vec
+    sub(const Point3 &p, const Point3 &q)
+    {
+      return {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
+    }
+
+    /// -cross(u, v) / 2: an outward area vector, as quality.cc forms it.
+    Vec
+    half_minus_cross(const Vec &u, const Vec &v)
+    {
+      const Vec n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+      return {-0.5 * n[0], -0.5 * n[1], -0.5 * n[2]};
+    }
+
+    double
+    dot(const Vec &u, const Vec &v)
+    {
+      return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    }
+  } // namespace
+
+  ApexDihedral::ApexDihedral(const Point3 &a, const Point3 &b, const Point3 &c)
+    : a_(a)
+    , b_(b)
+    , ab_(sub(b, a))
+    , ac_(sub(c, a))
+    , bc_(sub(c, b))
+    , base_(half_minus_cross(ab_, ac_))
+    , base_length_(std::sqrt(dot(base_, base_)))
+  {}
+
+  double
+  ApexDihedral::cosine(const Point3 &p) const
+  {
+    // signed_volume(a, b, c, p), with its differences b - a and c - a kept.
+    const Vec ap = sub(p, a_);
+    const double volume = (ab_[0] * (ac_[1] * ap[2] - ac_[2] * ap[1]) - ab_[1] * (ac_[0] * ap[2] - ac_[2] * ap[0]) +
+                           ab_[2] * (ac_[0] * ap[1] - ac_[1] * ap[0])) /
+                          6.0;
+    if (!(volume > 0))
+      return 1.0;
+    // The faces opposite a, b, c and p, as outward_area_vector() lists them.
+    const std::array<Vec, 4> n{half_minus_cross(sub(p, b_), bc_), half_minus_cross(ac_, ap), half_minus_cross(ap, ab_),
+                               base_};
+    const std::array<double, 4> length{std::sqrt(dot(n[0], n[0])), std::sqrt(dot(n[1], n[1])),
+                                       std::sqrt(dot(n[2], n[2])), base_length_};
+    double largest = -1.0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        {
+          const double den = length[i] * length[j];
+          largest = std::max(largest, den > 0 ? -dot(n[i], n[j]) / den : 1.0);
+        }
+    return largest;
+  }
+} // namespace intact

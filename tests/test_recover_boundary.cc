@@ -125,6 +125,26 @@ BOOST_AUTO_TEST_CASE(after_delaunay_hook_comes_between_the_delaunay_and_the_flip
   BOOST_TEST((events == std::vector<std::string>{"delaunay", "hook"}));
 }
 
+// The runs after the first copy its Delaunay instead of making it again:
+// the structured box's paper's run stops for the planar route, and the
+// planar run that follows must make the mesh a planar run from scratch
+// makes.
+BOOST_AUTO_TEST_CASE(a_second_run_from_the_first_runs_delaunay_is_a_run_from_scratch)
+{
+  const SurfaceMesh s = testing::grid_box(3);
+  RecoveryOptions planar;
+  planar.planar_patches = PlanarPatches::always;
+  const BoundaryRecovery a = recover_boundary(s), b = recover_boundary(s, planar);
+  BOOST_TEST_REQUIRE(a.report.success);
+  BOOST_TEST_REQUIRE(b.report.success);
+  BOOST_TEST(a.report.runs == 2u);
+  BOOST_TEST(a.report.planar_patches == 1u);
+  BOOST_TEST(b.report.runs == 1u);
+  testing::check_recovered_mesh(s, a.mesh);
+  BOOST_TEST(a.mesh.points == b.mesh.points);
+  BOOST_TEST(a.mesh.tets == b.mesh.tets);
+}
+
 // Two threads for the final check give the same mesh and report as one:
 // boot.obj's mesh has enough tet slots for the check to split.
 BOOST_AUTO_TEST_CASE(threads_change_nothing_but_the_time)

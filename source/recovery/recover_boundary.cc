@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <cmath>
 #include <cstdio>
 #include <iterator>
@@ -133,6 +134,8 @@ namespace intact
       SteinerOrder order = SteinerOrder::paper;
       std::uint32_t seed = 1;
       Clock::time_point phase_start = Clock::now();
+      /// The Delaunay of the points, kept from the first run for those after it (delaunay_and_flips()).
+      std::optional<TetMesh> *delaunay = nullptr;
 
       void
       phase_done(const std::string &name)
@@ -323,10 +326,21 @@ namespace intact
     void
     delaunay_and_flips(Run &run)
     {
-      DelaunayOptions dopt;
-      dopt.duplicates = DuplicatePolicy::reject;
-      dopt.progress = [&](std::size_t d, std::size_t n) { run.progress("delaunay", d, n); };
-      run.mesh = std::move(delaunay_tetrahedralize(points_in_a_box(run.surface.points), dopt).mesh);
+      // Every run starts from the same Delaunay of the same points: the
+      // runs after the first copy it (on triceratops.off and
+      // anchor_dense.off, whose second run takes the planar route, it was
+      // 7% of the whole --refine run).
+      if (run.delaunay && *run.delaunay)
+        run.mesh = **run.delaunay;
+      else
+        {
+          DelaunayOptions dopt;
+          dopt.duplicates = DuplicatePolicy::reject;
+          dopt.progress = [&](std::size_t d, std::size_t n) { run.progress("delaunay", d, n); };
+          run.mesh = std::move(delaunay_tetrahedralize(points_in_a_box(run.surface.points), dopt).mesh);
+          if (run.delaunay)
+            *run.delaunay = run.mesh;
+        }
       run.phase_done("delaunay");
       if (run.options.after_delaunay)
         run.options.after_delaunay();
@@ -897,6 +911,7 @@ namespace intact
     // times add up.
     const std::vector<std::pair<bool, bool>> routes = routes_to_try(options);
     std::unique_ptr<Run> run;
+    std::optional<TetMesh> delaunay;
     // A planar route only helps if some missing triangle lies in a plane:
     // when_needed skips it if the first run, the paper's, found none.
     bool planar_useful = true;
@@ -924,6 +939,7 @@ namespace intact
             replace_report(std::move(fresh));
           }
         run = std::make_unique<Run>(Run{surface, options, report, {}, {}, {}, {}, {}, {}});
+        run->delaunay = &delaunay;
         run->planar_patches = planar;
         run->deep_flips = deep;
         report.planar_patches = planar ? 1 : 0;

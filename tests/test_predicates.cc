@@ -180,6 +180,47 @@ BOOST_AUTO_TEST_CASE(orient3d_exact_where_doubles_cancel)
     }
 }
 
+// orient3d() decides two degenerate kinds itself before CGAL (four points
+// in one axis-aligned plane, two equal points): each answers 0, and one
+// ulp off the degenerate position the sign is CGAL's, on both sides.
+BOOST_AUTO_TEST_CASE(orient3d_shortcuts_decide_only_degenerate_quadruples)
+{
+  const double z = 0.3;
+  const Point3 a{0.1, 0.2, z}, b{1.7, 0.4, z}, c{0.5, 1.9, z};
+  const Point3 d{0.9, 0.8, z};
+  BOOST_TEST(orient3d(a, b, c, d) == 0);
+  for (int k = 0; k < 3; ++k)
+    {
+      // The same plane perpendicular to each axis in turn.
+      auto turn = [k](const Point3 &p) {
+        Point3 t;
+        t[k] = p[2];
+        t[(k + 1) % 3] = p[0];
+        t[(k + 2) % 3] = p[1];
+        return t;
+      };
+      BOOST_TEST(orient3d(turn(a), turn(b), turn(c), turn(d)) == 0);
+      Point3 up = turn(d), down = turn(d);
+      up[k] = std::nextafter(up[k], 2.0);
+      down[k] = std::nextafter(down[k], -2.0);
+      const int s_up = orient3d(turn(a), turn(b), turn(c), up), s_down = orient3d(turn(a), turn(b), turn(c), down);
+      BOOST_TEST(s_up != 0);
+      BOOST_TEST(s_up == -s_down);
+      BOOST_TEST(s_up == int(CGAL::orientation(exact::to_cgal(turn(a)), exact::to_cgal(turn(b)),
+                                               exact::to_cgal(turn(c)), exact::to_cgal(up))));
+    }
+  // Two equal points, in every position, among points in general position.
+  const Point3 p{0.1, 0.2, 0.3}, q{1.1, -0.4, 0.7}, r{-0.3, 0.9, 1.3};
+  const std::array<std::array<Point3, 4>, 6> equal{{{p, p, q, r}, {p, q, p, r}, {p, q, r, p},
+                                                     {q, p, p, r}, {q, p, r, p}, {q, r, p, p}}};
+  for (const auto &e : equal)
+    BOOST_TEST(orient3d(e[0], e[1], e[2], e[3]) == 0);
+  Point3 near = p;
+  near[0] = std::nextafter(near[0], 1.0);
+  BOOST_TEST(orient3d(p, q, r, near) != 0);
+  BOOST_TEST(orient3d(p, q, r, near) == -orient3d(q, p, r, near));
+}
+
 BOOST_AUTO_TEST_CASE(insphere_matches_exact_integer_determinant)
 {
   std::mt19937 g(3);

@@ -27,10 +27,22 @@ namespace intact::exact
     return CgalPoint(p[0], p[1], p[2]);
   }
 
-  /// See intact::orient3d().
+  /**
+   * See intact::orient3d().  Two kinds of degenerate quadruple are decided
+   * here, exactly, before CGAL: four points in one axis-aligned plane, and
+   * two equal points.  CAD surfaces are full of both, and CGAL's
+   * semi-static filter cannot decide a determinant of 0: the second went
+   * on to the interval filter, the first to exact arithmetic (on
+   * cheese.off 4.6 M of 39 M calls were exactly 0; session 22).
+   */
   inline int
   orient3d(const Point3 &a, const Point3 &b, const Point3 &c, const Point3 &d)
   {
+    for (int k = 0; k < 3; ++k)
+      if (a[k] == b[k] && a[k] == c[k] && a[k] == d[k])
+        return 0;
+    if (a == b || a == c || a == d || b == c || b == d || c == d)
+      return 0;
     return static_cast<int>(CGAL::orientation(to_cgal(a), to_cgal(b), to_cgal(c), to_cgal(d)));
   }
 

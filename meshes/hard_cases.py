@@ -19,6 +19,8 @@
                     are missing from the Delaunay of its points.
   touching_parts    four cubes of a 2 x 2 x 2 checkerboard, faces split 3 x 3:
                     solids touching along edges, as in CAD assemblies.
+  structured_plate  a 2 x 1 x 0.5 box, each face split 8 x 8: structured faces
+                    of rectangles, not squares, and finer than structured_box.
 
 Known failures would be written to OUTPUT_DIR/known_failures/ (intact must
 refuse them honestly, exit code 3 and no output); there are none now.
@@ -177,10 +179,15 @@ def structured_box():
     return grid_box((1, 1, 1), 3)
 
 
+def structured_plate():
+    """A 2 x 1 x 0.5 box, each face split 8 x 8: its squares are stretched into rectangles of up to 4:1."""
+    return grid_box((2, 1, 0.5), 8)
+
+
 CASES = {"schonhardt_tiny": schonhardt_tiny, "wedge": wedge, "needle": needle,
          "stretched_sphere": stretched_sphere, "thin_slab": thin_slab, "fan_cylinder": fan_cylinder,
          "fan_cylinders_nested": fan_cylinders_nested, "touching_parts": touching_parts,
-         "structured_box": structured_box}
+         "structured_box": structured_box, "structured_plate": structured_plate}
 # Inputs that intact cannot mesh yet, written to known_failures/ (none now:
 # fan_cylinders_nested was one until plane flips, session 8).
 KNOWN_FAILURES = {}

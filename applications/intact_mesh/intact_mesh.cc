@@ -559,6 +559,7 @@ main(int argc, char **argv)
             << "  \"optimization_cavity_relocations\": " << refinement.optimization.relocated_in_cavity << ",\n"
             << "  \"optimization_rounds\": " << refinement.optimization.rounds << ",\n"
             << "  \"optimization_raised_stages\": " << refinement.optimization.raised_stages << ",\n"
+            << "  \"optimization_worst_tet_passes\": " << refinement.optimization.worst_tet_passes << ",\n"
             << "  \"optimization_worst_tet_moves\": " << refinement.optimization.worst_climbed << ",\n"
             << "  \"optimization_worst_tet_flips\": " << refinement.optimization.worst_flipped << ",\n"
             << "  \"optimization_worst_tet_insertions\": " << refinement.optimization.worst_inserted << ",\n"

@@ -177,7 +177,71 @@ namespace intact
       return flags;
     }
 
-    /// The rounds, the last step and the polish at options.dihedral_bound.
+    /**
+     * raise_worst_tets(), then polish_by_flips(), then both again up to
+     * options.worst_tet_passes times while raise_worst_tets() raises the
+     * worst angle by 0.01 degrees or more; the counts and times go to
+     * @p report.
+     */
+    void
+    last_steps(DomainMesh &domain, const OptimizationOptions &options, FeasibleRegionSolver &solver,
+               OptimizationReport &report)
+    {
+      constexpr double min_pass_gain = 0.01;
+      // After the first pass, the polish looks only where the pass changed
+      // the mesh: the rest it swept already, unchanged since.  A pass
+      // follows only if the polish touched the tet that stopped the pass
+      // before: where it did not, that tet would stop it again at once,
+      // after the step's costliest tries (the insertion's and the
+      // relocation's LPs).
+      MeshChanges changes;
+      std::vector<char> touched;
+      WorstTetsReport w;
+      const unsigned int passes = options.polish ? options.worst_tet_passes : 0;
+      for (unsigned int pass = 0; pass <= passes; ++pass)
+        {
+          bool raised = false;
+          if (pass > 0)
+            {
+              touched.assign(domain.mesh.n_vertices(), 0);
+              changes.mark_touched(domain.mesh, touched);
+              const auto &s = w.stopped_at;
+              if (s[0] == invalid_vertex || !(touched[s[0]] || touched[s[1]] || touched[s[2]] || touched[s[3]]))
+                break;
+              changes.snapshot(domain.mesh);
+            }
+          if (options.worst_tet_changes > 0)
+            {
+              const auto start = std::chrono::steady_clock::now();
+              w = raise_worst_tets(domain, options.dihedral_bound, solver, options.worst_tet_changes);
+              report.worst_climbed += w.climbed;
+              report.worst_flipped += w.flipped;
+              report.worst_inserted += w.inserted;
+              report.worst_relocated += w.relocated;
+              report.seconds_worst += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+              raised = w.worst_after >= w.worst_before + min_pass_gain;
+            }
+          if (pass > 0 && !raised)
+            break; // the polish after the last pass that raised it is done
+          report.worst_tet_passes += pass > 0;
+          if (options.polish)
+            {
+              const auto start = std::chrono::steady_clock::now();
+              if (pass > 0)
+                {
+                  touched.assign(domain.mesh.n_vertices(), 0);
+                  changes.mark_touched(domain.mesh, touched);
+                }
+              changes.snapshot(domain.mesh);
+              report.polish_flips += polish_by_flips(domain.mesh, pass > 0 ? &touched : nullptr);
+              report.seconds_polish += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            }
+          if (options.worst_tet_changes == 0)
+            break;
+        }
+    }
+
+    /// The rounds, the last steps and the polish at options.dihedral_bound.
     OptimizationReport
     optimize_at_bound(DomainMesh &domain, const OptimizationOptions &options)
     {
@@ -286,22 +350,7 @@ namespace intact
           if (moved == 0 && inserted == 0 && flips.edge_removals == 0 && flips.flips_23 == 0)
             break;
         }
-      if (options.worst_tet_changes > 0)
-        {
-          const auto start = std::chrono::steady_clock::now();
-          const WorstTetsReport w = raise_worst_tets(domain, options.dihedral_bound, solver, options.worst_tet_changes);
-          report.worst_climbed = w.climbed;
-          report.worst_flipped = w.flipped;
-          report.worst_inserted = w.inserted;
-          report.worst_relocated = w.relocated;
-          report.seconds_worst = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        }
-      if (options.polish)
-        {
-          const auto start = std::chrono::steady_clock::now();
-          report.polish_flips = polish_by_flips(domain.mesh);
-          report.seconds_polish = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        }
+      last_steps(domain, options, solver, report);
       return report;
     }
 
@@ -320,7 +369,7 @@ namespace intact
                           &OptimizationReport::collapsed, &OptimizationReport::relocated_in_cavity,
                           &OptimizationReport::worst_climbed, &OptimizationReport::worst_flipped,
                           &OptimizationReport::worst_inserted, &OptimizationReport::worst_relocated,
-                          &OptimizationReport::polish_flips})
+                          &OptimizationReport::polish_flips, &OptimizationReport::worst_tet_passes})
         total.*member += stage.*member;
     }
   } // namespace

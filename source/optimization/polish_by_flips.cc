@@ -1,6 +1,7 @@
 #include <intact/geometry/quality.h>
 #include <intact/mesh/constraints.h>
 #include <intact/mesh/edge_ring.h>
+#include <intact/optimization/mesh_changes.h>
 #include <intact/optimization/polish_by_flips.h>
 #include <intact/recovery/remove_edge.h>
 
@@ -57,14 +58,15 @@ namespace intact
   } // namespace
 
   std::size_t
-  polish_by_flips(TetMesh &mesh)
+  polish_by_flips(TetMesh &mesh, const std::vector<char> *active)
   {
     std::size_t done = 0;
     EdgeRing ring;
     const TetId n = static_cast<TetId>(mesh.n_tet_slots());
     for (TetId t = 0; t < n; ++t)
       {
-        if (mesh.is_deleted(t) || mesh.is_ghost(t) || tet_gamma(mesh, t) > poor_gamma)
+        if (mesh.is_deleted(t) || mesh.is_ghost(t) || (active && !has_touched_vertex(mesh, t, *active)) ||
+            tet_gamma(mesh, t) > poor_gamma)
           continue;
         for (unsigned int e = 0; e < 6; ++e)
           if (polish_edge(mesh, t, e, ring))

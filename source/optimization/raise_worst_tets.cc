@@ -113,11 +113,21 @@ namespace intact
     WorstTetsReport report;
     TetMesh &mesh = domain.mesh;
     const double cos_bound = internal::cosine_of_degrees(dihedral_bound);
+    // The first scan tests every tet without square roots first
+    // (has_dihedral_below()), with a bound a little lower than the step's so
+    // that it passes every tet entry_if_poor() takes: the step runs after
+    // each polish (OptimizationOptions::worst_tet_passes), on a mesh of
+    // which few tets are poor.
+    const double cos_screen = cos_bound - 1e-12;
     std::vector<Entry> poor;
     for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
-      if (!mesh.is_deleted(t) && !mesh.is_ghost(t))
+      {
+        if (mesh.is_deleted(t) || mesh.is_ghost(t) ||
+            (cos_screen > 0 && !internal::tet_dihedral_below(mesh, t, cos_screen)))
+          continue;
         if (const auto e = entry_if_poor(mesh, t, cos_bound))
           poor.push_back(*e);
+      }
     Queue queue(std::less<Entry>(), std::move(poor)); // one make_heap
     report.worst_before = worst_in(mesh, queue, dihedral_bound);
     std::vector<TetId> changed;
@@ -132,6 +142,7 @@ namespace intact
         if (!help_tet(domain, std::get<1>(top), solver, changed, ring, report))
           {
             queue.push(top); // the worst, as it stays
+            report.stopped_at = std::get<2>(top);
             break;
           }
         ++changes;

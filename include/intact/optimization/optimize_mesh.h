@@ -43,6 +43,16 @@ namespace intact
     /// A last sweep of 3-2 and 4-4 flips for the mean gamma (polish_by_flips()).
     bool polish = true;
     /**
+     * After the polish, raise_worst_tets() and the polish again, up to this
+     * many times, each time only while the step raised the worst angle by
+     * 0.01 degrees or more.  The polish's flips change the stars of the
+     * worst tets, and a free vertex that could not climb before often can
+     * after them: on structured_plate.off (hard_cases.py) the worst angle
+     * went from 15.3 to 18.5 degrees, on eight.off from 10.9 to 14.5
+     * (doc/quality.md, session 23).  0 turns it off.
+     */
+    unsigned int worst_tet_passes = 3;
+    /**
      * When the optimisation leaves no tet below dihedral_bound, it runs
      * again with the bound this many degrees above the mesh's worst angle,
      * and again while the bound stays at most raise_up_to.  A run is kept
@@ -75,6 +85,8 @@ namespace intact
     std::size_t polish_flips = 0;
     /// Runs with a raised bound (OptimizationOptions::raise_step).
     std::size_t raised_stages = 0;
+    /// The passes after the polish that raised the worst angle (OptimizationOptions::worst_tet_passes).
+    std::size_t worst_tet_passes = 0;
     /// Wall seconds spent in each step over all rounds: flips, insertion,
     /// smoothing, collapse and relocation, and the last polish.  They show
     /// where a model's optimisation time goes (doc/quality.md).
@@ -91,7 +103,8 @@ namespace intact
    * star's worst gamma-quality and leaves no sharper dihedral angle than
    * the star had.  After the rounds (and the extra ones, while the worst
    * angle rises), raise_worst_tets() works on the worst tet alone, then
-   * polish_by_flips() on the mean gamma; all of it again with a raised
+   * polish_by_flips() on the mean gamma, both again while the worst angle
+   * rises (worst_tet_passes); all of it again with a raised
    * bound while no tet is left below the bound (raise_step).  Every step
    * judges its change by the worst dihedral angle of what it replaces, so
    * the mesh's worst angle never falls (tests/test_corpus_optimization.cc).  The boundary is

@@ -13,6 +13,9 @@
 #include <intact/mesh/tet_mesh.h>
 
 #include <cstddef>
+#include <vector>
+
+#include <cstddef>
 
 namespace intact
 {
@@ -23,8 +26,11 @@ namespace intact
    * the old ones', their mean gamma is not lower, and their worst dihedral
    * angle is not below the old ones' (so the worst angle that the earlier
    * sweeps reached never falls).  Constrained faces and edges, and ghosts,
-   * are never touched.  @return the number of flips made.
+   * are never touched.  With @p active, only the tets with a vertex v
+   * with (*active)[v] set are looked at (MeshChanges: a sweep again after
+   * a few changes, whose other tets would get the answers they got).
+   * @return the number of flips made.
    */
   std::size_t
-  polish_by_flips(TetMesh &mesh);
+  polish_by_flips(TetMesh &mesh, const std::vector<char> *active = nullptr);
 } // namespace intact

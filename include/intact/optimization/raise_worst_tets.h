@@ -9,6 +9,8 @@
  */
 #pragma once
 
+#include <array>
+
 #include <intact/refinement/domain_mesh.h>
 #include <intact/relocation/feasible_region.h>
 
@@ -25,6 +27,10 @@ namespace intact
     /// The mesh's worst dihedral angle (degrees) before and after, or
     /// dihedral_bound where no tet is below it.
     double worst_before = 180, worst_after = 180;
+    /// The vertices of the tet that could not be helped and ended the
+    /// step; invalid_vertex if it ended otherwise (no tet left below the
+    /// bound, or the change limit).
+    std::array<VertexId, 4> stopped_at{invalid_vertex, invalid_vertex, invalid_vertex, invalid_vertex};
   };
 
   /**

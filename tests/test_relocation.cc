@@ -52,6 +52,24 @@ namespace
     return star;
   }
 
+  /**
+   * radial_star() with 64 radii between 0.5 and 1.5 drawn from @p g, each
+   * direction d taking the one that the hash of d . @p mix picks.
+   */
+  StarBoundary
+  random_star(std::mt19937 &g, const unsigned int levels, const std::array<double, 3> &mix, const double scale = 1.0,
+              const Point3 &centre = {0, 0, 0})
+  {
+    std::uniform_real_distribution<double> u(0.5, 1.5);
+    std::vector<double> radii(64);
+    for (double &r : radii)
+      r = u(g);
+    auto radius = [&](const std::array<double, 3> &d) {
+      return radii[std::hash<double>{}(d[0] * mix[0] + d[1] * mix[1] + d[2] * mix[2]) % radii.size()];
+    };
+    return radial_star(levels, radius, scale, centre);
+  }
+
   /// The twisted Schönhardt polyhedron ABCDEF (paper Fig. 11) around its axis.
   StarBoundary
   schonhardt_star(double twist_degrees)
@@ -344,17 +362,11 @@ BOOST_AUTO_TEST_CASE(the_early_outs_of_star_quality_answer_as_the_full_measures)
   // that settles the question; their answers must be those of comparing
   // min_dihedral() and min_quality() over the whole star.
   std::mt19937 g(11);
-  std::uniform_real_distribution<double> u(0.5, 1.5), step(-0.6, 0.6);
+  std::uniform_real_distribution<double> step(-0.6, 0.6);
   unsigned int higher = 0, lower = 0, below_floor = 0;
   for (int trial = 0; trial < 500; ++trial)
     {
-      std::vector<double> radii(64);
-      for (double &r : radii)
-        r = u(g);
-      auto radius = [&](const std::array<double, 3> &d) {
-        return radii[std::hash<double>{}(d[0] * 5.3 + d[1] * 2.9 + d[2] * 1.1) % radii.size()];
-      };
-      const StarBoundary star = radial_star(1 + trial % 2, radius);
+      const StarBoundary star = random_star(g, 1 + trial % 2, {5.3, 2.9, 1.1});
       const Point3 p{step(g) * 0.3, step(g) * 0.3, step(g) * 0.3};
       const double cosine = min_dihedral_cosine(star, p), degrees = min_dihedral(star, p);
       BOOST_TEST(degrees == dihedral_degrees(cosine));
@@ -386,18 +398,13 @@ BOOST_AUTO_TEST_CASE(star_angles_answer_bit_for_bit_as_the_star_functions)
   // whatever order the faces have reached.  Tiny and huge stars test the
   // shared differences at both ends of the exponent range.
   std::mt19937 g(23);
-  std::uniform_real_distribution<double> u(0.5, 1.5), step(-0.6, 0.6);
+  std::uniform_real_distribution<double> step(-0.6, 0.6);
   unsigned int higher = 0, lower = 0, flat = 0;
   for (int trial = 0; trial < 300; ++trial)
     {
-      std::vector<double> radii(64);
-      for (double &r : radii)
-        r = u(g);
-      auto radius = [&](const std::array<double, 3> &d) {
-        return radii[std::hash<double>{}(d[0] * 4.3 + d[1] * 2.7 + d[2] * 1.3) % radii.size()];
-      };
       const double scale = trial % 3 == 0 ? 1e-7 : trial % 3 == 1 ? 1e7 : 1.0;
-      const StarBoundary star = radial_star(1 + trial % 2, radius, scale, Point3{scale, -scale, 0.5 * scale});
+      const StarBoundary star =
+        random_star(g, 1 + trial % 2, {4.3, 2.7, 1.3}, scale, Point3{scale, -scale, 0.5 * scale});
       StarAngles angles(star);
       Point3 p{scale * (1 + 0.3 * step(g)), scale * (-1 + 0.3 * step(g)), scale * (0.5 + 0.3 * step(g))};
       for (int k = 0; k < 40; ++k)

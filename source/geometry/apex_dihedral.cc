@@ -1,5 +1,7 @@
 #include <intact/geometry/apex_dihedral.h>
 
+#include "geometry/vector_arithmetic.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,27 +9,10 @@ namespace intact
 {
   namespace
   {
-    using Vec = std::array<double, 3>;
-
-    Vec
-    sub(const Point3 &p, const Point3 &q)
-    {
-      return {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
-    }
-
-    /// -cross(u, v) / 2: an outward area vector, as quality.cc forms it.
-    Vec
-    half_minus_cross(const Vec &u, const Vec &v)
-    {
-      const Vec n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-      return {-0.5 * n[0], -0.5 * n[1], -0.5 * n[2]};
-    }
-
-    double
-    dot(const Vec &u, const Vec &v)
-    {
-      return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-    }
+    using Vec = internal::Vec3;
+    using internal::dot;
+    using internal::half_minus_cross;
+    using internal::sub;
   } // namespace
 
   ApexDihedral::ApexDihedral(const Point3 &a, const Point3 &b, const Point3 &c)
@@ -55,13 +40,6 @@ namespace intact
                                base_};
     const std::array<double, 4> length{std::sqrt(dot(n[0], n[0])), std::sqrt(dot(n[1], n[1])),
                                        std::sqrt(dot(n[2], n[2])), base_length_};
-    double largest = -1.0;
-    for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j)
-        {
-          const double den = length[i] * length[j];
-          largest = std::max(largest, den > 0 ? -dot(n[i], n[j]) / den : 1.0);
-        }
-    return largest;
+    return internal::largest_dihedral_cosine(n, length);
   }
 } // namespace intact

@@ -1,6 +1,7 @@
 #include <intact/geometry/quality.h>
 
 #include "base/assert.h"
+#include "geometry/vector_arithmetic.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,31 +12,11 @@ namespace intact
 {
   namespace
   {
-    using Vec = std::array<double, 3>;
-
-    Vec
-    sub(const Point3 &p, const Point3 &q)
-    {
-      return {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
-    }
-
-    Vec
-    cross(const Vec &u, const Vec &v)
-    {
-      return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    }
-
-    double
-    dot(const Vec &u, const Vec &v)
-    {
-      return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-    }
-
-    double
-    norm(const Vec &u)
-    {
-      return std::sqrt(dot(u, u));
-    }
+    using Vec = internal::Vec3;
+    using internal::cross;
+    using internal::dot;
+    using internal::norm;
+    using internal::sub;
 
     /// Squared lengths of the six edges, in tet_numbering::edge_vertex order.
     std::array<double, 6>
@@ -58,8 +39,7 @@ namespace intact
       // Faces listed with the opposite vertex on their positive side
       // (mesh/tet_mesh.h); reversed, they point away from it.
       constexpr int face[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
-      const Vec n = cross(sub(*p[face[i][1]], *p[face[i][0]]), sub(*p[face[i][2]], *p[face[i][0]]));
-      return {-0.5 * n[0], -0.5 * n[1], -0.5 * n[2]};
+      return internal::half_minus_cross(sub(*p[face[i][1]], *p[face[i][0]]), sub(*p[face[i][2]], *p[face[i][0]]));
     }
   } // namespace
 
@@ -170,14 +150,7 @@ namespace intact
         n[i] = outward_area_vector(p, i);
         length[i] = norm(n[i]);
       }
-    double largest = -1.0;
-    for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j)
-        {
-          const double den = length[i] * length[j];
-          largest = std::max(largest, den > 0 ? -dot(n[i], n[j]) / den : 1.0);
-        }
-    return largest;
+    return internal::largest_dihedral_cosine(n, length);
   }
 
   namespace

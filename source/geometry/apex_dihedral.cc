@@ -2,16 +2,13 @@
 
 #include "geometry/vector_arithmetic.h"
 
-#include <algorithm>
-#include <cmath>
-
 namespace intact
 {
   namespace
   {
     using Vec = internal::Vec3;
-    using internal::dot;
     using internal::half_minus_cross;
+    using internal::norm;
     using internal::sub;
   } // namespace
 
@@ -22,7 +19,7 @@ namespace intact
     , ac_(sub(c, a))
     , bc_(sub(c, b))
     , base_(half_minus_cross(ab_, ac_))
-    , base_length_(std::sqrt(dot(base_, base_)))
+    , base_length_(norm(base_))
   {}
 
   double
@@ -38,8 +35,7 @@ namespace intact
     // The faces opposite a, b, c and p, as outward_area_vector() lists them.
     const std::array<Vec, 4> n{half_minus_cross(sub(p, b_), bc_), half_minus_cross(ac_, ap), half_minus_cross(ap, ab_),
                                base_};
-    const std::array<double, 4> length{std::sqrt(dot(n[0], n[0])), std::sqrt(dot(n[1], n[1])),
-                                       std::sqrt(dot(n[2], n[2])), base_length_};
+    const std::array<double, 4> length{norm(n[0]), norm(n[1]), norm(n[2]), base_length_};
     return internal::largest_dihedral_cosine(n, length);
   }
 } // namespace intact

@@ -193,7 +193,7 @@ namespace intact
       // follows only if the polish touched the tet that stopped the pass
       // before: where it did not, that tet would stop it again at once,
       // after the step's costliest tries (the insertion's and the
-      // relocation's LPs).
+      // relocation's LPs).  Without the step, nothing stops it: one polish.
       MeshChanges changes;
       std::vector<char> touched;
       WorstTetsReport w;
@@ -236,8 +236,6 @@ namespace intact
               report.polish_flips += polish_by_flips(domain.mesh, pass > 0 ? &touched : nullptr);
               report.seconds_polish += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             }
-          if (options.worst_tet_changes == 0)
-            break;
         }
     }
 

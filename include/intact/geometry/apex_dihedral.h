@@ -1,8 +1,9 @@
 /**
  * @file
  * min_dihedral_cosine() of the tets (a, b, c, p) over one fixed triangle
- * (a, b, c) and an apex p that moves: what smoothing asks of every face of
- * a vertex star at every candidate position (paper §4.2's stars).
+ * (a, b, c) and an apex p that moves: what the climb's searches
+ * (optimization/climb_vertex.h) ask of every face of a vertex star at
+ * every candidate position (paper §4.2's stars).
  */
 #pragma once
 

@@ -15,8 +15,6 @@
 #include <cstddef>
 #include <vector>
 
-#include <cstddef>
-
 namespace intact
 {
   /**

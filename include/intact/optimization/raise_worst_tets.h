@@ -9,10 +9,10 @@
  */
 #pragma once
 
-#include <array>
-
 #include <intact/refinement/domain_mesh.h>
 #include <intact/relocation/feasible_region.h>
+
+#include <array>
 
 #include <cstddef>
 

@@ -258,42 +258,55 @@ namespace
     a.tags.resize(a.triangles.size(), 0);
   }
 
-  /// The paper's Step 4, every edge point kept for Steps 5-8: joint.off
-  /// then needs retries (with the removal before the facets it needs none).
+  /// The planar route without its plane flips: anchor.off then needs
+  /// retries (with them it needs none; joint.off, which needed them with
+  /// the paper's Step 4 until session 24, no longer does).
   RecoveryOptions
-  paper_step_4()
+  without_plane_flips()
   {
     RecoveryOptions options;
-    options.segment_point_removal = false;
+    options.plane_flips = false;
+    return options;
+  }
+
+  /// The paper's route alone.
+  RecoveryOptions
+  paper_route()
+  {
+    RecoveryOptions options;
+    options.planar_patches = PlanarPatches::never;
     return options;
   }
 } // namespace
 
-// joint.off takes three attempts with the paper's Step 4.  Its failed
-// attempts work on most of its small mesh: the journal is traded for a copy
+// anchor.off takes three attempts without plane flips.  Its failed
+// attempts work on most of its mesh: the journal is traded for a copy
 // before the first retry.
 BOOST_AUTO_TEST_CASE(a_retry_gives_the_mesh_of_a_first_attempt_in_its_order)
 {
-  const SurfaceMesh s = read_surface(corpus + "/cgal/joint.off");
-  const BoundaryRecovery retried = recover_boundary(s, paper_step_4());
-  check_retry_is_a_first_attempt(s, retried, paper_step_4());
+  const SurfaceMesh s = read_surface(corpus + "/cgal/anchor.off");
+  const BoundaryRecovery retried = recover_boundary(s, without_plane_flips());
+  check_retry_is_a_first_attempt(s, retried, without_plane_flips());
   BOOST_TEST(retried.report.retries_from_copy == retried.report.suppression_attempts - 1);
   BOOST_TEST(retried.report.retries_from_journal == 0u);
 }
 
-// The other way back for a retry: joint.off beside two shells that need no
-// Steiner point (knot1.off, am.off) makes the mesh large and joint's failed
-// attempts a small part of it, so the retries roll the journal back instead
-// of trading it for a copy.
+// The other way back for a retry: anchor.off beside two shells that need
+// no Steiner point (knot1.off, am.off) makes the mesh large and anchor's
+// failed attempts a small part of it, so that retries roll the journal back
+// instead of trading it for a copy.  In the paper's route it takes four
+// attempts, two of them from the journal (the other from a copy, traded
+// during an attempt that changed more).
 BOOST_AUTO_TEST_CASE(a_retry_by_the_journal_gives_the_mesh_of_a_first_attempt_in_its_order)
 {
-  SurfaceMesh s = read_surface(corpus + "/cgal/joint.off");
+  SurfaceMesh s = read_surface(corpus + "/cgal/anchor.off");
   append_beside(s, read_surface(corpus + "/cgal/knot1.off"), 1.0);
   append_beside(s, read_surface(corpus + "/cgal/am.off"), 0.5);
   BOOST_TEST_REQUIRE(validate_surface(s).valid());
-  const BoundaryRecovery retried = recover_boundary(s, paper_step_4());
+  const BoundaryRecovery retried = recover_boundary(s, paper_route());
   BOOST_TEST_REQUIRE(retried.report.suppression_attempts > 1u);
-  BOOST_TEST(retried.report.retries_from_journal == retried.report.suppression_attempts - 1);
-  BOOST_TEST(retried.report.retries_from_copy == 0u);
-  check_retry_is_a_first_attempt(s, retried, paper_step_4());
+  BOOST_TEST(retried.report.retries_from_journal > 0u);
+  BOOST_TEST(retried.report.retries_from_journal + retried.report.retries_from_copy ==
+             retried.report.suppression_attempts - 1);
+  check_retry_is_a_first_attempt(s, retried, paper_route());
 }

@@ -5,6 +5,7 @@
  */
 #define BOOST_TEST_MODULE recover_edge
 #include <intact/delaunay/delaunay_tetrahedralize.h>
+#include <intact/mesh/build_from_tets.h>
 #include <intact/mesh/check_validity.h>
 #include <intact/mesh/vertex_star.h>
 #include <intact/recovery/find_missing_constraints.h>
@@ -208,4 +209,88 @@ BOOST_AUTO_TEST_CASE(a_plane_flip_of_an_octahedron_needs_no_point)
   const PlaneFlip back = flip_in_plane(mesh, 2, 3, points[0], &solver, true);
   BOOST_TEST(back.done, back.reason);
   BOOST_TEST(is_edge(mesh, 0, 1));
+}
+
+namespace
+{
+  /// Grid points of a structured box's corner (units of a grid cell): c-d
+  /// is the wrong diagonal of the face square c p d q (z = 3); below it
+  /// the half p r1 r2 q, whose two apexes are kept off by flat tets (d p
+  /// r1 r2 lie in the plane x - z = -2, c q r2 r1 in x = 0); above it one
+  /// apex e.  With @p behind, two tets behind the plane x - z = -2 make
+  /// its edge d-r1 flippable.
+  TetMesh
+  grid_corner(const bool behind, std::vector<Point3> &points)
+  {
+    enum : VertexId { c, d, p, q, r1, r2, e, x };
+    points = {{0, 2, 3}, {1, 1, 3}, {1, 2, 3}, {0, 1, 3}, {0, 2, 2}, {0, 1, 2}, {0.5, 1.5, 4}, {1.5, 1, 1.2}};
+    std::vector<std::array<VertexId, 4>> tets = {{c, d, p, r1}, {c, d, r1, r2}, {c, d, r2, q}, {c, d, q, e},
+                                                 {c, d, e, p}};
+    if (behind)
+      tets.insert(tets.end(), {{d, p, r1, x}, {d, r1, r2, x}});
+    return build_from_tets(points, tets);
+  }
+
+  std::vector<std::array<VertexId, 4>>
+  sorted_tets(const TetMesh &mesh)
+  {
+    std::vector<std::array<VertexId, 4>> all;
+    for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+      if (!mesh.is_deleted(t) && !mesh.is_ghost(t))
+        {
+          std::array<VertexId, 4> v = mesh.tet(t);
+          std::sort(v.begin(), v.end());
+          all.push_back(v);
+        }
+    std::sort(all.begin(), all.end());
+    return all;
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(a_plane_flip_blocked_by_flat_tets_flips_their_edge_first)
+{
+  std::vector<Point3> points;
+  TetMesh mesh = grid_corner(true, points);
+  // The premise: every cone of the lower half has a flat tet.
+  BOOST_TEST_REQUIRE(orient3d(points[1], points[2], points[4], points[5]) == 0);
+  BOOST_TEST_REQUIRE(orient3d(points[0], points[3], points[5], points[4]) == 0);
+  const std::size_t n_points = mesh.n_vertices();
+  const PlaneFlip f = flip_in_plane(mesh, 0, 1, points[2], nullptr, false);
+  BOOST_TEST_REQUIRE(f.done, f.reason);
+  BOOST_TEST(f.new_points == 0u);
+  BOOST_TEST(mesh.n_vertices() == n_points);
+  BOOST_TEST(!is_edge(mesh, 0, 1));
+  BOOST_TEST(is_edge(mesh, 2, 3)); // p-q, the diagonal the grid asked for
+  BOOST_TEST(is_edge(mesh, 2, 5)); // p-r2: d-r1 flipped in its plane first
+  BOOST_TEST(!is_edge(mesh, 1, 4));
+  const ValidityReport report = check_validity(mesh);
+  BOOST_TEST(report.valid(), report.summary());
+  for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+    if (!mesh.is_deleted(t) && !mesh.is_ghost(t))
+      {
+        const auto v = mesh.tet(t);
+        BOOST_TEST(orient3d(points[v[0]], points[v[1]], points[v[2]], points[v[3]]) > 0);
+      }
+}
+
+BOOST_AUTO_TEST_CASE(a_plane_flip_that_still_fails_undoes_the_flips_before_it)
+{
+  // The flip of d-r1 succeeds, then the flip of c-d is refused (accept()
+  // says yes only the first time): the mesh must be as it was.
+  std::vector<Point3> points;
+  TetMesh mesh = grid_corner(true, points);
+  const auto before = sorted_tets(mesh);
+  unsigned int asked = 0;
+  const PlaneFlip f = flip_in_plane(mesh, 0, 1, points[2], nullptr, false, [&](VertexId, VertexId) {
+    return ++asked == 1;
+  });
+  BOOST_TEST(!f.done);
+  BOOST_TEST(asked == 2u); // asked again after the flip of d-r1
+  BOOST_TEST((sorted_tets(mesh) == before));
+  BOOST_TEST(check_validity(mesh).valid());
+  // Without the tets behind that plane, d-r1 is on the boundary: nothing frees the half.
+  TetMesh open = grid_corner(false, points);
+  const auto open_before = sorted_tets(open);
+  BOOST_TEST(!flip_in_plane(open, 0, 1, points[2], nullptr, false).done);
+  BOOST_TEST((sorted_tets(open) == open_before));
 }

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace intact
@@ -220,8 +221,8 @@ namespace intact
     /// else from a new point (appended to @p points, id @p next_id) if @p solver is
     /// given, growing the half where that point is hidden.
     bool
-    cone_half(const TetMesh &mesh, Half &half, const Half &other, const Point3 &middle, FeasibleRegionSolver *solver, const double min_gamma, const VertexId next_id,
-              std::vector<Point3> &points, std::vector<Tet> &fresh)
+    cone_half(const TetMesh &mesh, Half &half, const Half &other, const Point3 &middle, FeasibleRegionSolver *solver,
+              const double min_gamma, const VertexId next_id, std::vector<Point3> &points, std::vector<Tet> &fresh)
     {
       VertexId apex = invalid_vertex;
       for (unsigned int growth = 0; apex == invalid_vertex; ++growth)
@@ -283,6 +284,144 @@ namespace intact
           return false;
       return true;
     }
+
+    /// Edge s-t of a half's face, to flip first in the plane it shares with x (flat_blockers()).
+    struct Blocker
+    {
+      VertexId s, t, x;
+      bool
+      operator<(const Blocker &o) const
+      {
+        return std::tie(s, t, x) < std::tie(o.s, o.t, o.x);
+      }
+      bool
+      operator==(const Blocker &o) const
+      {
+        return s == o.s && t == o.t && x == o.x;
+      }
+    };
+
+    /**
+     * Why a vertex x of the half off the plane is no apex, where the cause
+     * is flat: x lies in the plane of a face (s, t, w) of the half, across
+     * its edge s-t from w, so that the cone's tet on that face has no
+     * volume.  Flipping s-t to w-x in that plane takes the flat tet away.
+     * Structured grids make such planes: on a box whose faces are split
+     * 3 x 3, a face diagonal's half had the four points of a diagonal plane
+     * of a grid cube on it, and took a new point (doc/recovery.md, session 24).
+     */
+    void
+    flat_blockers(const TetMesh &mesh, const Half &half, const VertexId c, const VertexId d,
+                  std::vector<Blocker> &found)
+    {
+      auto pt = [&](const VertexId v) -> const Point3 & { return mesh.point(v); };
+      for (const VertexId x : half.off_plane)
+        for (const Tri &f : half.faces)
+          {
+            if (f[0] == x || f[1] == x || f[2] == x || orient3d(pt(f[0]), pt(f[1]), pt(f[2]), pt(x)) != 0)
+              continue;
+            // A point off the face's plane, for sides within it.
+            const VertexId o = orient3d(pt(f[0]), pt(f[1]), pt(f[2]), pt(c)) != 0 ? c : d;
+            if (orient3d(pt(f[0]), pt(f[1]), pt(f[2]), pt(o)) == 0)
+              continue;
+            for (unsigned int k = 0; k < 3; ++k)
+              {
+                const VertexId s = f[k], t = f[(k + 1) % 3], w = f[(k + 2) % 3];
+                if (orient3d(pt(s), pt(t), pt(o), pt(w)) * orient3d(pt(s), pt(t), pt(o), pt(x)) < 0)
+                  found.push_back({std::min(s, t), std::max(s, t), x});
+              }
+          }
+    }
+
+    /// flip_in_plane() without its first flips of blockers: those it
+    /// found, when no apex fills a half, go to @p blockers if given.
+    PlaneFlip
+    flip_once(TetMesh &mesh, const VertexId c, const VertexId d, const Point3 &in_plane, FeasibleRegionSolver *solver,
+              const bool new_points, const std::function<bool(VertexId, VertexId)> &accept, const double min_gamma,
+              std::vector<Blocker> *blockers)
+    {
+      PlaneFlip result;
+      std::vector<TetId> scratch;
+      const TetId t = find_edge_tet(mesh, c, d, scratch);
+      if (t == invalid_tet)
+        return {false, 0, "not an edge"};
+      EdgeRing er;
+      if (collect_edge_ring(mesh, t, local_edge(mesh.local_index(t, c), mesh.local_index(t, d)), er, 64) !=
+          EdgeRingStatus::complete)
+        return {false, 0, "a ghost, a constraint or too many tets around the edge"};
+      // The two ring vertices in the plane.
+      const std::size_t n = er.ring.size();
+      std::size_t in[2] = {n, n}, n_in = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (orient3d(mesh.point(c), mesh.point(d), in_plane, mesh.point(er.ring[i])) == 0)
+          {
+            if (n_in == 2)
+              return {false, 0, "more than two ring vertices in the plane"};
+            in[n_in++] = i;
+          }
+      if (n_in != 2)
+        return {false, 0, "not two ring vertices in the plane"};
+      const VertexId p = er.ring[in[0]], q = er.ring[in[1]];
+      if (accept && !accept(p, q))
+        return {false, 0, "not accepted"};
+      // p-q must cross c-d inside both: the quad c-p-d-q strictly convex.
+      // Orientations in the plane, read as orient3d against a ring vertex
+      // off it.
+      const Point3 &off = mesh.point(er.ring[(in[0] + 1) % n]);
+      const Point3 &pc = mesh.point(c), &pd = mesh.point(d), &pp = mesh.point(p), &pq = mesh.point(q);
+      if (orient3d(pp, pq, off, pc) * orient3d(pp, pq, off, pd) >= 0 ||
+          orient3d(pc, pd, off, pp) * orient3d(pc, pd, off, pq) >= 0)
+        return {false, 0, "the quadrilateral around the edge is not convex"};
+      Half halves[2];
+      if (!collect_half(mesh, er, in[0], in[1], {p, q, c}, {p, q, d}, halves[0]) ||
+          !collect_half(mesh, er, in[1], in[0], {p, q, c}, {p, q, d}, halves[1]))
+        return {false, 0, "an empty or flat half"};
+      Point3 middle;
+      for (unsigned int k = 0; k < 3; ++k)
+        middle[k] = 0.5 * (pc[k] + pd[k]);
+      std::vector<Point3> points;
+      std::vector<Tet> fresh;
+      const VertexId first_new = static_cast<VertexId>(mesh.n_vertices());
+      for (unsigned int h = 0; h < 2; ++h)
+        if (!cone_half(mesh, halves[h], halves[1 - h], middle, new_points ? solver : nullptr, min_gamma,
+                       first_new + static_cast<VertexId>(points.size()), points, fresh))
+          {
+            if (blockers)
+              flat_blockers(mesh, halves[h], c, d, *blockers);
+            return {false, 0, "no cone fills a half"};
+          }
+      std::vector<TetId> cavity = halves[0].tets;
+      cavity.insert(cavity.end(), halves[1].tets.begin(), halves[1].tets.end());
+      // Every vertex stays in the mesh.
+      std::vector<VertexId> before, after;
+      for (const TetId x : cavity)
+        for (const VertexId w : mesh.tet(x))
+          before.push_back(w);
+      for (const Tet &x : fresh)
+        after.insert(after.end(), x.begin(), x.end());
+      for (auto *list : {&before, &after})
+        {
+          std::sort(list->begin(), list->end());
+          list->erase(std::unique(list->begin(), list->end()), list->end());
+        }
+      if (!std::includes(after.begin(), after.end(), before.begin(), before.end()))
+        return {false, 0, "a vertex would leave the mesh"};
+      std::vector<FaceRef> outside;
+      std::vector<std::array<VertexId, 3>> faces;
+      std::vector<std::array<VertexId, 2>> edges;
+      record_cavity(mesh, cavity, outside, faces, edges);
+      if (!cavity_pairs_up(mesh, fresh, outside))
+        return {false, 0, "the cones do not fill the star"};
+      // Growing can leave an edge or a face inside: no constraint may go.
+      if (!keeps_constraints(fresh, faces, edges))
+        return {false, 0, "a constrained edge or face would be lost"};
+      for (const Point3 &x : points)
+        mesh.add_vertex(x);
+      replace_cavity(mesh, cavity, fresh, outside, faces, edges);
+      result.done = true;
+      result.new_points = static_cast<unsigned int>(points.size());
+      return result;
+    }
   } // namespace
 
   PlaneFlip
@@ -290,82 +429,28 @@ namespace intact
                 FeasibleRegionSolver *solver, const bool new_points,
                 const std::function<bool(VertexId, VertexId)> &accept, const double min_gamma)
   {
-    PlaneFlip result;
-    std::vector<TetId> scratch;
-    const TetId t = find_edge_tet(mesh, c, d, scratch);
-    if (t == invalid_tet)
-      return {false, 0, "not an edge"};
-    EdgeRing er;
-    if (collect_edge_ring(mesh, t, local_edge(mesh.local_index(t, c), mesh.local_index(t, d)), er, 64) !=
-        EdgeRingStatus::complete)
-      return {false, 0, "a ghost, a constraint or too many tets around the edge"};
-    // The two ring vertices in the plane.
-    const std::size_t n = er.ring.size();
-    std::size_t in[2] = {n, n}, n_in = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      if (orient3d(mesh.point(c), mesh.point(d), in_plane, mesh.point(er.ring[i])) == 0)
+    std::vector<Blocker> blockers;
+    const PlaneFlip result =
+      flip_once(mesh, c, d, in_plane, solver, new_points, accept, min_gamma, new_points ? nullptr : &blockers);
+    if (result.done || blockers.empty())
+      return result;
+    // Without new points, a half whose apexes are blocked only by flat tets
+    // may be freed by flipping the edges that make them flat, in their own
+    // planes, one level deep.  Kept only if the flip of c-d then succeeds.
+    std::sort(blockers.begin(), blockers.end());
+    blockers.erase(std::unique(blockers.begin(), blockers.end()), blockers.end());
+    mesh.begin_journal();
+    for (const Blocker &b : blockers)
+      if (flip_once(mesh, b.s, b.t, mesh.point(b.x), solver, false, {}, min_gamma, nullptr).done)
         {
-          if (n_in == 2)
-            return {false, 0, "more than two ring vertices in the plane"};
-          in[n_in++] = i;
+          const PlaneFlip again = flip_once(mesh, c, d, in_plane, solver, false, accept, min_gamma, nullptr);
+          if (again.done)
+            {
+              mesh.end_journal();
+              return again;
+            }
         }
-    if (n_in != 2)
-      return {false, 0, "not two ring vertices in the plane"};
-    const VertexId p = er.ring[in[0]], q = er.ring[in[1]];
-    if (accept && !accept(p, q))
-      return {false, 0, "not accepted"};
-    // p-q must cross c-d inside both: the quad c-p-d-q strictly convex.
-    // Orientations in the plane, read as orient3d against a ring vertex
-    // off it.
-    const Point3 &off = mesh.point(er.ring[(in[0] + 1) % n]);
-    const Point3 &pc = mesh.point(c), &pd = mesh.point(d), &pp = mesh.point(p), &pq = mesh.point(q);
-    if (orient3d(pp, pq, off, pc) * orient3d(pp, pq, off, pd) >= 0 ||
-        orient3d(pc, pd, off, pp) * orient3d(pc, pd, off, pq) >= 0)
-      return {false, 0, "the quadrilateral around the edge is not convex"};
-    Half halves[2];
-    if (!collect_half(mesh, er, in[0], in[1], {p, q, c}, {p, q, d}, halves[0]) ||
-        !collect_half(mesh, er, in[1], in[0], {p, q, c}, {p, q, d}, halves[1]))
-      return {false, 0, "an empty or flat half"};
-    Point3 middle;
-    for (unsigned int k = 0; k < 3; ++k)
-      middle[k] = 0.5 * (pc[k] + pd[k]);
-    std::vector<Point3> points;
-    std::vector<Tet> fresh;
-    const VertexId first_new = static_cast<VertexId>(mesh.n_vertices());
-    for (unsigned int h = 0; h < 2; ++h)
-      if (!cone_half(mesh, halves[h], halves[1 - h], middle, new_points ? solver : nullptr, min_gamma,
-                     first_new + static_cast<VertexId>(points.size()), points, fresh))
-        return {false, 0, "no cone fills a half"};
-    std::vector<TetId> cavity = halves[0].tets;
-    cavity.insert(cavity.end(), halves[1].tets.begin(), halves[1].tets.end());
-    // Every vertex stays in the mesh.
-    std::vector<VertexId> before, after;
-    for (const TetId x : cavity)
-      for (const VertexId w : mesh.tet(x))
-        before.push_back(w);
-    for (const Tet &x : fresh)
-      after.insert(after.end(), x.begin(), x.end());
-    for (auto *list : {&before, &after})
-      {
-        std::sort(list->begin(), list->end());
-        list->erase(std::unique(list->begin(), list->end()), list->end());
-      }
-    if (!std::includes(after.begin(), after.end(), before.begin(), before.end()))
-      return {false, 0, "a vertex would leave the mesh"};
-    std::vector<FaceRef> outside;
-    std::vector<std::array<VertexId, 3>> faces;
-    std::vector<std::array<VertexId, 2>> edges;
-    record_cavity(mesh, cavity, outside, faces, edges);
-    if (!cavity_pairs_up(mesh, fresh, outside))
-      return {false, 0, "the cones do not fill the star"};
-    // Growing can leave an edge or a face inside: no constraint may go.
-    if (!keeps_constraints(fresh, faces, edges))
-      return {false, 0, "a constrained edge or face would be lost"};
-    for (const Point3 &x : points)
-      mesh.add_vertex(x);
-    replace_cavity(mesh, cavity, fresh, outside, faces, edges);
-    result.done = true;
-    result.new_points = static_cast<unsigned int>(points.size());
+    mesh.rollback();
     return result;
   }
 } // namespace intact

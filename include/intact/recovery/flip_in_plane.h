@@ -53,8 +53,12 @@ namespace intact
    * tet is positive (exact orient3d) with gamma >= @p min_gamma, and no
    * constrained edge or face is around c-d.  New points are made only if
    * @p new_points and @p solver (for the LP) are given; otherwise each
-   * half needs a ring vertex that sees all of it.  If @p accept is given,
-   * the flip is made only if accept(p, q) holds.
+   * half needs a ring vertex that sees all of it, and where a vertex is
+   * kept from that only by flat tets (four points in one plane, as
+   * structured grids make them), the edges that make them flat are
+   * flipped first, in their own planes; those flips are undone if the flip
+   * of c-d still fails.  If @p accept is given, the flip is made only if
+   * accept(p, q) holds.
    */
   PlaneFlip
   flip_in_plane(TetMesh &mesh, VertexId c, VertexId d, const Point3 &in_plane, FeasibleRegionSolver *solver,

@@ -72,6 +72,7 @@ add_library(intact_objects OBJECT
   optimization/relocate_in_cavity.cc
   optimization/mesh_changes.cc
   optimization/climb_vertex.cc
+  optimization/climb_after_neighbour.cc
   optimization/raise_worst_tets.cc
   optimization/optimize_mesh.cc
   refinement/refine_mesh.cc

@@ -51,6 +51,7 @@ expect 0 "refinement" -- "$mesh" "$meshes/twisted_tower.off" -o raised.msh --ref
   --stats raised.json
 grep -q '"optimization_raised_stages": [0-9]' raised.json || { echo "FAIL: no count of raised runs"; fail=1; }
 grep -q '"optimization_worst_tet_passes": [0-9]' raised.json || { echo "FAIL: no count of worst-tet passes"; fail=1; }
+grep -q '"optimization_worst_tet_neighbour_moves": [0-9]' raised.json || { echo "FAIL: no count of neighbour moves"; fail=1; }
 expect 1 "on or off" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --refine --raise-worst maybe
 expect 1 "whole number from 0 to 100" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --refine --extra-rounds 2.5
 expect 1 "whole number from 0 to 100" -- "$mesh" "$meshes/twisted_tower.off" -o x.msh --refine --extra-rounds -1

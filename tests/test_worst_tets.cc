@@ -10,6 +10,7 @@
 #include <intact/mesh/build_from_tets.h>
 #include <intact/mesh/check_validity.h>
 #include <intact/mesh/vertex_star.h>
+#include <intact/optimization/climb_after_neighbour.h>
 #include <intact/optimization/climb_vertex.h>
 #include <intact/optimization/raise_worst_tets.h>
 #include <intact/recovery/recover_boundary.h>
@@ -223,4 +224,85 @@ BOOST_AUTO_TEST_CASE(a_tet_of_four_input_vertices_takes_a_point)
   const ValidityReport valid = check_validity(domain.mesh);
   BOOST_TEST_REQUIRE(valid.valid(), valid.summary());
   testing::check_recovered_mesh(s, extract_volume_mesh(domain));
+}
+
+BOOST_AUTO_TEST_CASE(a_vertex_its_neighbours_tets_hold_climbs_after_one_of_them)
+{
+  // The plate whose faces are 8 x 8 grids of 4:1 rectangles, refined
+  // without the last step: among its poorest tets are some whose free
+  // vertex cannot climb alone but can after a neighbour.  Each such pair of
+  // moves must leave every tet of both stars above the tet's angle, keep
+  // the mesh valid and move no input vertex.
+  SurfaceMesh plate = testing::grid_box(8);
+  for (Point3 &p : plate.points)
+    p = {2 * p[0], p[1], 0.5 * p[2]};
+  BoundaryRecovery recovered = recover_boundary(plate);
+  BOOST_TEST_REQUIRE(recovered.report.success);
+  MeshRefinementOptions o;
+  o.refinement.radius_edge_bound = 1.4;
+  o.optimization.worst_tet_changes = 0;
+  o.optimization.polish = false;
+  VolumeMesh refined = recovered.mesh;
+  refine_mesh(plate, refined, o);
+  DomainMesh domain = make_domain_mesh(plate, refined);
+  TetMesh &mesh = domain.mesh;
+  const auto poorest_tets = [&mesh] {
+    std::vector<std::pair<double, TetId>> poorest;
+    for (TetId t = 0; t < mesh.n_tet_slots(); ++t)
+      if (!mesh.is_deleted(t) && !mesh.is_ghost(t))
+        poorest.push_back({tet_angle(mesh, t), t});
+    std::sort(poorest.begin(), poorest.end());
+    poorest.resize(60);
+    return poorest;
+  };
+  // First every free vertex of the poorest tets climbs alone while it can.
+  std::vector<TetId> star, changed;
+  for (int sweep = 0; sweep < 4; ++sweep)
+    for (const auto &entry : poorest_tets())
+      for (const VertexId u : mesh.tet(entry.second))
+        if (u >= domain.n_fixed)
+          while (climb_vertex(mesh, u, changed))
+            {
+            }
+  const auto poorest = poorest_tets();
+  unsigned int held = 0, freed = 0;
+  for (const auto &[angle, t] : poorest)
+    for (const VertexId u : mesh.tet(t))
+      {
+        if (u < domain.n_fixed)
+          continue;
+        star.clear();
+        collect_vertex_star(mesh, u, star);
+        if (worst_angle(mesh, star) < angle)
+          continue; // t is not the poorest of u's star
+        mesh.begin_journal();
+        const bool alone = climb_vertex(mesh, u, changed);
+        mesh.rollback();
+        if (alone)
+          continue;
+        ++held;
+        const Point3 at = mesh.point(u);
+        mesh.begin_journal();
+        if (climb_after_neighbour(mesh, u, t, domain.n_fixed, changed))
+          {
+            ++freed;
+            BOOST_TEST(!(mesh.point(u) == at));
+            BOOST_TEST(worst_angle(mesh, changed) > angle);
+            BOOST_TEST(std::is_sorted(changed.begin(), changed.end()));
+            const ValidityReport r = check_validity(mesh);
+            BOOST_TEST_REQUIRE(r.valid(), r.summary());
+            for (VertexId v = 0; v < domain.n_fixed; ++v)
+              BOOST_TEST((mesh.point(v) == plate.points[v]));
+          }
+        else
+          BOOST_TEST((mesh.point(u) == at));
+        mesh.rollback();
+      }
+  BOOST_TEST_MESSAGE("plate: " << held << " free vertices of poor tets held, " << freed << " freed by a neighbour");
+  BOOST_TEST(freed > 0u);
+  // Where every neighbour is fixed there is nothing to try: the octahedron's
+  // centre, off the centre, with the six corners fixed.
+  TetMesh off = octahedron({0.2, -0.1, 0.15});
+  BOOST_TEST(!climb_after_neighbour(off, 6, 0, 6, changed));
+  BOOST_TEST((off.point(6) == Point3{0.2, -0.1, 0.15}));
 }

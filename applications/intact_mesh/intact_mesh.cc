@@ -561,6 +561,8 @@ main(int argc, char **argv)
             << "  \"optimization_raised_stages\": " << refinement.optimization.raised_stages << ",\n"
             << "  \"optimization_worst_tet_passes\": " << refinement.optimization.worst_tet_passes << ",\n"
             << "  \"optimization_worst_tet_moves\": " << refinement.optimization.worst_climbed << ",\n"
+            << "  \"optimization_worst_tet_neighbour_moves\": "
+            << refinement.optimization.worst_climbed_after_neighbour << ",\n"
             << "  \"optimization_worst_tet_flips\": " << refinement.optimization.worst_flipped << ",\n"
             << "  \"optimization_worst_tet_insertions\": " << refinement.optimization.worst_inserted << ",\n"
             << "  \"optimization_worst_tet_relocations\": " << refinement.optimization.worst_relocated << ",\n"

@@ -215,6 +215,7 @@ namespace intact
               const auto start = std::chrono::steady_clock::now();
               w = raise_worst_tets(domain, options.dihedral_bound, solver, options.worst_tet_changes);
               report.worst_climbed += w.climbed;
+              report.worst_climbed_after_neighbour += w.climbed_after_neighbour;
               report.worst_flipped += w.flipped;
               report.worst_inserted += w.inserted;
               report.worst_relocated += w.relocated;
@@ -365,7 +366,8 @@ namespace intact
       for (auto member : {&OptimizationReport::edge_removals, &OptimizationReport::flips_23,
                           &OptimizationReport::smoothed, &OptimizationReport::rounds, &OptimizationReport::inserted,
                           &OptimizationReport::collapsed, &OptimizationReport::relocated_in_cavity,
-                          &OptimizationReport::worst_climbed, &OptimizationReport::worst_flipped,
+                          &OptimizationReport::worst_climbed, &OptimizationReport::worst_climbed_after_neighbour,
+                          &OptimizationReport::worst_flipped,
                           &OptimizationReport::worst_inserted, &OptimizationReport::worst_relocated,
                           &OptimizationReport::polish_flips, &OptimizationReport::worst_tet_passes})
         total.*member += stage.*member;

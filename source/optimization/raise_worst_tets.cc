@@ -1,4 +1,5 @@
 #include <intact/mesh/vertex_star.h>
+#include <intact/optimization/climb_after_neighbour.h>
 #include <intact/optimization/climb_vertex.h>
 #include <intact/optimization/improve_by_flips.h>
 #include <intact/optimization/insert_in_cavity.h>
@@ -63,7 +64,8 @@ namespace intact
     }
 
     /**
-     * One change that raises tet @p t: a free vertex climbs, else a flip,
+     * One change that raises tet @p t: a free vertex climbs, else a free
+     * vertex climbs after a neighbour (climb_after_neighbour()), else a flip,
      * else a point goes in, else a free vertex moves to a larger cavity and
      * climbs there.  @p changed gets the tets made or moved.
      */
@@ -81,6 +83,12 @@ namespace intact
           {
             ++report.climbed;
             collect_star(mesh, u, changed);
+            return true;
+          }
+      for (const VertexId u : v)
+        if (u >= domain.n_fixed && climb_after_neighbour(mesh, u, t, domain.n_fixed, changed))
+          {
+            ++report.climbed_after_neighbour;
             return true;
           }
       if (improve_tet_by_flips(mesh, t, ring, nullptr, &changed) != TetFlip::none)

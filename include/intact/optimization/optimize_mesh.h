@@ -81,6 +81,8 @@ namespace intact
     /// Vertices moved, flips, points put in and vertices moved to a larger
     /// cavity by raise_worst_tets().
     std::size_t worst_climbed = 0, worst_flipped = 0, worst_inserted = 0, worst_relocated = 0;
+    /// Vertices moved after a neighbour by raise_worst_tets() (climb_after_neighbour()).
+    std::size_t worst_climbed_after_neighbour = 0;
     /// Flips of the last sweep for the mean gamma (polish_by_flips()).
     std::size_t polish_flips = 0;
     /// Runs with a raised bound (OptimizationOptions::raise_step).

@@ -24,6 +24,8 @@ namespace intact
     /// points put in by remove_by_insertion(), and vertices moved to a
     /// larger cavity (relocate_in_cavity() with its climb).
     std::size_t climbed = 0, flipped = 0, inserted = 0, relocated = 0;
+    /// Vertices moved by climb_after_neighbour(), each with its neighbour.
+    std::size_t climbed_after_neighbour = 0;
     /// The mesh's worst dihedral angle (degrees) before and after, or
     /// dihedral_bound where no tet is below it.
     double worst_before = 180, worst_after = 180;
@@ -37,7 +39,7 @@ namespace intact
    * Repeatedly takes the real tet with the smallest dihedral angle, if
    * below @p dihedral_bound degrees, and tries to make it better: each of
    * its free vertices (id >= domain.n_fixed) in turn by climb_vertex(),
-   * then improve_tet_by_flips(), then remove_by_insertion(), then each free
+   * then each by climb_after_neighbour(), then improve_tet_by_flips(), then remove_by_insertion(), then each free
    * vertex by relocate_in_cavity() with a climb.  Each change raises the worst angle of the
    * tets it replaces or moves, so the mesh's worst angle never falls.  Ends
    * when the worst tet cannot be helped, or after @p max_changes changes.

@@ -59,8 +59,9 @@ BOOST_DATA_TEST_CASE(each_round_keeps_or_raises_the_worst_angle, boost::unit_tes
       previous = worst;
     }
   // No extra rounds, the defaults (four extra rounds while the worst angle
-  // rises, on the tets below three times it), and eight.
-  const double four_rounds = worst_after_rounds(s, r.mesh, 4);
+  // rises, on the tets below three times it), and eight, each after the
+  // default number of plain rounds.
+  const double plain_rounds = worst_after_rounds(s, r.mesh, OptimizationOptions{}.rounds);
   for (const unsigned int extra : {0u, 4u, 8u})
     {
       VolumeMesh m = r.mesh;
@@ -73,7 +74,7 @@ BOOST_DATA_TEST_CASE(each_round_keeps_or_raises_the_worst_angle, boost::unit_tes
                                << extra << " extra rounds " << full << " (" << report.optimization.rounds
                                << " rounds, " << report.optimization.worst_climbed << " climbs, "
                                << report.optimization.worst_inserted << " points at the end)");
-      BOOST_TEST(full >= four_rounds);
+      BOOST_TEST(full >= plain_rounds);
       testing::check_recovered_mesh(s, m);
       // The extra rounds alone, without the last step, keep or raise what
       // the regular rounds left: they only look at fewer tets.
@@ -82,6 +83,6 @@ BOOST_DATA_TEST_CASE(each_round_keeps_or_raises_the_worst_angle, boost::unit_tes
       o.optimization.polish = false;
       refine_mesh(s, rounds_only, o);
       const double after_rounds = measure_quality(rounds_only.points, rounds_only.tets).dihedral_min;
-      BOOST_TEST(after_rounds >= four_rounds);
+      BOOST_TEST(after_rounds >= plain_rounds);
     }
 }

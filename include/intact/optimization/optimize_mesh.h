@@ -28,8 +28,12 @@ namespace intact
     /// Points placed by refinement may be removed too; refine_mesh() turns
     /// this off when a size was asked for (the points are there for it).
     bool collapse_refinement_points = true;
-    /// Rounds of (flips, smoothing); a round that changes nothing ends early.
-    unsigned int rounds = 4;
+    /// Rounds of (flips, insertion, smoothing, collapse); a round that
+    /// changes nothing ends early.  Three since session 24: a fourth full
+    /// round left less for the extra rounds and the last step to do, but
+    /// not more than they do themselves on the corpus, and cost about 6% of
+    /// the median time (doc/quality.md, session 24).
+    unsigned int rounds = 3;
     /// Rounds past @c rounds, each only while the round before raised the
     /// mesh's worst dihedral angle, and each looking only at the vertices
     /// of tets below three times that angle (or dihedral_bound, if lower).

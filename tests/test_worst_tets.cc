@@ -65,6 +65,17 @@ namespace
     return worst;
   }
 
+  /// @p s recovered, refined with @p o, as a domain mesh.
+  DomainMesh
+  refined_domain(const SurfaceMesh &s, const MeshRefinementOptions &o)
+  {
+    BoundaryRecovery recovered = recover_boundary(s);
+    BOOST_TEST_REQUIRE(recovered.report.success);
+    VolumeMesh refined = recovered.mesh;
+    refine_mesh(s, refined, o);
+    return make_domain_mesh(s, refined);
+  }
+
   /// An octahedron of the unit axes around its centre, vertex 6, at @p centre.
   TetMesh
   octahedron(const Point3 &centre)
@@ -153,17 +164,13 @@ BOOST_AUTO_TEST_CASE(the_worst_tets_rise_and_the_boundary_stays)
   // step must raise the mesh's worst angle, never move an input vertex,
   // keep every input triangle a face, and report the worst angle as it is.
   const SurfaceMesh s = box();
-  BoundaryRecovery recovered = recover_boundary(s);
-  BOOST_TEST_REQUIRE(recovered.report.success);
   MeshRefinementOptions o;
   o.refinement.size = 0.3;
   o.optimization.rounds = 0;
   o.optimization.extra_rounds = 0;
   o.optimization.worst_tet_changes = 0;
   o.optimization.polish = false;
-  VolumeMesh refined = recovered.mesh;
-  refine_mesh(s, refined, o);
-  DomainMesh domain = make_domain_mesh(s, refined);
+  DomainMesh domain = refined_domain(s, o);
   TetMesh &mesh = domain.mesh;
   BOOST_TEST_REQUIRE(mesh.n_vertices() > domain.n_fixed + 20);
   std::mt19937 g(7);
@@ -236,15 +243,11 @@ BOOST_AUTO_TEST_CASE(a_vertex_its_neighbours_tets_hold_climbs_after_one_of_them)
   SurfaceMesh plate = testing::grid_box(8);
   for (Point3 &p : plate.points)
     p = {2 * p[0], p[1], 0.5 * p[2]};
-  BoundaryRecovery recovered = recover_boundary(plate);
-  BOOST_TEST_REQUIRE(recovered.report.success);
   MeshRefinementOptions o;
   o.refinement.radius_edge_bound = 1.4;
   o.optimization.worst_tet_changes = 0;
   o.optimization.polish = false;
-  VolumeMesh refined = recovered.mesh;
-  refine_mesh(plate, refined, o);
-  DomainMesh domain = make_domain_mesh(plate, refined);
+  DomainMesh domain = refined_domain(plate, o);
   TetMesh &mesh = domain.mesh;
   const auto poorest_tets = [&mesh] {
     std::vector<std::pair<double, TetId>> poorest;

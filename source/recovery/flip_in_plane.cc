@@ -11,8 +11,8 @@
 
 #include <algorithm>
 #include <array>
+#include <compare>
 #include <string>
-#include <tuple>
 #include <vector>
 
 namespace intact
@@ -289,16 +289,8 @@ namespace intact
     struct Blocker
     {
       VertexId s, t, x;
-      bool
-      operator<(const Blocker &o) const
-      {
-        return std::tie(s, t, x) < std::tie(o.s, o.t, o.x);
-      }
-      bool
-      operator==(const Blocker &o) const
-      {
-        return s == o.s && t == o.t && x == o.x;
-      }
+      auto
+      operator<=>(const Blocker &) const = default;
     };
 
     /**

@@ -35,12 +35,9 @@ namespace intact
     for (const VertexId w : neighbours)
       {
         mesh.begin_journal();
+        // A climb moves only its vertex, and leaves its star in the scratch.
         if (climb_vertex(mesh, w, other) && climb_vertex(mesh, u, changed))
           {
-            changed.clear();
-            collect_vertex_star(mesh, u, changed);
-            other.clear();
-            collect_vertex_star(mesh, w, other);
             changed.insert(changed.end(), other.begin(), other.end());
             std::sort(changed.begin(), changed.end());
             changed.erase(std::unique(changed.begin(), changed.end()), changed.end());

@@ -79,10 +79,9 @@ namespace intact
       for (const VertexId u : v)
         if (u < domain.n_fixed)
           ++fixed;
-        else if (climb_vertex(mesh, u, changed))
+        else if (climb_vertex(mesh, u, changed)) // which leaves u's star in changed
           {
             ++report.climbed;
-            collect_star(mesh, u, changed);
             return true;
           }
       for (const VertexId u : v)

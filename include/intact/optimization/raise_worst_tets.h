@@ -39,10 +39,12 @@ namespace intact
    * Repeatedly takes the real tet with the smallest dihedral angle, if
    * below @p dihedral_bound degrees, and tries to make it better: each of
    * its free vertices (id >= domain.n_fixed) in turn by climb_vertex(),
-   * then each by climb_after_neighbour(), then improve_tet_by_flips(), then remove_by_insertion(), then each free
-   * vertex by relocate_in_cavity() with a climb.  Each change raises the worst angle of the
-   * tets it replaces or moves, so the mesh's worst angle never falls.  Ends
-   * when the worst tet cannot be helped, or after @p max_changes changes.
+   * then each by climb_after_neighbour(), then improve_tet_by_flips(),
+   * then remove_by_insertion(), then each free vertex by
+   * relocate_in_cavity() with a climb.  Each change raises the worst angle
+   * of the tets it replaces or moves, so the mesh's worst angle never
+   * falls.  Ends when the worst tet cannot be helped, or after
+   * @p max_changes changes.
    * Input vertices never move and constrained faces are never flipped.
    */
   WorstTetsReport

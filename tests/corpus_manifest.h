@@ -1,5 +1,6 @@
-// The shared corpus as the tests see it: the models MANIFEST.tsv marks
-// valid_solid == yes, by file ending.  Read in place, never copied.
+// The test models as the tests see it: tests/data, whose SOURCES.tsv lists
+// each file with its origin, licence, checksum and whether it is a valid
+// solid (valid_solid == yes), selected by file ending.
 #pragma once
 
 #include <fstream>
@@ -16,7 +17,7 @@ namespace intact::testing
   inline std::vector<std::string>
   corpus_models(const std::vector<std::string> &endings, const bool valid_only)
   {
-    std::ifstream manifest(corpus + "/MANIFEST.tsv");
+    std::ifstream manifest(corpus + "/SOURCES.tsv");
     std::string line;
     std::getline(manifest, line); // header
     std::vector<std::string> models;

@@ -179,7 +179,7 @@ expect 0 '"valid": true' -- "$check" "$meshes/twisted_tower.off" tower.msh --jso
 grep -q '"valid": true' check.json || { echo "FAIL: check.json"; fail=1; }
 "$mesh" "$meshes/twisted_tower.off" -o tower.mesh -q
 expect 0 '"valid": true' -- "$check" "$meshes/twisted_tower.off" tower.mesh
-for model in cgal/3torus.off cgal/P.off cgal/elephant.off odedstein/nefertiti-lowres.obj; do
+for model in cgal/3torus.off cgal/P.off cgal/elephant.off cgal/knot1.off; do
   "$mesh" "$corpus/$model" -o corpus.msh -q || { echo "FAIL: intact-mesh $model"; fail=1; }
   expect 0 '"valid": true' -- "$check" "$corpus/$model" corpus.msh
 done

@@ -1,11 +1,12 @@
-// Algorithm 1 on every valid OFF, OBJ and STL model of the shared corpus
-// (../shared/corpus/MANIFEST.tsv, valid_solid == yes).  A success must
+// Algorithm 1 on every valid OFF, OBJ and STL model of the test data
+// (tests/data/SOURCES.tsv, valid_solid == yes).  A success must
 // keep every property (tests/mesh_properties.h); a failure must be honest:
 // reasons given, no mesh returned.  The models that succeed today are a
 // floor: losing one is a regression.  Prints the paper's Table 2 per model.
 // Each recovered mesh is then refined (paper Steps 6 and 8) and checked again.
 #define BOOST_TEST_MODULE corpus_recovery
 #include <intact/io/read_obj.h>
+#include <intact/io/read_surface.h>
 #include <intact/io/validate_surface.h>
 #include <intact/geometry/mesh_quality.h>
 #include <intact/recovery/recover_boundary.h>
@@ -32,11 +33,7 @@ namespace
     "cgal/am.off", "cgal/blob-closed.off", "cgal/cactus.off", "cgal/eight.off", "cgal/helmet.off", "cgal/knot.off",
     "cgal/knot1.off", "cgal/pinion_small.off", "cgal/sphere.off", "cgal/step.off", "polyfem/left_box.obj",
     "polyfem/middle_box.obj", "polyfem/right_box.obj", "draco/multiple_tetrahedrons.obj",
-    // hammer.obj left the list when relocations had to keep gamma >= 1e-10
-    // (its "success" had a Steiner point 1e-16 off the boundary) and came
-    // back with unlock_by_restarring().
-    "odedstein/hammer.obj",
-    "odedstein/nefertiti-lowres.obj", "cgal/rotor.off", "cgal/anchor_dense.off", "cgal/sphere.stl", "cgal/pipe.off",
+    "cgal/rotor.off", "cgal/anchor_dense.off", "cgal/sphere.stl", "cgal/pipe.off",
     // Their last locked points are meshed away with their neighbourhood
     // (remesh_locked_point(), session 4).
     "cgal/pinion.off", "cgal/triceratops.off",
@@ -70,7 +67,7 @@ namespace
     // Flat caps of two boundary faces or four boundary vertices removed
     // through the star of their flat inner edge (session 8): 0.37 and 0.96
     // degrees without it, 0.84 and 1.63 with it.
-    {"odedstein/boot.obj", 0.7}, {"odedstein/nefertiti-lowres.obj", 1.1}};
+    {"odedstein/boot.obj", 0.7}};
 
   /// Refines a recovered mesh: the boundary must survive exactly, and a
   /// poor worst angle must not fall.
@@ -98,7 +95,10 @@ namespace
 BOOST_AUTO_TEST_CASE(every_valid_off_model)
 {
   const auto models = testing::valid_corpus_models({".off", ".obj", ".stl"});
-  BOOST_TEST_REQUIRE(models.size() >= must_succeed.size());
+  // The data must hold every model that must succeed: a model that left
+  // tests/data would otherwise stop being tested without a word.
+  for (const std::string &name : must_succeed)
+    BOOST_TEST((std::find(models.begin(), models.end(), name) != models.end()), name << " is not in the test data");
   unsigned int n_success = 0;
   for (const std::string &name : models)
     BOOST_TEST_CONTEXT(name)

@@ -10,6 +10,7 @@
 #define BOOST_TEST_MODULE corpus_optimization
 #include <intact/geometry/mesh_quality.h>
 #include <intact/io/read_obj.h>
+#include <intact/io/read_surface.h>
 #include <intact/io/validate_surface.h>
 #include <intact/recovery/recover_boundary.h>
 #include <intact/refinement/refine_mesh.h>

@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE io_medit
 #include <intact/io/read_medit.h>
 #include <intact/io/read_obj.h>
+#include <intact/io/read_surface.h>
 #include <intact/io/write_msh.h>
 #include <intact/recovery/recover_boundary.h>
 

@@ -2,6 +2,7 @@
 // the line and the element.
 #define BOOST_TEST_MODULE io_obj
 #include <intact/io/read_obj.h>
+#include <intact/io/read_surface.h>
 
 #include <boost/test/unit_test.hpp>
 

@@ -3,6 +3,7 @@
 // error naming the line or element for each malformed file.
 #define BOOST_TEST_MODULE io_ply
 #include <intact/io/read_obj.h>
+#include <intact/io/read_surface.h>
 #include <intact/io/read_off.h>
 #include <intact/io/read_ply.h>
 

@@ -2,6 +2,7 @@
 // and clear errors for truncated or non-finite files.
 #define BOOST_TEST_MODULE io_stl
 #include <intact/io/read_obj.h>
+#include <intact/io/read_surface.h>
 #include <intact/io/read_off.h>
 #include <intact/io/read_stl.h>
 

@@ -5,6 +5,7 @@
 #include <intact/geometry/predicates.h>
 #include <intact/geometry/projection.h>
 #include <intact/io/read_obj.h>
+#include <intact/io/read_surface.h>
 #include <intact/io/triangulate_facet.h>
 #include <intact/recovery/recover_boundary.h>
 

@@ -3,6 +3,7 @@
 // alone (tests/mesh_properties.h).
 #define BOOST_TEST_MODULE recover_boundary
 #include <intact/io/read_obj.h>
+#include <intact/io/read_surface.h>
 #include <intact/io/read_off.h>
 #include <intact/recovery/recover_boundary.h>
 

@@ -19,9 +19,8 @@
 #include <intact/geometry/predicates.h>
 #include <intact/geometry/projection.h>
 #include <intact/geometry/mesh_quality.h>
-#include "common/read_any_surface.h"
 #include <intact/geometry/quality.h>
-#include <intact/io/read_obj.h>
+#include <intact/io/read_surface.h>
 #include <intact/io/write_atomically.h>
 #include <intact/io/write_quality_plot.h>
 #include <intact/recovery/boundary_constraints.h>
@@ -364,7 +363,7 @@ main(int argc, char **argv)
   };
   try
     {
-      surface = tools::read_any_surface(surface_path);
+      surface = read_surface(surface_path);
       volume = read_volume(volume_path);
       if (!against.empty())
         other = read_volume(against);

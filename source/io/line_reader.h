@@ -17,25 +17,67 @@
 
 namespace intact::internal
 {
+    /// The longest line the text readers take (1 MiB): far above any line
+    /// of a surface file but for a polygon of over 100,000 vertices.
+    inline constexpr std::size_t max_line_length = std::size_t(1) << 20;
+
+    /**
+     * std::getline() that stops at max_line_length characters: a file of
+     * one endless line (or /dev/zero) must not be read whole into memory.
+     * Throws InputError naming @p path and line @p number when a line is
+     * longer.
+     */
+    inline bool
+    read_bounded_line(std::istream &in, std::string &line, const std::string &path, const std::size_t number)
+    {
+      line.clear();
+      std::streambuf *buffer = in.rdbuf();
+      if (!in || buffer == nullptr)
+        return false;
+      for (;;)
+        {
+          const int c = buffer->sbumpc();
+          if (c == std::char_traits<char>::eof())
+            {
+              in.setstate(std::ios::eofbit);
+              return !line.empty();
+            }
+          if (c == '\n')
+            return true;
+          if (line.size() >= max_line_length)
+            throw InputError(path, number,
+                             "line longer than " + std::to_string(max_line_length) +
+                               " characters: not a surface mesh file, or a polygon of more vertices than intact "
+                               "reads");
+          line.push_back(static_cast<char>(c));
+        }
+    }
+
     /// Lines of a text file without comments, with their 1-based numbers.
     class LineReader
     {
     public:
       explicit LineReader(const std::string &path)
         : path(path)
-        , in(path)
       {
+        require_regular_file(path);
+        in.open(path, std::ios::binary);
         if (!in)
-          throw InputError(path, 0, "cannot open the file");
+          throw FileAccessError(path, "cannot open the file");
       }
 
-      /// The next line with content, or false at the end of the file.
+
+
+      /// The next line with content, or false at the end of the file; a
+      /// line longer than max_line_length is an error.
       bool
       next(std::string &line)
       {
-        while (std::getline(in, line))
+        while (read_bounded_line(in, line, path, number + 1))
           {
             ++number;
+            if (number == 1 && line.starts_with("\xEF\xBB\xBF")) // a UTF-8 byte-order mark
+              line.erase(0, 3);
             if (const auto hash = line.find('#'); hash != std::string::npos)
               line.erase(hash);
             if (line.find_first_not_of(" \t\r") != std::string::npos)
@@ -73,6 +115,29 @@ namespace intact::internal
     private:
       std::ifstream in;
     };
+
+    /**
+     * At most @p n characters of @p text for a message, with what is not
+     * printable ASCII shown as \xNN: an error message must never echo a
+     * whole line of a hostile file, nor invisible bytes.
+     */
+    inline std::string
+    quoted(const std::string_view text, const std::size_t n = 40)
+    {
+      static const char digits[] = "0123456789abcdef";
+      std::string s = "'";
+      for (std::size_t i = 0; i < text.size() && i < n; ++i)
+        {
+          const auto c = static_cast<unsigned char>(text[i]);
+          if (c >= 0x20 && c < 0x7f && c != '\\')
+            s.push_back(static_cast<char>(c));
+          else
+            s.append("\\x").push_back(digits[c >> 4]), s.push_back(digits[c & 15]);
+        }
+      if (text.size() > n)
+        s.append("...");
+      return s.append("'");
+    }
 
     /**
      * The whitespace-separated fields of one line, read in place: an

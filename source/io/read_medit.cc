@@ -90,6 +90,10 @@ namespace intact
                     polygon.push_back(static_cast<VertexId>(v - 1));
                   }
                 const long long tag = number<long long>(reader, in, line, what + " reference");
+                if (tag < std::numeric_limits<int>::min() || tag > std::numeric_limits<int>::max())
+                  reader.fail(what + " reference " + std::to_string(tag) + " is outside the range of a tag (" +
+                              std::to_string(std::numeric_limits<int>::min()) + " to " +
+                              std::to_string(std::numeric_limits<int>::max()) + ")");
                 std::string why;
                 const auto triangles = triangulate_polygon(s.points, polygon, why);
                 if (!triangles)
@@ -108,7 +112,7 @@ namespace intact
             for (int j = 0; j < it->second; ++j)
               number<double>(reader, in, line, keyword + " entry " + std::to_string(i + 1));
         else
-          reader.fail("unknown MEDIT section '" + keyword + "'");
+          reader.fail("unknown MEDIT section " + internal::quoted(keyword));
       }
     if (!has_vertices || s.triangles.empty())
       throw InputError(path, 0, "a MEDIT surface needs Vertices and Triangles (or Quadrilaterals)");

@@ -69,8 +69,8 @@ namespace intact
               {
                 long long index = -1;
                 if (!vertex_of(token, n, index))
-                  reader.fail("face " + std::to_string(n_polygons + 1) + ": '" + std::string(token) +
-                              "' is not a vertex index");
+                  reader.fail("face " + std::to_string(n_polygons + 1) + ": " + internal::quoted(token) +
+                              " is not a vertex index");
                 if (index < 0 || index >= n)
                   reader.fail("face " + std::to_string(n_polygons + 1) + " names vertex " + std::string(token) +
                               ", outside 1.." + std::to_string(n) + " (vertices defined so far)");
@@ -92,30 +92,5 @@ namespace intact
     if (surface.triangles.empty())
       reader.fail("no faces (f records) in the file");
     return surface;
-  }
-
-  SurfaceMesh
-  read_surface(const std::string &path)
-  {
-    std::string extension = path.substr(std::min(path.size(), path.rfind('.') == std::string::npos ? path.size()
-                                                                                                   : path.rfind('.')));
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (extension == ".off")
-      return read_off(path);
-    if (extension == ".obj")
-      return read_obj(path);
-    if (extension == ".stl")
-      return read_stl(path);
-    if (extension == ".smesh")
-      return read_smesh(path);
-    if (extension == ".poly")
-      return read_poly(path);
-    if (extension == ".ply")
-      return read_ply(path);
-    if (extension == ".mesh")
-      return read_medit(path);
-    throw InputError(path, 0, "unknown surface format '" + extension +
-                                "': intact reads .off, .obj, .stl, .ply, .mesh, .smesh, .poly (and the tools .msh)");
   }
 } // namespace intact

@@ -12,22 +12,20 @@ namespace intact
 {
   namespace
   {
-    std::string
-    located(const std::string &file, const std::size_t line, const std::string &problem)
+    /// What follows a vertex's coordinates or a facet's indices may only be
+    /// numbers (COFF colours, normals): a word there means a broken line.
+    void
+    require_numbers(const internal::LineReader &reader, internal::Fields &rest, const std::string &what)
     {
-      std::string s = file;
-      if (line != 0)
-        s.append(":").append(std::to_string(line));
-      return s.append(": ").append(problem);
+      for (std::string_view field = rest.next(); !field.empty(); field = rest.next())
+        {
+          double x = 0;
+          const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), x);
+          if (error != std::errc() || end != field.data() + field.size())
+            reader.fail(what + ": " + internal::quoted(field) + " after its numbers is not a number");
+        }
     }
   } // namespace
-
-  InputError::InputError(const std::string &file_, const std::size_t line_, const std::string &problem_)
-    : Error(located(file_, line_, problem_))
-    , file(file_)
-    , line(line_)
-    , problem(problem_)
-  {}
 
   SurfaceMesh
   read_off(const std::string &path)
@@ -39,7 +37,7 @@ namespace intact
     std::string keyword;
     header >> keyword;
     if (keyword != "OFF" && keyword != "COFF" && keyword != "NOFF" && keyword != "CNOFF" && keyword != "NCOFF")
-      reader.fail("not an OFF file (header '" + keyword + "')");
+      reader.fail("not an OFF file (header " + internal::quoted(keyword) + ")");
     // The counts may follow the keyword on the same line.
     std::string rest;
     std::getline(header, rest);
@@ -66,6 +64,7 @@ namespace intact
             reader.fail("vertex " + std::to_string(i) + ": expected three numbers");
         if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
           reader.fail("vertex " + std::to_string(i) + " has a non-finite coordinate " + to_string(p));
+        require_numbers(reader, s, "vertex " + std::to_string(i));
         surface.points.push_back(p);
       }
     for (long long f = 0; f < n_faces; ++f)
@@ -76,6 +75,7 @@ namespace intact
         if (!internal::parse(s, k) || k < 0)
           reader.fail("facet " + std::to_string(f) + ": expected its vertex count");
         const std::vector<VertexId> polygon = internal::read_polygon(reader, s, f, k, 0, n_vertices, "vertex");
+        require_numbers(reader, s, "facet " + std::to_string(f));
         std::string why;
         const auto triangles = triangulate_polygon(surface.points, polygon, why);
         if (!triangles)
@@ -87,6 +87,12 @@ namespace intact
             surface.polygon_of.push_back(static_cast<std::uint32_t>(f));
           }
       }
+    // Data past the declared counts is an error: a facet count too low
+    // would otherwise drop the rest of the surface (an inner shell) unseen.
+    if (reader.next(line))
+      reader.fail("data past the declared " + std::to_string(n_vertices) + " vertices and " +
+                  std::to_string(n_faces) + " facets: " + internal::quoted(line) +
+                  " (is a count in the header too low?)");
     return surface;
   }
 } // namespace intact

@@ -1,6 +1,8 @@
 #include <intact/io/read_ply.h>
 #include <intact/io/triangulate_polygon.h>
 
+#include "io/line_reader.h"
+
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -85,10 +87,10 @@ namespace intact
       Header h;
       std::string line;
       const auto fail = [&](const std::string &problem) { throw InputError(path, h.lines, problem); };
-      if (!std::getline(in, line) || (++h.lines, line.substr(0, 3) != "ply"))
+      if (!internal::read_bounded_line(in, line, path, h.lines + 1) || (++h.lines, line.substr(0, 3) != "ply"))
         throw InputError(path, 1, "not a PLY file (it does not start with 'ply')");
       bool format = false;
-      while (std::getline(in, line))
+      while (internal::read_bounded_line(in, line, path, h.lines + 1))
         {
           ++h.lines;
           if (!line.empty() && line.back() == '\r')
@@ -115,7 +117,7 @@ namespace intact
               else if (kind == "binary_big_endian")
                 h.encoding = Encoding::big_endian;
               else
-                fail("unknown PLY format '" + kind + "'");
+                fail("unknown PLY format " + internal::quoted(kind));
               format = true;
             }
           else if (word == "element")
@@ -138,16 +140,16 @@ namespace intact
                   s >> count_type >> item_type;
                   p.list = true;
                   if (!type_of(count_type, p.count_type) || !type_of(item_type, p.type))
-                    fail("unknown list types '" + count_type + " " + item_type + "'");
+                    fail("unknown list types " + internal::quoted(count_type + " " + item_type));
                 }
               else if (!type_of(type, p.type))
-                fail("unknown property type '" + type + "'");
+                fail("unknown property type " + internal::quoted(type));
               if (!(s >> p.name))
                 fail("a property without a name");
               h.elements.back().properties.push_back(p);
             }
           else
-            fail("unknown header keyword '" + word + "'");
+            fail("unknown header keyword " + internal::quoted(word));
         }
       throw InputError(path, h.lines, "the file ends inside the header (no end_header)");
     }
@@ -173,7 +175,7 @@ namespace intact
         std::string text;
         do
           {
-            if (!std::getline(in_, text))
+            if (!internal::read_bounded_line(in_, text, path_, line_ + 1))
               fail("the file ends before it");
             ++line_;
           }
@@ -193,7 +195,7 @@ namespace intact
               fail("it has too few values");
             const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), x);
             if (error != std::errc() || end != token.data() + token.size())
-              fail("'" + token + "' is not a number");
+              fail(internal::quoted(token) + " is not a number");
             return x;
           }
         unsigned char b[8];
@@ -316,14 +318,51 @@ namespace intact
             }
         }
     }
+
+    /**
+     * Refuses element counts the rest of the file cannot hold: each binary
+     * item takes at least its scalar properties and list lengths, each
+     * ASCII item at least two characters.  Without it a 300-byte file that
+     * declares 10^18 items of an element without properties loops for
+     * ages.
+     */
+    void
+    check_counts(const std::string &path, std::istream &in, const Header &h)
+    {
+      const std::streampos here = in.tellg();
+      in.seekg(0, std::ios::end);
+      const auto left = static_cast<long double>(in.tellg() - here);
+      in.seekg(here);
+      long double needed = 0;
+      for (const Element &e : h.elements)
+        {
+          long double item = 2;
+          if (h.encoding != Encoding::ascii)
+            {
+              item = 0;
+              for (const Property &p : e.properties)
+                item += static_cast<long double>(size_of(p.list ? p.count_type : p.type));
+            }
+          if (e.count > 0 && item == 0)
+            throw InputError(path, 0, "element '" + e.name.substr(0, 40) + "' declares " + std::to_string(e.count) +
+                                        " items but has no properties");
+          needed += item * static_cast<long double>(e.count);
+          if (needed > left)
+            throw InputError(path, 0,
+                             "element '" + e.name.substr(0, 40) + "' declares " + std::to_string(e.count) +
+                               " items, more than the " + std::to_string(static_cast<long long>(left)) +
+                               " bytes after the header can hold");
+        }
+    }
   } // namespace
 
   SurfaceMesh
   read_ply(const std::string &path)
   {
+    require_regular_file(path);
     std::ifstream in(path, std::ios::binary);
     if (!in)
-      throw InputError(path, 0, "cannot open the file");
+      throw FileAccessError(path, "cannot open the file");
     const Header h = read_header(path, in);
     bool has_vertex = false, has_face = false;
     for (const Element &e : h.elements)
@@ -335,6 +374,9 @@ namespace intact
               x |= p.name == "x", y |= p.name == "y", z |= p.name == "z";
             if (!x || !y || !z)
               throw InputError(path, 0, "the vertex element lacks x, y or z");
+            for (const Property &p : e.properties)
+              if (p.list && (p.name == "x" || p.name == "y" || p.name == "z"))
+                throw InputError(path, 0, "vertex property " + p.name + " is a list; a coordinate must be one number");
             has_vertex = true;
           }
         if (e.name == "face")
@@ -346,6 +388,7 @@ namespace intact
       }
     if (!has_vertex || !has_face)
       throw InputError(path, 0, "a PLY surface needs a vertex and a face element");
+    check_counts(path, in, h);
     SurfaceMesh s;
     Body body(path, in, h.encoding, h.lines);
     for (const Element &e : h.elements)

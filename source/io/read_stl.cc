@@ -107,7 +107,7 @@ namespace intact
               corners.clear();
             }
           else if (word != "facet" && word != "outer" && word != "endfacet" && word != "endsolid")
-            reader.fail("unexpected '" + word + "' in an ASCII STL file");
+            reader.fail("unexpected " + internal::quoted(word) + " in an ASCII STL file");
         }
       if (!corners.empty())
         reader.fail("the file ends inside a facet");
@@ -120,9 +120,10 @@ namespace intact
   SurfaceMesh
   read_stl(const std::string &path)
   {
+    require_regular_file(path);
     std::ifstream in(path, std::ios::binary);
     if (!in)
-      throw InputError(path, 0, "cannot open the file");
+      throw FileAccessError(path, "cannot open the file");
     in.seekg(0, std::ios::end);
     const auto size = static_cast<std::uint64_t>(in.tellg());
     in.seekg(0);

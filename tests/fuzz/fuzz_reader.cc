@@ -5,6 +5,7 @@
 // tests/fuzz/run_fuzzers.sh (clang, not in CI).
 #include <intact/io/input_error.h>
 #include <intact/io/read_obj.h>
+#include <intact/io/read_surface.h>
 #include <intact/io/validate_surface.h>
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 /**
  * @file
- * The error of a reader: which file, which line, which element.
+ * The errors of a reader: which file, which line, which element.
  */
 #pragma once
 
@@ -20,4 +20,23 @@ namespace intact
     std::size_t line;
     std::string problem;
   };
+
+  /**
+   * An input that cannot be opened at all: missing, unreadable, a
+   * directory or a device.  The file's contents were never judged, so the
+   * tools report it as an I/O error (exit code 1), not as invalid input.
+   */
+  class FileAccessError : public InputError
+  {
+  public:
+    FileAccessError(const std::string &file, const std::string &problem);
+  };
+
+  /**
+   * Throws FileAccessError unless @p path names a regular file (through
+   * links) that can be opened for reading.  Readers call it first, so that
+   * a directory, a FIFO or /dev/zero is refused before a byte is read.
+   */
+  void
+  require_regular_file(const std::string &path);
 } // namespace intact

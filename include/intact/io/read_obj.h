@@ -16,8 +16,4 @@ namespace intact
   /// Reads @p path; throws InputError naming the line and the problem.
   SurfaceMesh
   read_obj(const std::string &path);
-
-  /// Reads a surface by the extension of @p path (.off, .obj, .stl, .ply, .mesh, .smesh or .poly).
-  SurfaceMesh
-  read_surface(const std::string &path);
 } // namespace intact

@@ -8,6 +8,8 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
+#include <string>
 #include <vector>
 
 namespace intact
@@ -36,5 +38,8 @@ namespace intact
     /// Region points of the input (TetGen's region list); the tools add
     /// them to RecoveryOptions::regions.
     std::vector<RegionMarker> regions;
+    /// Names of tags, where the input gives them (Gmsh physical names):
+    /// the writers give the output's groups these names.
+    std::map<int, std::string> tag_names;
   };
 } // namespace intact

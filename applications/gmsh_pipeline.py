@@ -8,13 +8,14 @@
 2. The surface triangles go to intact-mesh three ways: a TetGen .smesh
    with one facet marker per Gmsh surface, and Gmsh's own .msh files in
    versions 4.1 and 2.2 with one physical surface per Gmsh surface (read
-   through the Gmsh SDK).  Each run fills both regions (`-o volume.msh`).
+   through the Gmsh SDK).  Each run fills both regions (`-o volume.msh
+   --interface-elements`, so that the sphere's triangles are written too).
 3. Gmsh reads the volume mesh back and the script checks, by coordinates,
-   that every surface triangle Gmsh made is a triangle of the output's
-   physical surfaces, in the group named after the Gmsh surface's tag
-   (surface_T, or interface_T for the sphere between the two regions),
-   that there are two physical volumes, and that the tets' volume is the
-   channel's.
+   that every surface triangle Gmsh made is a triangle of the output, in
+   the physical surface of the Gmsh surface's own number, that the one
+   surface whose triangles lie between two physical volumes is the
+   sphere's, that there are two physical volumes, and that the tets'
+   volume is the channel's.
 
 usage: gmsh_pipeline.py INTACT_MESH [WORK_DIR] [--size H]
 Exit code 0 when every check passes, 1 otherwise.
@@ -79,31 +80,37 @@ def read_surface_file(path):
 
 
 def read_back(path):
-    """Triangles {sorted coordinate triple: {(kind, input tag)}} and physical volume tags of a .msh file."""
+    """Triangles {sorted coordinate triple: {(kind, physical surface)}}, kind "interface" for a triangle
+    between two physical volumes, and the physical volume tags and the tets' volume of a .msh file."""
     gmsh.model.add("result")
     gmsh.merge(path)
     tags, coords, _ = gmsh.model.mesh.getNodes()
     xyz = {int(t): tuple(coords[3 * i:3 * i + 3]) for i, t in enumerate(tags)}
-    faces = {}
-    for dim, physical in gmsh.model.getPhysicalGroups(2):
-        group, _, tag = gmsh.model.getPhysicalName(dim, physical).rpartition("_")
-        for entity in gmsh.model.getEntitiesForPhysicalGroup(dim, physical):
-            _, _, element_nodes = gmsh.model.mesh.getElements(2, entity)
-            for flat in element_nodes:
-                for k in range(0, len(flat), 3):
-                    key = tuple(sorted(xyz[int(n)] for n in flat[k:k + 3]))
-                    faces.setdefault(key, set()).add((group, int(tag)))
+    sides = {}  # tet face: the physical volumes of the tets it bounds
     volume = 0.0
     for _, entity in gmsh.model.getEntities(3):
+        physical = tuple(gmsh.model.getPhysicalGroupsForEntity(3, entity))
         _, _, element_nodes = gmsh.model.mesh.getElements(3, entity)
         for flat in element_nodes:
             for k in range(0, len(flat), 4):
                 p = [xyz[int(n)] for n in flat[k:k + 4]]
+                for skip in range(4):
+                    key = tuple(sorted(p[i] for i in range(4) if i != skip))
+                    sides.setdefault(key, set()).add(physical)
                 u = [p[1][i] - p[0][i] for i in range(3)]
                 v = [p[2][i] - p[0][i] for i in range(3)]
                 w = [p[3][i] - p[0][i] for i in range(3)]
                 volume += abs(u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0])
                               + u[2] * (v[0] * w[1] - v[1] * w[0])) / 6
+    faces = {}
+    for dim, physical in gmsh.model.getPhysicalGroups(2):
+        for entity in gmsh.model.getEntitiesForPhysicalGroup(dim, physical):
+            _, _, element_nodes = gmsh.model.mesh.getElements(2, entity)
+            for flat in element_nodes:
+                for k in range(0, len(flat), 3):
+                    key = tuple(sorted(xyz[int(n)] for n in flat[k:k + 3]))
+                    kind = "interface" if len(sides.get(key, ())) == 2 else "boundary"
+                    faces.setdefault(key, set()).add((kind, physical))
     volumes = [tag for _, tag in gmsh.model.getPhysicalGroups(3)]
     return faces, volumes, volume
 
@@ -136,7 +143,7 @@ def main():
         results = []
         for path in inputs:
             volume_path = path + ".volume.msh"
-            done = subprocess.run([intact, path, "-o", volume_path, "-q"])
+            done = subprocess.run([intact, path, "-o", volume_path, "--interface-elements", "-q"])
             if done.returncode != 0:
                 print("FAIL: intact-mesh %s exited %d" % (path, done.returncode))
                 return 1

@@ -39,7 +39,7 @@ done
 run "$meshes/slotted_block.poly" slotted_block
 run "$meshes/slotted_block.poly" slotted_block_refined --refine
 grep -q '"regions": 2' slotted_block.json || { echo "FAIL: slotted_block should have 2 regions"; fail=1; }
-grep -q '^3 2 "region_2"' slotted_block_refined.msh || { echo "FAIL: slotted_block's inclusion is not region 2"; fail=1; }
+grep -Eq '^3 2 4 [0-9]+$' slotted_block_refined.msh || { echo "FAIL: slotted_block's inclusion is not region 2 (no tets in volume 2)"; fail=1; }
 grep -q '"regions": 2' sphere_in_box.json || { echo "FAIL: sphere_in_box should have 2 regions"; fail=1; }
 [ $fail -eq 0 ] && echo "all project meshes meshed and checked"
 exit $fail

@@ -34,18 +34,32 @@ namespace intact
       return sides;
     }
 
-    /// A surface group: an input tag, and whether its triangles are between two regions.
+    /// A surface entity of the output: an input tag, and whether its
+    /// triangles lie between two regions (an interface) or on the boundary.
     struct Group
     {
       int tag;
       bool interface;
-      bool
-      operator<(const Group &o) const
-      {
-        return std::tie(tag, interface) < std::tie(o.tag, o.interface);
-      }
+      auto operator<=>(const Group &) const = default;
     };
 
+    /// A physical group's name: the input's name for it, else none.
+    const std::string *
+    name_of(const std::map<int, std::string> &names, const int tag)
+    {
+      const auto it = names.find(tag);
+      return it == names.end() ? nullptr : &it->second;
+    }
+
+    /// @p text quoted for a $PhysicalNames line (no quote or line break inside).
+    std::string
+    msh_name(const std::string &text)
+    {
+      std::string s = "\"";
+      for (const char c : text)
+        s.push_back(c == '"' || c == '\n' || c == '\r' ? '_' : c);
+      return s + "\"";
+    }
     /**
      * Numbers to text through std::to_chars, buffered: the node and element
      * lists are most of a mesh file, and iostream formatting was most of
@@ -114,32 +128,55 @@ namespace intact
   } // namespace
 
   void
-  write_msh(std::ostream &out, const VolumeMesh &volume, const SurfaceMesh &surface)
+  write_msh(std::ostream &out, const VolumeMesh &volume, const SurfaceMesh &surface, const MshOptions &options)
   {
     out.precision(17);
     const auto sides = triangle_sides(volume, surface);
     std::map<Group, std::vector<std::uint32_t>> groups;
     for (std::uint32_t k = 0; k < surface.triangles.size(); ++k)
-      groups[{surface.tags.empty() ? 0 : surface.tags[k], sides[k][1] != 0}].push_back(k);
+      {
+        const bool interface = sides[k][1] != 0;
+        if (interface && !options.interface_elements)
+          continue;
+        groups[{surface.tags.empty() ? 0 : surface.tags[k], interface}].push_back(k);
+      }
     std::map<int, std::vector<std::size_t>> regions;
     for (std::size_t i = 0; i < volume.tets.size(); ++i)
       regions[volume.regions[i]].push_back(i);
 
-    out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n" << groups.size() + regions.size() << "\n";
-    int entity = 0;
+    // Physical surfaces are the input's positive tags, with the input's
+    // names; a triangle of tag 0 or below lies in an entity of no
+    // physical group (a reader gives it its default, deal.II boundary id 0).
+    // Every physical group has a name: deal.II's file-name reader (through
+    // the Gmsh API) takes an unnamed group's id as 0, a named one's as its
+    // number (or as the MaterialID/BoundaryID the name spells out).
+    std::map<int, std::string> names;
     for (const auto &[g, list] : groups)
-      out << "2 " << ++entity << " \"" << (g.interface ? "interface_" : "surface_") << g.tag << "\"\n";
+      if (g.tag > 0)
+        {
+          const std::string *n = name_of(surface.tag_names, g.tag);
+          names.emplace(g.tag, n != nullptr ? *n : "surface_" + std::to_string(g.tag));
+        }
+    out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+    out << "$PhysicalNames\n" << names.size() + regions.size() << "\n";
+    for (const auto &[tag, name] : names)
+      out << "2 " << tag << " " << msh_name(name) << "\n";
     for (const auto &[r, list] : regions)
-      out << "3 " << r << " \"region_" << r << "\"\n";
-    out << "$EndPhysicalNames\n$Entities\n0 0 " << groups.size() << " " << regions.size() << "\n";
+      {
+        const std::string *n = name_of(options.region_names, r);
+        out << "3 " << r << " " << msh_name(n != nullptr ? *n : "region_" + std::to_string(r)) << "\n";
+      }
+    out << "$EndPhysicalNames\n";
+    out << "$Entities\n0 0 " << groups.size() << " " << regions.size() << "\n";
     Point3 lo = volume.points.front(), hi = lo;
     for (const Point3 &p : volume.points)
       for (unsigned int d = 0; d < 3; ++d)
         lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
     auto box = [&]() { return std::to_string(lo[0]) + " " + std::to_string(lo[1]) + " " + std::to_string(lo[2]) +
                               " " + std::to_string(hi[0]) + " " + std::to_string(hi[1]) + " " + std::to_string(hi[2]); };
-    for (std::size_t s = 1; s <= groups.size(); ++s)
-      out << s << " " << box() << " 1 " << s << " 0\n";
+    int entity = 0;
+    for (const auto &[g, list] : groups)
+      out << ++entity << " " << box() << (g.tag > 0 ? " 1 " + std::to_string(g.tag) : std::string(" 0")) << " 0\n";
     for (const auto &[r, list] : regions)
       out << r << " " << box() << " 1 " << r << " 0\n";
     out << "$EndEntities\n$Nodes\n1 " << volume.points.size() << " 1 " << volume.points.size() << "\n";
@@ -151,9 +188,12 @@ namespace intact
       for (const Point3 &p : volume.points)
         text << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
     }
+    std::size_t n_triangles = 0;
+    for (const auto &[g, list] : groups)
+      n_triangles += list.size();
     out << "$EndNodes\n$Elements\n"
-        << groups.size() + regions.size() << " " << surface.triangles.size() + volume.tets.size() << " 1 "
-        << surface.triangles.size() + volume.tets.size() << "\n";
+        << groups.size() + regions.size() << " " << n_triangles + volume.tets.size() << " 1 "
+        << n_triangles + volume.tets.size() << "\n";
     std::uint64_t element = 0;
     entity = 0;
     for (const auto &[g, list] : groups)
@@ -208,13 +248,14 @@ namespace intact
   }
 
   void
-  write_volume_mesh(const std::string &path, const VolumeMesh &volume, const SurfaceMesh &surface)
+  write_volume_mesh(const std::string &path, const VolumeMesh &volume, const SurfaceMesh &surface,
+                    const MshOptions &options)
   {
     auto ends_with = [&](const std::string &e) {
       return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
     };
     if (ends_with(".msh"))
-      write_atomically(path, [&](std::ostream &o) { write_msh(o, volume, surface); });
+      write_atomically(path, [&](std::ostream &o) { write_msh(o, volume, surface, options); });
     else if (ends_with(".mesh"))
       write_atomically(path, [&](std::ostream &o) { write_medit(o, volume, surface); });
     else if (ends_with(".vtu"))

@@ -30,6 +30,8 @@ endforeach()
 install(TARGETS intact-mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS intact-check RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_include_directories(intact-mesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(intact-mesh PRIVATE INTACT_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(intact-check PRIVATE INTACT_VERSION="${PROJECT_VERSION}")
 target_include_directories(intact-check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The FSI time loop (issue 7): remesh, check, transfer, solve, every step.

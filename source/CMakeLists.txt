@@ -82,6 +82,7 @@ add_library(intact_objects OBJECT
   remesh/remesh_cavity.cc
   remesh/optimize_region.cc
   remesh/moving_mesh.cc
+  io/input_error.cc
   io/facet_projection.cc
   io/triangulate_polygon.cc
   io/triangulate_facet.cc
@@ -91,6 +92,7 @@ add_library(intact_objects OBJECT
   io/read_smesh.cc
   io/read_ply.cc
   io/read_medit.cc
+  io/read_surface.cc
   io/find_self_intersections.cc
   io/surface_checks.cc
   io/validate_surface.cc
@@ -112,7 +114,7 @@ target_include_directories(intact PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(intact PUBLIC cxx_std_20)
-target_link_libraries(intact PRIVATE CGAL::CGAL ${GLPK_LIBRARY} $<BUILD_INTERFACE:intact_dealii_private>)
+target_link_libraries(intact PRIVATE CGAL::CGAL ${GLPK_LIBRARY} ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:intact_dealii_private>)
 # Not CGAL_USE_SSE2_MAX: in CGAL 5.5 it makes side_of_oriented_sphere return
 # +1 for exactly cospherical points (tests/test_predicates.cc, regression
 # from cgal/cheese.off), although it is 10-15% faster.

@@ -43,8 +43,11 @@ intact_test(test_refinement)
 intact_test(test_insert_in_cavity)
 intact_test(test_worst_tets)
 intact_test(test_mesh_changes)
-# Tests read the shared corpus in place (never copied into the repository).
-get_filename_component(INTACT_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" ABSOLUTE)
+# The tests' surface models are carried in tests/data (SOURCES.tsv gives
+# each file's origin, licence and checksum; NOTICE the attributions), so a
+# clone with nothing beside it passes its tests.  Benchmarks read the
+# larger public corpus at ../shared/corpus when it is there.
+set(INTACT_CORPUS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_compile_definitions(test_io_off PRIVATE INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")
 target_compile_definitions(test_io_stl PRIVATE INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")
 target_compile_definitions(test_io_ply PRIVATE INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")
@@ -104,7 +107,8 @@ set_tests_properties(test_gmsh_pipeline PROPERTIES LABELS "unit")
 
 # The catalogue of malformed inputs: exit code, message, no output file.
 add_test(NAME test_malformed_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_malformed_inputs.sh
-                                            $<TARGET_FILE:intact-mesh> ${CMAKE_CURRENT_BINARY_DIR}/malformed)
+                                            $<TARGET_FILE:intact-mesh> ${CMAKE_CURRENT_BINARY_DIR}/malformed
+                                            ${INTACT_CORPUS_DIR} $<TARGET_FILE:intact-check>)
 set_tests_properties(test_malformed_inputs PROPERTIES LABELS "unit")
 
 # The project's own inputs: meshes/hard_cases.py and the Gmsh .geo models.
@@ -125,3 +129,19 @@ intact_test(test_remesh)
 add_test(NAME test_fsi_demo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_fsi_demo.sh
                                     $<TARGET_FILE:fsi-moving-interface> ${CMAKE_CURRENT_BINARY_DIR}/fsi_demo)
 set_tests_properties(test_fsi_demo PROPERTIES LABELS "unit")
+
+# The file route: Gmsh surfaces -> intact -> .msh -> deal.II's GridIn and Gmsh.
+add_executable(test_file_route test_file_route.cc)
+target_link_libraries(test_file_route PRIVATE intact_dealii Boost::unit_test_framework ${GMSH_LIBRARY})
+target_include_directories(test_file_route PRIVATE ${GMSH_INCLUDE_DIR})
+target_compile_definitions(test_file_route PRIVATE BOOST_TEST_DYN_LINK)
+add_dependencies(test_file_route intact_gmsh)
+add_test(NAME test_file_route COMMAND test_file_route --color_output=no --log_level=test_suite)
+set_tests_properties(test_file_route PROPERTIES LABELS "unit")
+
+# Hostile inputs and runs: scripts in .msh files, planted links, damaged
+# binary Gmsh files, hangs, endless lines, outputs over inputs, signals.
+add_test(NAME test_hostile_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_hostile_inputs.sh
+                                          $<TARGET_FILE:intact-mesh> $<TARGET_FILE:intact-check>
+                                          ${CMAKE_CURRENT_BINARY_DIR}/hostile)
+set_tests_properties(test_hostile_inputs PROPERTIES LABELS "unit")

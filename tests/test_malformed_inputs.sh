@@ -2,9 +2,9 @@
 # The catalogue of malformed inputs (issue 5): each is generated here, and
 # for each intact-mesh must exit 2 (1 for a file it cannot open), say what
 # is wrong with the element or line involved, and leave no output file.
-# usage: test_malformed_inputs.sh INTACT_MESH WORK_DIR
+# usage: test_malformed_inputs.sh INTACT_MESH WORK_DIR DATA_DIR INTACT_CHECK
 set -u
-mesh=$1 work=$2
+mesh=$1 work=$2 data=$3 checker=$4
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail=0 n=0
 check() { # check CODE PATTERN FILE
@@ -37,8 +37,7 @@ printf "OFF\n8 8 0\n${tet}.25 .25 .25\n1.25 .25 .25\n.25 1.25 .25\n.25 .25 1.25\
 check 2 "self-intersection: triangle" crossing.off
 # Two spheres that cross, from the corpus: intact-mesh tests for crossings
 # on a second thread while the recovery runs, and must still refuse.
-spheres="$(cd "$(dirname "$0")" && pwd)/../../shared/corpus/cgal/spheres_intersecting.off"
-[ -f "$spheres" ] && check 2 "self-intersection: triangle" "$spheres"
+check 2 "self-intersection: triangle" "$data/cgal/spheres_intersecting.off"
 printf "OFF\n7 8 0\n${tet}0 0 -1\n0 -1 0\n-1 0 0\n${faces}3 0 5 6\n3 0 4 5\n3 0 6 4\n3 4 6 5\n" > bowtie.off
 check 2 "non-manifold vertex 0" bowtie.off
 printf "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0.5\n0 1 0\n0 0 1\n4 0 1 2 3\n3 0 1 4\n" > warped.off
@@ -105,7 +104,7 @@ printf "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n${tet//\\n/ 0\\n}Trian
 check 2 "names vertex 5, outside 1..4" range.mesh
 
 # Gmsh .msh (read through the Gmsh SDK).
-printf "this is no mesh\n" > garbage.msh;                   check 2 "Gmsh cannot read it" garbage.msh
+printf "this is no mesh\n" > garbage.msh;                   check 2 "not a Gmsh mesh file" garbage.msh
 printf '$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n$EndNodes\n$Elements\n1\n1 3 2 1 1 1 2 3 4\n$EndElements\n' > quads.msh
 check 2 "intact needs triangles" quads.msh
 printf '$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n1 15 2 1 1 1\n$EndElements\n' > points_only.msh

@@ -5,14 +5,14 @@
 // boundary recovery could not finish (nothing is written then).
 
 #include <intact/io/input_error.h>
-#include <intact/io/read_obj.h>
+#include <intact/io/read_surface.h>
 #include <intact/io/validate_surface.h>
 #include <intact/io/write_atomically.h>
 #include <intact/io/write_msh.h>
 #include <intact/geometry/mesh_quality.h>
-#include "common/read_any_surface.h"
 #include "common/tune_allocator.h"
 #include <intact/io/write_quality_plot.h>
+#include "common/output_paths.h"
 #include <intact/recovery/recover_boundary.h>
 #include <intact/refinement/refine_mesh.h>
 
@@ -45,8 +45,14 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
   -o, --output FILE     volume mesh: .msh (Gmsh 4.1), .mesh (MEDIT) or
                         .vtu (VTK, with region and quality per cell);
                         written only on success, atomically
-  --stats FILE          the run report (the paper's Table 2) as JSON;
-                        written on failure too
+  --interface-elements  in .msh output, also write the triangles between two
+                        regions (interfaces) as elements of their input's
+                        physical surface, for Gmsh, FEniCS and meshio;
+                        deal.II's GridIn refuses such files (a boundary id
+                        on an internal face), so they are off by default
+  --stats FILE          the run report (the paper's Table 2) as JSON, with
+                        the intact version, the input and the options;
+                        written on failure too (exit codes 2 and 3)
   --steiner-order ORDER paper (default) or random: the order in which
                         Steiner points leave the boundary
   --seed N              seed of the random order (default 1)
@@ -90,20 +96,34 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
   --size H              with --refine: target edge length (default: graded
                         from the boundary edges)
   --extra-rounds N      with --refine: up to N optimisation rounds past the
-                        four (default 4), each only while the one before
+                        three regular ones (default 4), each only while the one before
                         raised the worst dihedral angle, on the tets below
                         three times it; 0 saves a little time
   --raise-worst on|off  with --refine: off (default); on: when no tet is left
                         below 20 degrees, optimise again with the bound 5
                         degrees above the worst angle, while that raises it
                         without lowering the mean gamma (slower)
-  --plot FILE.svg       draw the dihedral-angle distribution
+  --plot FILE.svg       draw the dihedral-angle distribution (SVG only)
   --threads N           threads for the checks of the input and of the
                         result and for the quality figures (default 2, or 1
                         on a machine of one core); the mesh is the same
                         for any N
   -q, --quiet           no progress and no summary
   -h, --help            this text
+  --version             the version of intact
+
+Tags: each input triangle keeps its tag (a Gmsh physical surface with its
+number and name, an OBJ group, a MEDIT reference, a .poly/.smesh boundary
+marker); triangles the input does not tag (OFF, PLY, STL, Gmsh surfaces in
+no physical group) carry tag 0.  In .msh output a positive tag is the
+physical surface of that number (deal.II's boundary id), tag 0 lies in no
+physical group (deal.II's default boundary id 0), and each region is the
+physical volume of its id (deal.II's material id).  A Gmsh surface in
+several physical surfaces takes the smallest.  With --interface-elements
+an interface triangle keeps the tag of its input triangle.  MEDIT output
+gives each triangle its tag as reference and each tet its region.  The output paths must differ from the input and from each
+other; each is checked to be writable before any work starts.  Input lines
+are read up to 1 MiB each.
 
 Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
 3 the recovery could not finish.
@@ -113,6 +133,7 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
   {
     std::string input, output, stats, plot;
     intact::RecoveryOptions options;
+    intact::MshOptions msh;
     bool refine = false;
     intact::MeshRefinementOptions refinement;
     bool quiet = false;
@@ -157,9 +178,21 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
     return v == "on";
   }
 
+  /// A whole number from @p low to @p high, for the options that take one.
+  unsigned long
+  parse_whole(const std::string &option, const std::string &text, const unsigned long low, const unsigned long high)
+  {
+    const double n = parse_number(option, text);
+    if (!(n >= double(low) && n <= double(high) && n == std::floor(n)))
+      throw std::invalid_argument(option + " takes a whole number from " + std::to_string(low) + " to " +
+                                  std::to_string(high) + ", not '" + text + "'");
+    return static_cast<unsigned long>(n);
+  }
+
   bool
   parse(int argc, char **argv, Arguments &a, std::string &error)
   {
+    std::vector<std::string> refinement_only;
     for (int i = 1; i < argc; ++i)
       {
         const std::string arg = argv[i];
@@ -168,11 +201,19 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
             throw std::invalid_argument(arg + " needs a value");
           return argv[++i];
         };
+        if (arg == "--quality" || arg == "--min-dihedral" || arg == "--size" || arg == "--extra-rounds" ||
+            arg == "--raise-worst")
+          refinement_only.push_back(arg);
         try
           {
             if (arg == "-h" || arg == "--help")
               {
                 std::cout << usage;
+                std::exit(0);
+              }
+            else if (arg == "--version")
+              {
+                std::cout << "intact-mesh " INTACT_VERSION "\n";
                 std::exit(0);
               }
             else if (arg == "-o" || arg == "--output")
@@ -220,17 +261,11 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                 a.options.regions.push_back(r);
               }
             else if (arg == "--retries")
-              a.options.suppression_retries = static_cast<unsigned int>(std::stoul(value()));
+              a.options.suppression_retries = static_cast<unsigned int>(parse_whole(arg, value(), 0, 1000));
             else if (arg == "--threads")
-              {
-                const std::string text = value();
-                const double n = parse_number(arg, text);
-                if (!(n >= 1 && n <= 1024 && n == std::floor(n)))
-                  throw std::invalid_argument("--threads takes a whole number from 1 to 1024, not '" + text + "'");
-                a.threads = static_cast<unsigned int>(n);
-              }
+              a.threads = static_cast<unsigned int>(parse_whole(arg, value(), 1, 1024));
             else if (arg == "--seed")
-              a.options.random_seed = static_cast<std::uint32_t>(std::stoul(value()));
+              a.options.random_seed = static_cast<std::uint32_t>(parse_whole(arg, value(), 0, 4294967295ul));
             else if (arg == "--refine")
               a.refine = true;
             else if (arg == "--quality")
@@ -252,15 +287,11 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                   throw std::invalid_argument("--size must be a positive length");
               }
             else if (arg == "--extra-rounds")
-              {
-                const std::string text = value();
-                const double n = parse_number(arg, text);
-                if (!(n >= 0 && n <= 100 && n == std::floor(n)))
-                  throw std::invalid_argument("--extra-rounds takes a whole number from 0 to 100, not '" + text + "'");
-                a.refinement.optimization.extra_rounds = static_cast<unsigned int>(n);
-              }
+              a.refinement.optimization.extra_rounds = static_cast<unsigned int>(parse_whole(arg, value(), 0, 100));
             else if (arg == "--raise-worst")
               a.refinement.optimization.raise_step = parse_on_off(arg, value()) ? 5.0 : 0.0;
+            else if (arg == "--interface-elements")
+              a.msh.interface_elements = true;
             else if (arg == "--plot")
               a.plot = value();
             else if (arg == "-q" || arg == "--quiet")
@@ -285,6 +316,12 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
       error = a.input.empty() ? "no input file" : "no output file (-o)";
     else if (!ends_with(a.output, ".msh") && !ends_with(a.output, ".mesh") && !ends_with(a.output, ".vtu"))
       error = "unknown output format '" + a.output + "': use .msh (Gmsh 4.1), .mesh (MEDIT) or .vtu (VTK)";
+    else if (!a.plot.empty() && !ends_with(a.plot, ".svg"))
+      error = "--plot writes SVG: name a file ending in .svg, not '" + a.plot + "'";
+    else if (!a.refine && !refinement_only.empty())
+      error = refinement_only.front() + " has no effect without --refine";
+    else
+      error = intact::tools::check_output_paths(a.input, {{"-o", a.output}, {"--stats", a.stats}, {"--plot", a.plot}});
     return error.empty();
   }
 
@@ -311,22 +348,76 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                  r.boundary_steiner_points_remaining, r.tets, r.points,
                  r.interior_points, r.regions, r.seconds.count("total") ? r.seconds.at("total") : 0.0);
   }
+  /// @p text as a JSON string.
+  std::string
+  json_string(const std::string &text)
+  {
+    std::string s = "\"";
+    for (const char c : text)
+      if (c == '"' || c == '\\')
+        s.append("\\").push_back(c);
+      else if (static_cast<unsigned char>(c) < 0x20)
+        {
+          char escaped[8];
+          std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
+          s.append(escaped);
+        }
+      else
+        s.push_back(c);
+    return s + "\"";
+  }
+
+  /// The fields every report starts with: what ran, on what, how.
+  std::string
+  run_fields(const Arguments &a, int argc, char **argv)
+  {
+    std::string command;
+    for (int i = 1; i < argc; ++i)
+      command.append(i > 1 ? ", " : "").append(json_string(argv[i]));
+    return "  \"intact_version\": \"" INTACT_VERSION "\",\n  \"input\": " + json_string(a.input) +
+           ",\n  \"arguments\": [" + command + "],\n";
+  }
+
+  /// The report of a run whose input was refused: its status and the problems.
+  void
+  write_invalid_stats(const Arguments &a, int argc, char **argv, const std::vector<std::string> &problems)
+  {
+    if (a.stats.empty())
+      return;
+    try
+      {
+        intact::write_atomically(a.stats, [&](std::ostream &o) {
+          o << "{\n" << run_fields(a, argc, argv) << "  \"status\": \"invalid_input\",\n  \"success\": false,\n"
+            << "  \"problems\": [";
+          for (std::size_t i = 0; i < problems.size(); ++i)
+            o << (i ? ",\n    " : "\n    ") << json_string(problems[i]);
+          o << "\n  ]\n}\n";
+        });
+      }
+    catch (const std::exception &e)
+      {
+        std::cerr << "intact-mesh: " << e.what() << "\n";
+      }
+  }
+
   /// Prints the problems of an invalid input (two lists: the checks and the
   /// crossings); the exit code 2.
-  int
+  std::vector<std::string>
   report_invalid(const std::string &input, const intact::SurfaceValidation &checks,
                  const intact::SurfaceValidation &crossings)
   {
+    std::vector<std::string> problems;
     std::cerr << "\nintact-mesh: invalid input '" << input << "': " << checks.n_errors + crossings.n_errors
               << " problem(s)\n";
     for (const auto *v : {&checks, &crossings})
       {
         for (const auto &e : v->errors)
-          std::cerr << "  " << e.message << "\n";
+          std::cerr << "  " << e.message << "\n", problems.push_back(e.message);
         if (v->n_errors > v->errors.size())
           std::cerr << "  ... and " << v->n_errors - v->errors.size() << " more\n";
       }
-    return 2;
+    std::cerr << "intact-mesh: no output written\n";
+    return problems;
   }
 
   /// Raised through the recovery's callbacks to stop it.
@@ -423,9 +514,14 @@ main(int argc, char **argv)
   std::string error;
   if (!parse(argc, argv, args, error))
     {
-      std::cerr << "intact-mesh: " << error << "\n\n" << usage;
+      std::cerr << "intact-mesh: " << error << "\nsee intact-mesh --help\n";
       return 1;
     }
+  intact::tools::clean_up_on_signals();
+  const auto invalid = [&](const std::vector<std::string> &problems) {
+    write_invalid_stats(args, argc, argv, problems);
+    return 2;
+  };
   // Two: the tool's parallel work is two-way (its checks beside the recovery).
   args.options.threads = args.threads > 0 ? args.threads : std::thread::hardware_concurrency() > 1 ? 2 : 1;
   const bool show_progress = !args.quiet && ::isatty(STDERR_FILENO);
@@ -442,12 +538,17 @@ main(int argc, char **argv)
   intact::SurfaceMesh surface;
   try
     {
-      surface = intact::tools::read_any_surface(args.input);
+      surface = intact::read_surface(args.input);
+    }
+  catch (const intact::FileAccessError &e)
+    {
+      std::cerr << "intact-mesh: " << e.what() << "\nintact-mesh: no output written\n";
+      return 1;
     }
   catch (const intact::InputError &e)
     {
-      std::cerr << "intact-mesh: invalid input: " << e.what() << "\n";
-      return e.line == 0 && std::strstr(e.what(), "cannot open") ? 1 : 2;
+      std::cerr << "intact-mesh: invalid input: " << e.what() << "\nintact-mesh: no output written\n";
+      return invalid({e.what()});
     }
   catch (const std::exception &e)
     {
@@ -461,7 +562,7 @@ main(int argc, char **argv)
   intact::SurfaceValidation validation = intact::prepare_surface(surface);
   const double validating = seconds_since(validation_start);
   if (!validation.valid())
-    return report_invalid(args.input, validation, {});
+    return invalid(report_invalid(args.input, validation, {}));
   intact::BoundaryRecovery result;
   intact::SurfaceValidation checks, crossing;
   const auto report_checks = [&] {
@@ -471,7 +572,7 @@ main(int argc, char **argv)
     if (!args.quiet)
       for (const auto &w : validation.warnings)
         std::cerr << "intact-mesh: warning: " << w.message << "\n";
-    return validation.valid() && crossing.valid() ? 0 : report_invalid(args.input, validation, crossing);
+    return validation.valid() && crossing.valid() ? 0 : invalid(report_invalid(args.input, validation, crossing));
   };
   try
     {
@@ -481,8 +582,9 @@ main(int argc, char **argv)
     {
       if (const int code = report_checks(); code != 0) // the checks explain it better
         return code;
-      std::cerr << "\nintact-mesh: invalid input '" << args.input << "': " << e.what() << "\n";
-      return 2;
+      std::cerr << "\nintact-mesh: invalid input '" << args.input << "': " << e.what()
+                << "\nintact-mesh: no output written\n";
+      return invalid({e.what()});
     }
   if (const int code = report_checks(); code != 0)
     return code;
@@ -531,7 +633,7 @@ main(int argc, char **argv)
   try
     {
       if (result.report.success)
-        intact::write_volume_mesh(args.output, result.mesh, surface);
+        intact::write_volume_mesh(args.output, result.mesh, surface, args.msh);
       if (need_quality)
         quality = measured.get();
       // The tool's phases around the library's: its total is the whole
@@ -544,7 +646,9 @@ main(int argc, char **argv)
         intact::write_atomically(args.stats, [&](std::ostream &o) {
           std::string json = result.report.to_json();
           json.erase(json.find_last_of('}'));
-          o << json.substr(0, json.find_last_not_of(" \n") + 1) << ",\n"
+          o << "{\n" << run_fields(args, argc, argv) << "  \"status\": \""
+            << (result.report.success ? "success" : "recovery_failed") << "\","
+            << json.substr(json.find('{') + 1, json.find_last_not_of(" \n") - json.find('{')) << ",\n"
             << "  \"refined\": " << (args.refine ? "true" : "false") << ",\n"
             << "  \"refinement_points\": " << refinement.refinement.inserted << ",\n"
             << "  \"refinement_rejected_boundary\": " << refinement.refinement.rejected_boundary << ",\n"

@@ -34,7 +34,7 @@ printf "OFF\n4 4 0\n0 0 0\n1 0 0\n2 0 0\n0 0 1\n$faces" > collinear.off;     che
 printf "OFF\n4 5 0\n$tet${faces}3 3 2 1\n" > duplicate.off;  check 2 "repeats triangle 3" duplicate.off
 printf "OFF\n4 3 0\n${tet}3 0 2 1\n3 0 1 3\n3 0 3 2\n" > open.off;          check 2 "open boundary: edge 1-2" open.off
 printf "OFF\n8 8 0\n${tet}.25 .25 .25\n1.25 .25 .25\n.25 1.25 .25\n.25 .25 1.25\n${faces}3 4 6 5\n3 4 5 7\n3 4 7 6\n3 5 6 7\n" > crossing.off
-check 2 "self-intersection: triangle" crossing.off
+check 2 "self-intersection: triangle.*cross each other near (" crossing.off
 # Two spheres that cross, from the corpus: intact-mesh tests for crossings
 # on a second thread while the recovery runs, and must still refuse.
 check 2 "self-intersection: triangle" "$data/cgal/spheres_intersecting.off"

@@ -162,4 +162,31 @@ namespace intact
       pairs.resize(max_pairs);
     return pairs;
   }
+
+  Point3
+  contact_point(const SurfaceMesh &s, const TrianglePair &pair)
+  {
+    const auto corner = [&](const std::uint32_t k, const int c) { return to_cgal(s.points[s.triangles[k][c]]); };
+    const K::Triangle_3 T(corner(pair.first, 0), corner(pair.first, 1), corner(pair.first, 2));
+    const K::Triangle_3 U(corner(pair.second, 0), corner(pair.second, 1), corner(pair.second, 2));
+    const auto mean = [](const std::vector<K::Point_3> &q) {
+      Point3 m{0, 0, 0};
+      for (const K::Point_3 &x : q)
+        for (int d = 0; d < 3; ++d)
+          m[d] += x[d] / double(q.size());
+      return m;
+    };
+    const auto result = CGAL::intersection(T, U);
+    if (!result)
+      return mean({T[0], T[1], T[2]}); // folded triangles that share an edge: no area in common
+    if (const auto *q = boost::get<K::Point_3>(&*result))
+      return mean({*q});
+    if (const auto *q = boost::get<K::Segment_3>(&*result))
+      return mean({q->source(), q->target()});
+    if (const auto *q = boost::get<K::Triangle_3>(&*result))
+      return mean({(*q)[0], (*q)[1], (*q)[2]});
+    if (const auto *q = boost::get<std::vector<K::Point_3>>(&*result))
+      return mean(*q);
+    return mean({T[0], T[1], T[2]});
+  }
 } // namespace intact

@@ -10,7 +10,7 @@
 
 namespace intact::internal
 {
-  std::vector<std::string>
+  std::vector<SurfaceProblem>
   non_manifold_vertices(const SurfaceMesh &s, const std::vector<TriangleSide> &h, const std::size_t max, std::size_t &n)
   {
     n = 0;
@@ -40,19 +40,23 @@ namespace intact::internal
     for (std::size_t c = 0; c < parent.size(); ++c)
       if (internal::find_root(parent, c) == c)
         ++fans[s.triangles[c / 3][c % 3]];
-    std::vector<std::string> messages;
+    std::vector<SurfaceProblem> messages;
     for (VertexId v = 0; v < s.points.size(); ++v)
       if (fans[v] > 1 && !interface_vertex[v] && ++n <= max)
-        messages.push_back("non-manifold vertex " + std::to_string(v) + " at " + to_string(s.points[v]) + ": " +
-                           std::to_string(fans[v]) + " separate fans of triangles meet there");
+        messages.push_back({SurfaceProblem::Kind::non_manifold_vertex,
+                            "non-manifold vertex " + std::to_string(v) + " at " + to_string(s.points[v]) + ": " +
+                              std::to_string(fans[v]) + " separate fans of triangles meet there",
+                            {},
+                            {v},
+                            {s.points[v]}});
     return messages;
   }
 
-  std::vector<std::string>
+  std::vector<SurfaceProblem>
   near_duplicate_vertices(const SurfaceMesh &s, const double relative, const std::size_t max, std::size_t &n)
   {
     n = 0;
-    std::vector<std::string> messages;
+    std::vector<SurfaceProblem> messages;
     if (s.points.size() < 2)
       return messages;
     Point3 lo = s.points[0], hi = lo;
@@ -75,10 +79,14 @@ namespace intact::internal
           const double d = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
                                      (p[2] - q[2]) * (p[2] - q[2]));
           if (d <= tolerance && ++n <= max)
-            messages.push_back("vertices " + std::to_string(std::min(order[i], order[j])) + " and " +
-                               std::to_string(std::max(order[i], order[j])) + " at " + to_string(p) + " are " +
-                               std::to_string(d) + " apart (" + std::to_string(d / diagonal) +
-                               " of the model's size): kept apart, but the tets between them will be needles");
+            messages.push_back({SurfaceProblem::Kind::near_duplicate_vertex,
+                                "vertices " + std::to_string(std::min(order[i], order[j])) + " and " +
+                                  std::to_string(std::max(order[i], order[j])) + " at " + to_string(p) + " are " +
+                                  std::to_string(d) + " apart (" + std::to_string(d / diagonal) +
+                                  " of the model's size): kept apart, but the tets between them will be needles",
+                                {},
+                                {std::min(order[i], order[j]), std::max(order[i], order[j])},
+                                {p, q}});
         }
     return messages;
   }

@@ -5,6 +5,7 @@
  */
 #pragma once
 
+#include <intact/io/validate_surface.h>
 #include <intact/mesh/surface_mesh.h>
 #include <intact/mesh/triangle_sides.h>
 
@@ -19,7 +20,7 @@ namespace intact::internal
    * "bowtie").  At vertices with edges of three or more triangles (region
    * interfaces) nothing is said.  Up to @p max messages; @p n counts all.
    */
-  std::vector<std::string>
+  std::vector<SurfaceProblem>
   non_manifold_vertices(const SurfaceMesh &s, const std::vector<TriangleSide> &h, std::size_t max, std::size_t &n);
 
   /**
@@ -27,7 +28,7 @@ namespace intact::internal
    * of the bounding box: kept apart (they are not equal), but the tets
    * between them will be needles.  Up to @p max messages; @p n counts all.
    */
-  std::vector<std::string>
+  std::vector<SurfaceProblem>
   near_duplicate_vertices(const SurfaceMesh &s, double relative, std::size_t max, std::size_t &n);
 
   /**

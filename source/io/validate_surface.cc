@@ -32,9 +32,15 @@ namespace intact
     SurfaceValidation v;
     std::size_t n_pairs = 0;
     for (const TrianglePair &p : find_self_intersections(s, max_reported, n_pairs))
-      v.errors.push_back({SurfaceProblem::Kind::self_intersection,
-                          "self-intersection: " + triangle_text(s, p.first) + " and " + triangle_text(s, p.second) +
-                            " at " + to_string(s.points[s.triangles[p.first][0]]) + " cross each other"});
+      {
+        const Point3 at = contact_point(s, p);
+        v.errors.push_back({SurfaceProblem::Kind::self_intersection,
+                            "self-intersection: " + triangle_text(s, p.first) + " and " + triangle_text(s, p.second) +
+                              " cross each other near " + to_string(at),
+                            {p.first, p.second},
+                            {},
+                            {at}});
+      }
     v.n_errors = n_pairs;
     return v;
   }
@@ -47,18 +53,60 @@ namespace intact
       SurfaceValidation &v;
       std::size_t max_reported;
       void
-      error(const SurfaceProblem::Kind kind, const std::string &m)
+      error(SurfaceProblem p)
       {
         if (v.n_errors++ < max_reported)
-          v.errors.push_back({kind, m});
+          v.errors.push_back(std::move(p));
       }
       void
-      warning(const SurfaceProblem::Kind kind, const std::string &m)
+      warning(SurfaceProblem p)
       {
         if (v.n_warnings++ < max_reported)
-          v.warnings.push_back({kind, m});
+          v.warnings.push_back(std::move(p));
       }
     };
+  } // namespace
+
+  namespace
+  {
+    /**
+     * Coordinates outside [-max_coordinate, max_coordinate], or a model
+     * smaller than min_model_size, are errors: the predicates stay exact
+     * there, but the constructions (the Delaunay's bounding points,
+     * circumcentres, volumes, quality measures) overflow or underflow.
+     */
+    void
+    check_coordinate_range(const SurfaceMesh &s, ProblemLists &lists)
+    {
+      if (s.points.empty())
+        return;
+      Point3 lo = s.points.front(), hi = lo;
+      std::size_t far = s.points.size();
+      for (std::size_t i = 0; i < s.points.size(); ++i)
+        for (int d = 0; d < 3; ++d)
+          {
+            lo[d] = std::min(lo[d], s.points[i][d]), hi[d] = std::max(hi[d], s.points[i][d]);
+            if (std::abs(s.points[i][d]) > max_coordinate && far == s.points.size())
+              far = i;
+          }
+      const double size = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+      const std::string range = "intact takes coordinates within +-1e50 and models at least 1e-50 across: the "
+                                "predicates stay exact beyond, but the constructions (Delaunay bounding points, "
+                                "circumcentres, volumes, quality) overflow or underflow; scale the model into range";
+      if (far < s.points.size())
+        lists.error({SurfaceProblem::Kind::coordinate_range,
+                     "vertex " + std::to_string(far) + " at " + to_string(s.points[far]) +
+                       " is outside the supported coordinate range: " + range,
+                     {},
+                     {VertexId(far)},
+                     {s.points[far]}});
+      else if (size < min_model_size && size > 0)
+        lists.error({SurfaceProblem::Kind::coordinate_range,
+                     "the model is " + std::to_string(size) + " across, below the supported size: " + range,
+                     {},
+                     {},
+                     {lo, hi}});
+    }
   } // namespace
 
   SurfaceValidation
@@ -66,20 +114,25 @@ namespace intact
   {
     SurfaceValidation v;
     ProblemLists lists{v, max_reported};
-    auto error = [&lists](SurfaceProblem::Kind kind, const std::string &m) { lists.error(kind, m); };
-    auto warning = [&lists](SurfaceProblem::Kind kind, const std::string &m) { lists.warning(kind, m); };
+    auto error = [&lists](SurfaceProblem p) { lists.error(std::move(p)); };
+    auto warning = [&lists](SurfaceProblem p) { lists.warning(std::move(p)); };
     using K = SurfaceProblem::Kind;
     for (std::size_t i = 0; i < s.points.size(); ++i)
       if (!std::isfinite(s.points[i][0]) || !std::isfinite(s.points[i][1]) || !std::isfinite(s.points[i][2]))
-        error(K::non_finite_vertex, "vertex " + std::to_string(i) + " has a non-finite coordinate " +
-                                      to_string(s.points[i]));
+        error({K::non_finite_vertex, "vertex " + std::to_string(i) + " has a non-finite coordinate " +
+                                       to_string(s.points[i]), {}, {VertexId(i)}, {s.points[i]}});
     for (std::size_t k = 0; k < s.triangles.size(); ++k)
       for (const VertexId x : s.triangles[k])
         if (x >= s.points.size())
-          error(K::index_out_of_range, triangle_text(s, k) + " names vertex " + std::to_string(x) + " of " +
-                                         std::to_string(s.points.size()));
+          error({K::index_out_of_range,
+                 triangle_text(s, k) + " names vertex " + std::to_string(x) + " of " + std::to_string(s.points.size()),
+                 {k},
+                 {x}});
     if (!v.valid())
       return v; // nothing below can be evaluated
+    check_coordinate_range(s, lists);
+    if (!v.valid())
+      return v;
 
     // Exact duplicates: merged into the lowest index.  Sorted runs, not
     // tree maps: these checks run on every input (hammer.obj: 60k triangles).
@@ -95,8 +148,12 @@ namespace intact
     }
     for (VertexId i = 0; i < s.points.size(); ++i)
       if (to[i] != i)
-        warning(K::duplicate_vertex, "vertex " + std::to_string(i) + " at " + to_string(s.points[i]) +
-                                       " repeats vertex " + std::to_string(to[i]) + ": merged");
+        warning({K::duplicate_vertex,
+                 "vertex " + std::to_string(i) + " at " + to_string(s.points[i]) + " repeats vertex " +
+                   std::to_string(to[i]) + ": merged",
+                 {},
+                 {i, to[i]},
+                 {s.points[i]}});
     // The merged vertices leave the list (later ones move down), so that
     // the mesher never sees two equal points.
     std::vector<VertexId> compact(s.points.size(), invalid_vertex);
@@ -119,8 +176,8 @@ namespace intact
   {
     SurfaceValidation v;
     ProblemLists lists{v, max_reported};
-    auto error = [&lists](SurfaceProblem::Kind kind, const std::string &m) { lists.error(kind, m); };
-    auto warning = [&lists](SurfaceProblem::Kind kind, const std::string &m) { lists.warning(kind, m); };
+    auto error = [&lists](SurfaceProblem p) { lists.error(std::move(p)); };
+    auto warning = [&lists](SurfaceProblem p) { lists.warning(std::move(p)); };
     using K = SurfaceProblem::Kind;
 
     // The first earlier copy of each triangle, and the edges with a triangle each.
@@ -144,15 +201,20 @@ namespace intact
           used[x] = 1;
         if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
           {
-            error(K::degenerate_triangle, triangle_text(s, k) + " repeats a corner");
+            error({K::degenerate_triangle, triangle_text(s, k) + " repeats a corner", {k}, {t[0], t[1], t[2]}});
             repeats_a_corner[k] = 1;
             continue;
           }
         if (collinear(s.points[t[0]], s.points[t[1]], s.points[t[2]]))
-          error(K::degenerate_triangle, triangle_text(s, k) + " has collinear corners " + to_string(s.points[t[0]]) +
-                                          ", " + to_string(s.points[t[1]]) + ", " + to_string(s.points[t[2]]));
+          error({K::degenerate_triangle,
+                 triangle_text(s, k) + " has collinear corners " + to_string(s.points[t[0]]) + ", " +
+                   to_string(s.points[t[1]]) + ", " + to_string(s.points[t[2]]),
+                 {k},
+                 {t[0], t[1], t[2]},
+                 {s.points[t[0]], s.points[t[1]], s.points[t[2]]}});
         if (repeats[k] < s.triangles.size())
-          error(K::duplicate_triangle, triangle_text(s, k) + " repeats " + triangle_text(s, repeats[k]));
+          error({K::duplicate_triangle, triangle_text(s, k) + " repeats " + triangle_text(s, repeats[k]),
+                 {k, repeats[k]}, {t[0], t[1], t[2]}});
       }
     // Edges with one triangle, among those that do not repeat a corner.
     const std::vector<TriangleSide> sides = sorted_triangle_sides(s);
@@ -168,9 +230,13 @@ namespace intact
         if (n == 1)
           {
             const VertexId a = sides[only].low, b = sides[only].high;
-            error(K::open_edge, "open boundary: edge " + std::to_string(a) + "-" + std::to_string(b) + " from " +
-                                  to_string(s.points[a]) + " to " + to_string(s.points[b]) + " belongs to " +
-                                  triangle_text(s, sides[only].triangle) + " only");
+            error({K::open_edge,
+                   "open boundary: edge " + std::to_string(a) + "-" + std::to_string(b) + " from " +
+                     to_string(s.points[a]) + " to " + to_string(s.points[b]) + " belongs to " +
+                     triangle_text(s, sides[only].triangle) + " only",
+                   {sides[only].triangle},
+                   {a, b},
+                   {s.points[a], s.points[b]}});
           }
         i = j;
       }
@@ -178,24 +244,28 @@ namespace intact
       {
         const SurfaceValidation crossing = find_crossing_triangles(s, max_reported);
         for (const SurfaceProblem &p : crossing.errors)
-          error(p.kind, p.message);
+          error(p);
         v.n_errors += crossing.n_errors - crossing.errors.size();
       }
     std::size_t n_found = 0;
-    for (const std::string &m : internal::non_manifold_vertices(s, sides, max_reported, n_found))
-      error(K::non_manifold_vertex, m);
+    for (SurfaceProblem &p : internal::non_manifold_vertices(s, sides, max_reported, n_found))
+      error(std::move(p));
     v.n_errors += n_found - std::min(n_found, max_reported);
-    for (const std::string &m : internal::near_duplicate_vertices(s, near_duplicate_tolerance, max_reported, n_found))
-      warning(K::near_duplicate_vertex, m);
+    for (SurfaceProblem &p : internal::near_duplicate_vertices(s, near_duplicate_tolerance, max_reported, n_found))
+      warning(std::move(p));
     std::string example;
     if (const std::size_t n = internal::inconsistently_oriented_edges(sides, example); n > 0)
-      warning(K::inconsistent_orientation, "the triangles' orientation is inconsistent across " + std::to_string(n) +
-                                             " edge(s), e.g. " + example +
-                                             ": ignored, the mesher does not need it (outputs are oriented)");
+      warning({K::inconsistent_orientation, "the triangles' orientation is inconsistent across " + std::to_string(n) +
+                                              " edge(s), e.g. " + example +
+                                              ": ignored, the mesher does not need it (outputs are oriented)"});
     for (VertexId i = 0; i < s.points.size(); ++i)
       if (!used[i])
-        warning(K::unused_vertex, "vertex " + std::to_string(i) + " at " + to_string(s.points[i]) +
-                                    " is on no triangle: it will be meshed as an interior point if inside");
+        warning({K::unused_vertex,
+                 "vertex " + std::to_string(i) + " at " + to_string(s.points[i]) +
+                   " is on no triangle: it will be meshed as an interior point if inside",
+                 {},
+                 {i},
+                 {s.points[i]}});
     return v;
   }
 

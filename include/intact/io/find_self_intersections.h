@@ -30,4 +30,12 @@ namespace intact
    */
   std::vector<TrianglePair>
   find_self_intersections(const SurfaceMesh &surface, std::size_t max_pairs, std::size_t &n_pairs);
+  /**
+   * A point where the two triangles of @p pair meet, for messages: a point
+   * of their intersection (its midpoint, or centroid, where it is a
+   * segment or an area), computed in floating point.  The verdict that
+   * they cross is find_self_intersections()'s, which is exact.
+   */
+  Point3
+  contact_point(const SurfaceMesh &surface, const TrianglePair &pair);
 } // namespace intact

@@ -29,9 +29,26 @@ namespace intact
       non_manifold_vertex,
       near_duplicate_vertex,
       inconsistent_orientation,
+      /// The points are collinear or coplanar, or fewer than four distinct.
+      degenerate_input,
+      /// Coordinates outside the range the exact predicates are safe in.
+      coordinate_range,
+      /// A hole or region point that names no cell, or contradicts another.
+      marker,
+      /// The boundary could not be recovered (a Steiner point left, ...).
+      recovery_failure,
+      /// The refinement or optimisation failed.
+      refinement_failure,
     };
     Kind kind;
     std::string message;
+    /// The input triangles involved (their indices in the surface).
+    std::vector<std::size_t> triangles = {};
+    /// The vertices involved (indices in the surface as it was checked).
+    std::vector<VertexId> vertices = {};
+    /// Where: the vertices' coordinates, or the point of contact of two
+    /// crossing triangles.
+    std::vector<Point3> points = {};
   };
 
   struct SurfaceValidation
@@ -68,6 +85,11 @@ namespace intact
    * left to find_crossing_triangles(), which a caller may run beside the
    * meshing (intact-mesh does, on its second core).
    */
+  /// The largest coordinate magnitude taken (prepare_surface() refuses others).
+  inline constexpr double max_coordinate = 1e50;
+  /// The smallest model taken, by the largest side of its bounding box.
+  inline constexpr double min_model_size = 1e-50;
+
   /// Distinct vertices closer than this fraction of the bounding-box diagonal get a warning.
   inline constexpr double near_duplicate_tolerance = 1e-10;
 
@@ -77,7 +99,8 @@ namespace intact
   /**
    * The first part of validate_surface(), the only one that changes
    * @p surface: non-finite coordinates and indices out of range (errors,
-   * after which nothing else can be checked), then the merging of exactly
+   * after which nothing else can be checked), coordinates beyond
+   * max_coordinate or a model smaller than min_model_size (errors), then the merging of exactly
    * duplicate vertices (warnings).  A surface that passes holds distinct
    * finite points, all a Delaunay tetrahedralization needs, so that
    * check_surface() may run beside it (intact-mesh does).

@@ -231,12 +231,27 @@ BOOST_AUTO_TEST_CASE(nested_shells_regions_and_holes)
   BOOST_TEST(h.report.regions == 1u);
   BOOST_TEST(mesh_volume(h.mesh) == 1.0 - 0.064, boost::test_tools::tolerance(1e-12));
 
-  RecoveryOptions on_surface;
-  on_surface.holes = {{0.3, 0.5, 0.5}};
-  const BoundaryRecovery bad = recover_boundary(s, on_surface);
-  BOOST_TEST(!bad.report.success);
-  BOOST_TEST(bad.mesh.tets.empty());
-  BOOST_TEST(bad.report.failures.front().find("hole point 0") != std::string::npos);
+  // A hole point that names no cell is the caller's error, not a failed
+  // recovery: on the surface, outside it, or leaving nothing to mesh.
+  const auto refusal = [&s](const std::vector<Point3> &holes) -> std::string {
+    RecoveryOptions options;
+    options.holes = holes;
+    try
+      {
+        recover_boundary(s, options);
+      }
+    catch (const HoleMarkerError &e)
+      {
+        return e.what();
+      }
+    return "";
+  };
+  BOOST_TEST(refusal({{0.3, 0.5, 0.5}}).find("hole point 0 at (0.29999999999999999, 0.5, 0.5) lies on the surface") !=
+             std::string::npos);
+  BOOST_TEST(refusal({{0.5, 0.5, 0.5}, {2, 2, 2}}).find("hole point 1 at (2, 2, 2) lies outside the meshed domain") !=
+             std::string::npos);
+  BOOST_TEST(refusal({{0.5, 0.5, 0.5}, {0.1, 0.1, 0.1}}).find("leave no cell to mesh") != std::string::npos);
+  BOOST_TEST(refusal({{0.5, 0.5, 0.5}, {0.5, 0.45, 0.5}}).empty()); // two points in one hole
 }
 
 // Solids that touch along edges (CAD assemblies; TetGen meshes them too):

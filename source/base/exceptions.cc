@@ -24,6 +24,12 @@ namespace intact
     , point(point)
   {}
 
+  HoleMarkerError::HoleMarkerError(const std::size_t index, const Point3 &point, const std::string &why)
+    : Error("hole point " + std::to_string(index) + " at " + to_string(point) + " " + why)
+    , index(index)
+    , point(point)
+  {}
+
   namespace
   {
     std::string

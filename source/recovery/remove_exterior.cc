@@ -143,12 +143,18 @@ namespace intact
       return partner;
     }
 
-    /// Cells holding a hole point become exterior (cell 0).  Returns the
-    /// problem if a hole point lies on the surface, else "".
-    std::string
+    /**
+     * Cells holding a hole point become exterior (cell 0).  Throws
+     * HoleMarkerError for a hole point on the surface or outside the
+     * domain (a point the user means to name a cell with, which names
+     * none), and when the holes leave no cell to mesh: no retry of the
+     * recovery can change either.
+     */
+    void
     merge_hole_cells(const TetMesh &mesh, const std::vector<Point3> &holes, std::vector<int> &cell,
                      unsigned int &n_holes)
     {
+      const std::vector<int> original = cell;
       std::uint32_t random_state = 2463534242u;
       for (std::size_t h = 0; h < holes.size(); ++h)
         {
@@ -162,9 +168,10 @@ namespace intact
               on_constraint = on_constraint || (is_face_constrained(mesh, make_face(where.tet, f)) &&
                                                 internal::orient_replacing(mesh, where.tet, f, holes[h]) == 0);
           if (on_constraint)
-            return "hole point " + std::to_string(h) + " at " + to_string(holes[h]) +
-                   " lies on the surface: it names no cell";
-          const int c = where.kind == LocateResult::Kind::inside ? cell[where.tet] : 0;
+            throw HoleMarkerError(h, holes[h], "lies on the surface: it names no cell");
+          if (where.kind != LocateResult::Kind::inside || original[where.tet] <= 0)
+            throw HoleMarkerError(h, holes[h], "lies outside the meshed domain: it names no cell");
+          const int c = cell[where.tet];
           if (c > 0)
             {
               ++n_holes;
@@ -172,7 +179,8 @@ namespace intact
                 x = x == c ? 0 : x;
             }
         }
-      return "";
+      if (!holes.empty() && std::none_of(cell.begin(), cell.end(), [](const int x) { return x > 0; }))
+        throw HoleMarkerError(holes.size() - 1, holes.back(), "and the hole points before it leave no cell to mesh");
     }
 
     /// number_regions() on the cells @p cell (0 or less: not in a region)
@@ -274,9 +282,7 @@ namespace intact
     int n_cells = 0;
     std::vector<int> cell = find_cells(mesh, n_cells);
     // A cell holding a hole point joins the exterior (TetGen's hole points).
-    result.problem = merge_hole_cells(mesh, holes, cell, result.n_holes);
-    if (!result.problem.empty())
-      return result;
+    merge_hole_cells(mesh, holes, cell, result.n_holes);
 
     // New ghosts on the faces between the domain and the exterior.
     struct GhostEdge

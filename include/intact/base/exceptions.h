@@ -82,6 +82,18 @@ namespace intact
     Point3 point;
   };
 
+  /// A hole point that names no cell of the domain (on the surface, or
+  /// outside it), or hole points that leave nothing to mesh
+  /// (recovery/remove_exterior.h).
+  class HoleMarkerError : public Error
+  {
+  public:
+    HoleMarkerError(std::size_t index, const Point3 &point, const std::string &why);
+    /// Index of the hole point in RecoveryOptions::holes.
+    std::size_t index;
+    Point3 point;
+  };
+
   /// Writes a point as "(x, y, z)" with full precision, for messages.
   std::string to_string(const Point3 &p);
 } // namespace intact

@@ -100,6 +100,8 @@ add_library(intact_objects OBJECT
   io/write_msh.cc
   io/write_vtu.cc
   io/write_quality_plot.cc
+  mesh_surface.cc
+  mesh_report.cc
 )
 set_target_properties(intact_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(intact_objects PUBLIC ${PROJECT_SOURCE_DIR}/include)
@@ -107,6 +109,7 @@ target_include_directories(intact_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${
 target_compile_features(intact_objects PUBLIC cxx_std_20)
 target_compile_options(intact_objects PRIVATE -Wall -Wextra -fno-semantic-interposition)
 target_link_libraries(intact_objects PRIVATE CGAL::CGAL intact_dealii_private)
+target_compile_definitions(intact_objects PRIVATE INTACT_VERSION="${PROJECT_VERSION}")
 
 add_library(intact SHARED $<TARGET_OBJECTS:intact_objects>)
 add_library(intact::intact ALIAS intact)

@@ -145,3 +145,6 @@ add_test(NAME test_hostile_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_
                                           $<TARGET_FILE:intact-mesh> $<TARGET_FILE:intact-check>
                                           ${CMAKE_CURRENT_BINARY_DIR}/hostile)
 set_tests_properties(test_hostile_inputs PROPERTIES LABELS "unit")
+
+# The library's one call, mesh_surface().
+intact_test(test_mesh_surface)

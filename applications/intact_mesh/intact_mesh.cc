@@ -6,22 +6,18 @@
 
 #include <intact/io/input_error.h>
 #include <intact/io/read_surface.h>
-#include <intact/io/validate_surface.h>
 #include <intact/io/write_atomically.h>
 #include <intact/io/write_msh.h>
-#include <intact/geometry/mesh_quality.h>
-#include "common/tune_allocator.h"
 #include <intact/io/write_quality_plot.h>
-#include "common/output_paths.h"
-#include <intact/recovery/recover_boundary.h>
-#include <intact/refinement/refine_mesh.h>
+#include <intact/mesh_surface.h>
 
-#include <atomic>
+#include "common/output_paths.h"
+#include "common/tune_allocator.h"
+
 #include <chrono>
-#include <future>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
+#include <future>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -95,6 +91,9 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
                         degrees is refined too (default 10; 0 turns it off)
   --size H              with --refine: target edge length (default: graded
                         from the boundary edges)
+  --max-points N        with --refine: refuse a --size that asks for more
+                        than about N points, 1.5 V / H^3 for a domain of
+                        volume V (default 20000000, about 10 GB; 0: no limit)
   --extra-rounds N      with --refine: up to N optimisation rounds past the
                         three regular ones (default 4), each only while the one before
                         raised the worst dihedral angle, on the tets below
@@ -137,6 +136,7 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
     bool refine = false;
     intact::MeshRefinementOptions refinement;
     bool quiet = false;
+    std::size_t max_points = intact::MeshOptions{}.max_points;
     /// 0: two, or one on a machine of one core.
     unsigned int threads = 0;
   };
@@ -202,7 +202,7 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
           return argv[++i];
         };
         if (arg == "--quality" || arg == "--min-dihedral" || arg == "--size" || arg == "--extra-rounds" ||
-            arg == "--raise-worst")
+            arg == "--raise-worst" || arg == "--max-points")
           refinement_only.push_back(arg);
         try
           {
@@ -213,7 +213,7 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
               }
             else if (arg == "--version")
               {
-                std::cout << "intact-mesh " INTACT_VERSION "\n";
+                std::cout << "intact-mesh " << intact::version() << "\n";
                 std::exit(0);
               }
             else if (arg == "-o" || arg == "--output")
@@ -288,6 +288,8 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
               }
             else if (arg == "--extra-rounds")
               a.refinement.optimization.extra_rounds = static_cast<unsigned int>(parse_whole(arg, value(), 0, 100));
+            else if (arg == "--max-points")
+              a.max_points = parse_whole(arg, value(), 0, 4000000000ul);
             else if (arg == "--raise-worst")
               a.refinement.optimization.raise_step = parse_on_off(arg, value()) ? 5.0 : 0.0;
             else if (arg == "--interface-elements")
@@ -325,6 +327,25 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
     return error.empty();
   }
 
+  /// @p text as a JSON string.
+  std::string
+  json_quoted(const std::string &text)
+  {
+    std::string q = "\"";
+    for (const char c : text)
+      if (c == '"' || c == '\\')
+        q.append("\\").push_back(c);
+      else if (static_cast<unsigned char>(c) < 0x20)
+        {
+          char escaped[8];
+          std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
+          q.append(escaped);
+        }
+      else
+        q.push_back(c);
+    return q + "\"";
+  }
+
   void
   print_summary(const intact::RecoveryReport &r)
   {
@@ -348,161 +369,90 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
                  r.boundary_steiner_points_remaining, r.tets, r.points,
                  r.interior_points, r.regions, r.seconds.count("total") ? r.seconds.at("total") : 0.0);
   }
-  /// @p text as a JSON string.
-  std::string
-  json_string(const std::string &text)
+  /// The summary of a run: the paper's Table 2, the quality and the refinement.
+  void
+  print_run(const intact::MeshResult &result, const Arguments &args)
   {
-    std::string s = "\"";
-    for (const char c : text)
-      if (c == '"' || c == '\\')
-        s.append("\\").push_back(c);
-      else if (static_cast<unsigned char>(c) < 0x20)
-        {
-          char escaped[8];
-          std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-          s.append(escaped);
-        }
-      else
-        s.push_back(c);
-    return s + "\"";
+    print_summary(result.report.recovery);
+    if (result.status != intact::MeshStatus::success)
+      return;
+    const intact::QualityStatistics &quality = result.report.quality;
+    std::fprintf(stderr,
+                 "  quality            dihedral min %.3g deg (mean of tet minima %.3g), gamma min %.3g avg %.3g\n",
+                 quality.dihedral_min, quality.dihedral_min_avg, quality.gamma_min, quality.gamma_avg);
+    if (!args.refine)
+      return;
+    const intact::MeshRefinementReport &refinement = result.report.refinement;
+    std::fprintf(stderr,
+                 "  refinement         %zu points inserted (%.3f s); optimisation %zu flips, %zu points, "
+                 "%zu vertices smoothed (%.3f s)\n",
+                 refinement.refinement.inserted, refinement.seconds_refinement,
+                 refinement.optimization.edge_removals + refinement.optimization.flips_23,
+                 refinement.optimization.inserted, refinement.optimization.smoothed, refinement.seconds_optimization);
+    const double target = args.refinement.refinement.sliver_bound;
+    if (result.report.tets_below_dihedral_target > 0)
+      std::fprintf(stderr, "  below target       %zu tets have a dihedral angle below --min-dihedral %g (worst %.3g)\n",
+                   result.report.tets_below_dihedral_target, target, quality.dihedral_min);
+    else if (target > 0)
+      std::fprintf(stderr, "  target             every tet's dihedral angles at least --min-dihedral %g\n", target);
   }
 
-  /// The fields every report starts with: what ran, on what, how.
+  /// The report's JSON with the tool's own fields (the input, the
+  /// arguments) after the first brace.
   std::string
-  run_fields(const Arguments &a, int argc, char **argv)
+  report_json(const intact::MeshResult &r, const Arguments &a, int argc, char **argv)
   {
     std::string command;
     for (int i = 1; i < argc; ++i)
-      command.append(i > 1 ? ", " : "").append(json_string(argv[i]));
-    return "  \"intact_version\": \"" INTACT_VERSION "\",\n  \"input\": " + json_string(a.input) +
-           ",\n  \"arguments\": [" + command + "],\n";
+      command.append(i > 1 ? ", " : "").append(json_quoted(argv[i]));
+    std::string json = r.report.to_json(r.status);
+    std::string problems;
+    for (std::size_t i = 0; i < r.problems.size(); ++i)
+      problems.append(i ? ",\n    " : "\n    ").append(json_quoted(r.problems[i].message));
+    json.insert(json.find('{') + 1, "\n  \"input\": " + json_quoted(a.input) + ",\n  \"arguments\": [" + command +
+                                      "],\n  \"problems\": [" + problems + (problems.empty() ? "]," : "\n  ],"));
+    return json;
   }
 
-  /// The report of a run whose input was refused: its status and the problems.
-  void
-  write_invalid_stats(const Arguments &a, int argc, char **argv, const std::vector<std::string> &problems)
+  /// The report of a run that ended before mesh_surface() could make one.
+  intact::MeshResult
+  refused(const std::string &why)
+  {
+    intact::MeshResult r;
+    r.problems.push_back({intact::SurfaceProblem::Kind::degenerate_input, why});
+    r.n_problems = 1;
+    return r;
+  }
+
+  /// Writes the report, if asked for; a failure to write it is said, not fatal here.
+  bool
+  write_stats(const Arguments &a, const intact::MeshResult &r, int argc, char **argv)
   {
     if (a.stats.empty())
-      return;
+      return true;
     try
       {
-        intact::write_atomically(a.stats, [&](std::ostream &o) {
-          o << "{\n" << run_fields(a, argc, argv) << "  \"status\": \"invalid_input\",\n  \"success\": false,\n"
-            << "  \"problems\": [";
-          for (std::size_t i = 0; i < problems.size(); ++i)
-            o << (i ? ",\n    " : "\n    ") << json_string(problems[i]);
-          o << "\n  ]\n}\n";
-        });
+        intact::write_atomically(a.stats, [&](std::ostream &o) { o << report_json(r, a, argc, argv); });
+        return true;
       }
     catch (const std::exception &e)
       {
         std::cerr << "intact-mesh: " << e.what() << "\n";
+        return false;
       }
   }
 
-  /// Prints the problems of an invalid input (two lists: the checks and the
-  /// crossings); the exit code 2.
-  std::vector<std::string>
-  report_invalid(const std::string &input, const intact::SurfaceValidation &checks,
-                 const intact::SurfaceValidation &crossings)
+  /// Prints the problems of a failed run (capped lists with their counts).
+  void
+  print_problems(const intact::MeshResult &r, const std::string &input)
   {
-    std::vector<std::string> problems;
-    std::cerr << "\nintact-mesh: invalid input '" << input << "': " << checks.n_errors + crossings.n_errors
-              << " problem(s)\n";
-    for (const auto *v : {&checks, &crossings})
-      {
-        for (const auto &e : v->errors)
-          std::cerr << "  " << e.message << "\n", problems.push_back(e.message);
-        if (v->n_errors > v->errors.size())
-          std::cerr << "  ... and " << v->n_errors - v->errors.size() << " more\n";
-      }
+    if (r.status == intact::MeshStatus::invalid_input)
+      std::cerr << "\nintact-mesh: invalid input '" << input << "': " << r.n_problems << " problem(s)\n";
+    for (const intact::SurfaceProblem &p : r.problems)
+      std::cerr << "  " << p.message << "\n";
+    if (r.n_problems > r.problems.size())
+      std::cerr << "  ... and " << r.n_problems - r.problems.size() << " more\n";
     std::cerr << "intact-mesh: no output written\n";
-    return problems;
-  }
-
-  /// Raised through the recovery's callbacks to stop it.
-  struct Stopped
-  {};
-
-  /**
-   * recover_boundary() on the main thread while the checks of the
-   * triangles run on another: check_surface() first, then
-   * find_crossing_triangles(), the costly part (a sixth of the run on
-   * hammer.obj).  This machine has two cores.  The recovery's Delaunay
-   * needs only the prepared points, and the recovery waits after it for
-   * check_surface(); if triangles cross, it is stopped at its next
-   * progress report.  A stopped or invalid run's result is thrown away,
-   * and @p checks and @p crossing say why.  The result never depends on
-   * the timing: a mesh is only returned for an input that passed both.
-   */
-  intact::BoundaryRecovery
-  recover_while_checking(const intact::SurfaceMesh &surface, intact::RecoveryOptions options,
-                         intact::SurfaceValidation &checks, intact::SurfaceValidation &crossing)
-  {
-    // On a small input the checks are cheaper than a second thread: run in
-    // turn, regular_tetrahedron.off with --refine takes 10.4-10.8 ms
-    // against 11.1-11.8 ms with the thread (perf stat -r 100); helmet.off,
-    // 1,000 triangles, is the same either way.  hand.off, 2,390 triangles,
-    // with --refine: 119-127 ms in turn, 107-108 ms with the thread (perf
-    // stat -r 20, two rounds; the bound was 4,096 until session 15).
-    if (surface.triangles.size() < 2048 || options.threads < 2)
-      {
-        checks = intact::check_surface(surface, 20, false);
-        crossing = intact::find_crossing_triangles(surface);
-        return checks.valid() && crossing.valid() ? intact::recover_boundary(surface, options)
-                                                  : intact::BoundaryRecovery{};
-      }
-    std::atomic<bool> failed{false};
-    std::promise<intact::SurfaceValidation> checked;
-    std::shared_future<intact::SurfaceValidation> checks_done = checked.get_future().share();
-    auto crossings_done = std::async(std::launch::async, [&surface, &failed, &checked] {
-      try
-        {
-          intact::SurfaceValidation v = intact::check_surface(surface, 20, false);
-          failed = !v.valid();
-          checked.set_value(std::move(v));
-        }
-      catch (...)
-        {
-          checked.set_exception(std::current_exception()); // else the recovery would wait forever
-          throw;
-        }
-      intact::SurfaceValidation v = intact::find_crossing_triangles(surface);
-      if (!v.valid())
-        failed = true;
-      return v;
-    });
-    options.after_delaunay = [&checks_done, &failed] {
-      if (!checks_done.get().valid() || failed)
-        throw Stopped{};
-    };
-    const auto shown = options.progress;
-    options.progress = [&failed, shown](const std::string &phase, std::size_t done, std::size_t total) {
-      if (failed)
-        throw Stopped{};
-      if (shown)
-        shown(phase, done, total);
-    };
-    intact::BoundaryRecovery result;
-    try
-      {
-        result = intact::recover_boundary(surface, options);
-      }
-    catch (const Stopped &)
-      {
-        result = {};
-      }
-    catch (...)
-      {
-        checks = checks_done.get();
-        crossing = crossings_done.get();
-        throw;
-      }
-    checks = checks_done.get();
-    crossing = crossings_done.get();
-    if (!checks.valid() || !crossing.valid())
-      result = {};
-    return result;
   }
 } // namespace
 
@@ -518,19 +468,22 @@ main(int argc, char **argv)
       return 1;
     }
   intact::tools::clean_up_on_signals();
-  const auto invalid = [&](const std::vector<std::string> &problems) {
-    write_invalid_stats(args, argc, argv, problems);
-    return 2;
-  };
+  intact::MeshOptions options;
+  options.recovery = args.options;
+  options.refine = args.refine;
+  options.refinement = args.refinement;
+  options.max_points = args.max_points;
   // Two: the tool's parallel work is two-way (its checks beside the recovery).
-  args.options.threads = args.threads > 0 ? args.threads : std::thread::hardware_concurrency() > 1 ? 2 : 1;
+  options.threads = args.threads > 0 ? args.threads : std::thread::hardware_concurrency() > 1 ? 2 : 1;
+  // Measured here instead, on the second core while the mesh is written.
+  options.measure_quality = false;
   const bool show_progress = !args.quiet && ::isatty(STDERR_FILENO);
   if (show_progress)
-    args.options.progress = [last = std::string()](const std::string &phase, std::size_t done,
-                                                     std::size_t total) mutable {
-      if (total > 0 && (done % 256 == 0 || phase != last))
-        std::fprintf(stderr, "\r%-20s %3zu%%", phase.c_str(), 100 * done / total);
-      last = phase;
+    options.progress = [last = std::string(), shown = -1](const std::string &phase, double fraction) mutable {
+      const int percent = static_cast<int>(100 * fraction);
+      if (percent != shown || phase != last)
+        std::fprintf(stderr, "\r%-20s %3d%%", phase.c_str(), percent);
+      last = phase, shown = percent;
     };
   using Clock = std::chrono::steady_clock;
   auto seconds_since = [](const Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
@@ -548,160 +501,64 @@ main(int argc, char **argv)
   catch (const intact::InputError &e)
     {
       std::cerr << "intact-mesh: invalid input: " << e.what() << "\nintact-mesh: no output written\n";
-      return invalid({e.what()});
+      write_stats(args, refused(e.what()), argc, argv);
+      return 2;
     }
-  catch (const std::exception &e)
-    {
-      std::cerr << "intact-mesh: " << e.what() << "\n";
-      return 1;
-    }
-  args.options.holes.insert(args.options.holes.end(), surface.holes.begin(), surface.holes.end());
-  args.options.regions.insert(args.options.regions.begin(), surface.regions.begin(), surface.regions.end());
   const double reading = seconds_since(start);
-  const Clock::time_point validation_start = Clock::now();
-  intact::SurfaceValidation validation = intact::prepare_surface(surface);
-  const double validating = seconds_since(validation_start);
-  if (!validation.valid())
-    return invalid(report_invalid(args.input, validation, {}));
-  intact::BoundaryRecovery result;
-  intact::SurfaceValidation checks, crossing;
-  const auto report_checks = [&] {
-    intact::append_problems(validation, checks);
-    if (show_progress)
-      std::fprintf(stderr, "\r%-60s\r", "");
-    if (!args.quiet)
-      for (const auto &w : validation.warnings)
-        std::cerr << "intact-mesh: warning: " << w.message << "\n";
-    return validation.valid() && crossing.valid() ? 0 : invalid(report_invalid(args.input, validation, crossing));
-  };
-  try
-    {
-      result = recover_while_checking(surface, args.options, checks, crossing);
-    }
-  catch (const intact::Error &e)
-    {
-      if (const int code = report_checks(); code != 0) // the checks explain it better
-        return code;
-      std::cerr << "\nintact-mesh: invalid input '" << args.input << "': " << e.what()
-                << "\nintact-mesh: no output written\n";
-      return invalid({e.what()});
-    }
-  if (const int code = report_checks(); code != 0)
-    return code;
-  intact::MeshRefinementReport refinement;
-  if (result.report.success && args.refine)
-    {
-      if (show_progress)
-        args.refinement.refinement.progress = [](std::size_t inserted, std::size_t waiting) {
-          std::fprintf(stderr, "\r%-20s %zu points, %zu bad tets waiting   ", "refinement", inserted, waiting);
-        };
-      try
-        {
-          refinement = intact::refine_mesh(surface, result.mesh, args.refinement);
-        }
-      catch (const intact::Error &e)
-        {
-          std::cerr << "\nintact-mesh: refinement failed: " << e.what() << "\nintact-mesh: no output written\n";
-          return 3;
-        }
-      auto &seconds = result.report.seconds;
-      seconds["refinement"] = refinement.seconds_refinement;
-      seconds["optimization"] = refinement.seconds_optimization;
-      // Its steps, summed over the rounds (part of "optimization", not added to the total).
-      const intact::OptimizationReport &o = refinement.optimization;
-      seconds["optimization: flips"] = o.seconds_flips;
-      seconds["optimization: insertion"] = o.seconds_insertion;
-      seconds["optimization: smoothing"] = o.seconds_smoothing;
-      seconds["optimization: collapse"] = o.seconds_collapse;
-      seconds["optimization: worst tets"] = o.seconds_worst;
-      seconds["optimization: polish"] = o.seconds_polish;
-      seconds["total"] += refinement.seconds_refinement + refinement.seconds_optimization;
-      result.report.tets = result.mesh.tets.size();
-      result.report.points = result.mesh.points.size();
-      result.report.interior_points = result.report.points - surface.points.size();
-    }
-  // The quality is for the summary, the report and the plot only.  It is
-  // measured on the second core while the mesh is written.
-  const bool need_quality = !args.quiet || !args.stats.empty() || !args.plot.empty();
-  std::future<intact::QualityStatistics> measured;
-  if (need_quality)
-    measured = std::async(args.options.threads > 1 ? std::launch::async : std::launch::deferred,
-                          [&mesh = result.mesh] { return intact::measure_quality(mesh.points, mesh.tets); });
+  intact::MeshResult result = intact::mesh_surface(surface, options);
   if (show_progress)
     std::fprintf(stderr, "\r%-60s\r", "");
-  intact::QualityStatistics quality;
+  if (!args.quiet)
+    for (const intact::SurfaceProblem &w : result.warnings)
+      std::cerr << "intact-mesh: warning: " << w.message << "\n";
+  if (result.status == intact::MeshStatus::invalid_input)
+    {
+      print_problems(result, args.input);
+      write_stats(args, result, argc, argv);
+      return 2;
+    }
+  const bool success = result.status == intact::MeshStatus::success;
+  // The quality is for the summary, the report and the plot only.  It is
+  // measured on the second core while the mesh is written.
+  const bool need_quality = success && (!args.quiet || !args.stats.empty() || !args.plot.empty());
+  std::future<intact::QualityStatistics> measured;
+  if (need_quality)
+    measured = std::async(options.threads > 1 ? std::launch::async : std::launch::deferred,
+                          [&mesh = result.mesh] { return intact::measure_quality(mesh.points, mesh.tets); });
   try
     {
-      if (result.report.success)
-        intact::write_volume_mesh(args.output, result.mesh, surface, args.msh);
+      if (success)
+        intact::write_volume_mesh(args.output, result.mesh, result.surface, args.msh);
       if (need_quality)
-        quality = measured.get();
+        {
+          result.report.quality = measured.get();
+          result.report.quality_measured = true;
+        }
       // The tool's phases around the library's: its total is the whole
       // run, the mesh file written.
-      auto &seconds = result.report.seconds;
+      auto &seconds = result.report.recovery.seconds;
       seconds["reading"] = reading;
-      seconds["input validation"] = validating;
       seconds["total"] = seconds_since(start);
       if (!args.stats.empty())
-        intact::write_atomically(args.stats, [&](std::ostream &o) {
-          std::string json = result.report.to_json();
-          json.erase(json.find_last_of('}'));
-          o << "{\n" << run_fields(args, argc, argv) << "  \"status\": \""
-            << (result.report.success ? "success" : "recovery_failed") << "\","
-            << json.substr(json.find('{') + 1, json.find_last_not_of(" \n") - json.find('{')) << ",\n"
-            << "  \"refined\": " << (args.refine ? "true" : "false") << ",\n"
-            << "  \"refinement_points\": " << refinement.refinement.inserted << ",\n"
-            << "  \"refinement_rejected_boundary\": " << refinement.refinement.rejected_boundary << ",\n"
-            << "  \"refinement_rejected_spacing\": " << refinement.refinement.rejected_spacing << ",\n"
-            << "  \"refinement_point_limit_reached\": "
-            << (refinement.refinement.point_limit_reached ? "true" : "false") << ",\n"
-            << "  \"optimization_edge_removals\": " << refinement.optimization.edge_removals << ",\n"
-            << "  \"optimization_flips_23\": " << refinement.optimization.flips_23 << ",\n"
-            << "  \"optimization_smoothed\": " << refinement.optimization.smoothed << ",\n"
-            << "  \"optimization_insertions\": " << refinement.optimization.inserted << ",\n"
-            << "  \"optimization_collapsed\": " << refinement.optimization.collapsed << ",\n"
-            << "  \"optimization_cavity_relocations\": " << refinement.optimization.relocated_in_cavity << ",\n"
-            << "  \"optimization_rounds\": " << refinement.optimization.rounds << ",\n"
-            << "  \"optimization_raised_stages\": " << refinement.optimization.raised_stages << ",\n"
-            << "  \"optimization_worst_tet_passes\": " << refinement.optimization.worst_tet_passes << ",\n"
-            << "  \"optimization_worst_tet_moves\": " << refinement.optimization.worst_climbed << ",\n"
-            << "  \"optimization_worst_tet_neighbour_moves\": "
-            << refinement.optimization.worst_climbed_after_neighbour << ",\n"
-            << "  \"optimization_worst_tet_flips\": " << refinement.optimization.worst_flipped << ",\n"
-            << "  \"optimization_worst_tet_insertions\": " << refinement.optimization.worst_inserted << ",\n"
-            << "  \"optimization_worst_tet_relocations\": " << refinement.optimization.worst_relocated << ",\n"
-            << "  \"optimization_polish_flips\": " << refinement.optimization.polish_flips << ",\n"
-            << quality.json_fields() << "\n}\n";
-        });
-      if (result.report.success && !args.plot.empty())
-        intact::write_quality_plot(args.plot, quality, args.input);
+        intact::write_atomically(args.stats, [&](std::ostream &o) { o << report_json(result, args, argc, argv); });
+      if (success && !args.plot.empty())
+        intact::write_quality_plot(args.plot, result.report.quality, args.input);
     }
   catch (const std::exception &e)
     {
       std::cerr << "intact-mesh: " << e.what() << "\n";
+      if (success)
+        {
+          std::remove(args.output.c_str()); // all outputs or none
+          std::cerr << "intact-mesh: no output written\n";
+        }
       return 1;
     }
   if (!args.quiet)
+    print_run(result, args);
+  if (!success)
     {
-      print_summary(result.report);
-      if (result.report.success)
-        std::fprintf(stderr,
-                     "  quality            dihedral min %.3g deg (mean of tet minima %.3g), gamma min %.3g avg %.3g\n",
-                     quality.dihedral_min, quality.dihedral_min_avg, quality.gamma_min, quality.gamma_avg);
-      if (args.refine && result.report.success)
-        std::fprintf(stderr,
-                     "  refinement         %zu points inserted (%.3f s); optimisation %zu flips, %zu points, "
-                     "%zu vertices smoothed (%.3f s)\n",
-                     refinement.refinement.inserted, refinement.seconds_refinement,
-                     refinement.optimization.edge_removals + refinement.optimization.flips_23,
-                     refinement.optimization.inserted, refinement.optimization.smoothed,
-                     refinement.seconds_optimization);
-    }
-  if (!result.report.success)
-    {
-      for (const std::string &f : result.report.failures)
-        std::cerr << "  " << f << "\n";
-      std::cerr << "intact-mesh: no output written\n";
+      print_problems(result, args.input);
       return 3;
     }
   return 0;

@@ -174,6 +174,38 @@ grep -q '"intact_version"' open.json || { echo "FAIL: the report lacks the versi
 expect 0 "intact-mesh [0-9]" -- "$mesh" --version
 no_file x.msh; no_temporary
 
+# 15, 16. Far from the origin, huge and tiny: checked in range, refused with the range outside it.
+cube() { # cube SCALE OFFSET FILE
+  /usr/bin/python3 -c "
+import sys
+s, o = float(sys.argv[1]), float(sys.argv[2])
+print('OFF\n8 12 0')
+for i in range(8): print(repr(o + (i & 1) * s), repr(o + (i >> 1 & 1) * s), repr(o + (i >> 2 & 1) * s))
+for t in [(0,2,1),(1,2,3),(4,5,6),(5,7,6),(0,1,4),(1,5,4),(2,6,3),(3,6,7),(0,4,2),(2,4,6),(1,3,5),(3,7,5)]: print(3, *t)
+" "$1" "$2" > "$3"
+}
+cube 1 1e15 far.off; cube 1 1e8 near.off; cube 1e40 0 huge.off; cube 1e-40 0 tiny.off
+for c in far near huge tiny; do
+  expect 0 "boundary recovered" -- "$mesh" $c.off -o $c.msh
+  expect 0 '"valid": true' -- "$checker" $c.off $c.msh --json $c.json
+done
+cube 1e60 0 too_huge.off; cube 1e-60 0 too_tiny.off
+expect 2 "outside the supported coordinate range: intact takes coordinates within +-1e50" -- "$mesh" too_huge.off -o x.msh
+expect 2 "below the supported size" -- "$mesh" too_tiny.off -o x.msh
+no_file x.msh
+expect 2 "unsupported volume mesh format '.vtu'" -- "$checker" tet.off some.vtu
+
+# 7. A size that asks for 10^9 points: refused at once, in bounded memory.
+cube 1 0 unit.off
+expect 2 "asks for about 1.5e+09 points" -- bash -c "ulimit -v 2000000; exec '$mesh' unit.off -o x.msh --refine --size 1e-3"
+expect 1 "--max-points takes a whole number" -- "$mesh" unit.off -o x.msh --refine --max-points -5
+no_file x.msh
+
+# 18. Hole points that name no cell.
+expect 2 "hole point 0 at (2, 2, 2) lies outside the meshed domain" -- "$mesh" unit.off -o x.msh --hole 2,2,2
+expect 2 "leave no cell to mesh" -- "$mesh" unit.off -o x.msh --hole 0.5,0.5,0.5
+no_file x.msh
+
 echo "$n hostile inputs and runs checked"
 [ $fail -eq 0 ] && echo "all hostile inputs handled cleanly"
 exit $fail

@@ -25,6 +25,7 @@
 #include <intact/io/write_quality_plot.h>
 #include <intact/recovery/boundary_constraints.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -166,7 +167,8 @@ namespace
   {
     std::size_t non_positive = 0, overused_faces = 0, missing_triangles = 0, extra_boundary_faces = 0,
                 boundary_steiner_points = 0;
-    double volume = 0, enclosed = 0;
+    /// In units of cube_of_unit (the cube of a power of two near the model's size).
+    double volume = 0, enclosed = 0, cube_of_unit = 1;
     std::vector<std::string> problems;
     void
     problem(const std::string &p)
@@ -245,11 +247,39 @@ namespace
     std::vector<std::vector<std::uint32_t>> cells;
   };
 
+  /// @p x for JSON: a number, or null where it overflowed a double.
+  std::string
+  json_number(const double x)
+  {
+    if (!std::isfinite(x))
+      return "null";
+    std::ostringstream o;
+    o.precision(17);
+    o << x;
+    return o.str();
+  }
+
   Report
   check(const SurfaceMesh &surface, const Volume &volume)
   {
     Report r;
     const auto &p = volume.points;
+    // The volumes are summed in coordinates about the box's centre, scaled
+    // by a power of two near its size: about the origin, a unit cube at
+    // 1e15 summed to 0, and one of size 1e150 to inf and nan.
+    Point3 lo = p.front(), hi = lo;
+    for (const Point3 &x : p)
+      for (int d = 0; d < 3; ++d)
+        lo[d] = std::min(lo[d], x[d]), hi[d] = std::max(hi[d], x[d]);
+    const Point3 centre{lo[0] / 2 + hi[0] / 2, lo[1] / 2 + hi[1] / 2, lo[2] / 2 + hi[2] / 2};
+    const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300});
+    int exponent = 0;
+    std::frexp(extent, &exponent);
+    const double unit = std::ldexp(1.0, exponent);
+    r.cube_of_unit = unit * unit * unit;
+    const auto local = [&](const Point3 &x) -> Point3 {
+      return {(x[0] - centre[0]) / unit, (x[1] - centre[1]) / unit, (x[2] - centre[2]) / unit};
+    };
     std::map<Point3, VertexId> by_point;
     for (VertexId v = 0; v < p.size(); ++v)
       by_point.emplace(p[v], v);
@@ -263,7 +293,7 @@ namespace
     for (std::size_t i = 0; i < volume.tets.size(); ++i)
       {
         const auto &t = volume.tets[i];
-        r.volume += signed_volume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
+        r.volume += signed_volume(local(p[t[0]]), local(p[t[1]]), local(p[t[2]]), local(p[t[3]]));
         if (orient3d(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) <= 0 && ++r.non_positive)
           r.problem("tet " + std::to_string(i) + " is not strictly positive");
         for (unsigned int f = 0; f < 4; ++f)
@@ -284,7 +314,7 @@ namespace
         if (const auto it = faces.find(key); it != faces.end() && it->second == 1)
           {
             const auto &o = outward.at(key);
-            r.enclosed += signed_volume({0, 0, 0}, p[o[0]], p[o[1]], p[o[2]]);
+            r.enclosed += signed_volume({0, 0, 0}, local(p[o[0]]), local(p[o[1]]), local(p[o[2]]));
           }
         input[key] = true;
         if (x == invalid_vertex || y == invalid_vertex || z == invalid_vertex || !faces.count(key))
@@ -353,10 +383,17 @@ main(int argc, char **argv)
   SurfaceMesh surface;
   Volume volume, other;
   const auto read_volume = [](const std::string &path) {
+    std::string lower = path;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (!ends_with(lower, ".msh") && !ends_with(lower, ".mesh"))
+      throw std::runtime_error("'" + path + "': unsupported volume mesh format " +
+                               (lower.rfind('.') == std::string::npos ? std::string("(no extension)")
+                                                                      : "'" + lower.substr(lower.rfind('.')) + "'") +
+                               "; intact-check reads .msh (Gmsh 4.1) and .mesh (MEDIT)");
     std::ifstream in(path);
     if (!in)
       throw std::runtime_error("cannot open '" + path + "'");
-    Volume v = ends_with(path, ".msh") ? read_msh(in) : read_medit(in);
+    Volume v = ends_with(lower, ".msh") ? read_msh(in) : read_medit(in);
     if (v.tets.empty())
       throw std::runtime_error("'" + path + "' has no tetrahedra");
     return v;
@@ -384,8 +421,9 @@ main(int argc, char **argv)
     << ", \"points\": " << volume.points.size() << ", \"non_positive_tets\": " << r.non_positive
     << ", \"overused_faces\": " << r.overused_faces << ", \"missing_triangles\": " << r.missing_triangles
     << ", \"extra_boundary_faces\": " << r.extra_boundary_faces
-    << ", \"boundary_steiner_points\": " << r.boundary_steiner_points << ", \"volume\": " << r.volume
-    << ", \"enclosed_volume\": " << std::abs(r.enclosed) << ", \"relative_volume_difference\": " << difference;
+    << ", \"boundary_steiner_points\": " << r.boundary_steiner_points << ", \"volume\": " << json_number(r.volume * r.cube_of_unit)
+    << ", \"enclosed_volume\": " << json_number(std::abs(r.enclosed) * r.cube_of_unit)
+    << ", \"relative_volume_difference\": " << difference;
   const std::string full = o.str() + ",\n \"quality\": {\n" + quality.json_fields("   ") + "}}\n";
   o << "}\n";
   if (!json.empty())
@@ -415,7 +453,8 @@ main(int argc, char **argv)
   for (const auto &p : r.problems)
     std::cerr << "  " << p << "\n";
   if (difference >= 1e-9)
-    std::cerr << "  the tets' volume " << r.volume << " differs from the enclosed volume " << std::abs(r.enclosed)
+    std::cerr << "  the tets' volume " << r.volume * r.cube_of_unit << " differs from the enclosed volume "
+              << std::abs(r.enclosed) * r.cube_of_unit
               << "\n";
   std::cout << (valid ? "valid: " : "NOT VALID: ") << o.str() << "quality: dihedral min " << quality.dihedral_min
             << " deg, max " << quality.dihedral_max << " deg, gamma min " << quality.gamma_min << " avg "

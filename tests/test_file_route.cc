@@ -1,14 +1,15 @@
 // The file route a Gmsh and deal.II user takes: Gmsh makes tagged, named
 // surfaces of a multi-region model, intact reads them (read_surface),
-// fills the regions and writes .msh, and both deal.II's GridIn::read_msh
+// fills the regions (mesh_surface) and writes .msh, and both deal.II's GridIn::read_msh
 // (stream and file-name overloads) and the Gmsh SDK read the result.
 // Asserted: material id = region, boundary id = the input's physical
 // surface number on boundary faces only, no interface face with a
 // boundary id, cells per material as meshed, and the names kept.
 #define BOOST_TEST_MODULE file_route
+#include <intact/geometry/quality.h>
 #include <intact/io/read_surface.h>
 #include <intact/io/write_msh.h>
-#include <intact/recovery/recover_boundary.h>
+#include <intact/mesh_surface.h>
 
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/tria.h>
@@ -79,6 +80,18 @@ namespace
           gmsh::model::addPhysicalGroup(2, members[int(w)], tags[w].first);
           gmsh::model::setPhysicalName(2, tags[w].first, tags[w].second);
         }
+    // Physical volumes: the channel 100 "fluid", the spheres 200 "solid"
+    // and 300 "core" (outer to inner), told apart by their size.
+    gmsh::vectorpair volumes;
+    gmsh::model::getEntities(volumes, 3);
+    for (const auto &[dim, v] : volumes)
+      {
+        double x0, y0, z0, x1, y1, z1;
+        gmsh::model::getBoundingBox(dim, v, x0, y0, z0, x1, y1, z1);
+        const int physical = x1 - x0 > 1 ? 100 : x1 - x0 > 0.5 ? 200 : 300;
+        gmsh::model::addPhysicalGroup(3, {v}, physical);
+        gmsh::model::setPhysicalName(3, physical, physical == 100 ? "fluid" : physical == 200 ? "solid" : "core");
+      }
     gmsh::option::setNumber("Mesh.MeshSizeMax", 0.2);
     gmsh::model::mesh::generate(2);
     gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
@@ -115,17 +128,49 @@ namespace
         BOOST_TEST(std::count(s.tags.begin(), s.tags.end(), tag) > 0, "tag " << tag << " read");
         BOOST_TEST(s.tag_names.at(tag) == label);
       }
-    const BoundaryRecovery r = recover_boundary(s);
-    BOOST_TEST_REQUIRE(r.report.success);
-    testing::check_recovered_mesh(s, r.mesh, false);
+    const MeshResult r = mesh_surface(s);
+    for (const SurfaceProblem &p : r.problems)
+      BOOST_TEST_MESSAGE(p.message);
+    BOOST_TEST_REQUIRE(int(r.status) == int(MeshStatus::success));
+    testing::check_recovered_mesh(r.surface, r.mesh, false);
     std::map<int, std::size_t> cells_per_region;
     for (const int region : r.mesh.regions)
       ++cells_per_region[region];
     BOOST_TEST(cells_per_region.size() == std::size_t(n_spheres + 1));
+    // The physical volumes number the regions, each the one its Gmsh
+    // volume fills: the fluid, with the channel's walls, is the largest by
+    // volume; each sphere's region lies inside it.
+    std::map<int, double> volume_per_region;
+    for (std::size_t i = 0; i < r.mesh.tets.size(); ++i)
+      {
+        const auto &t = r.mesh.tets[i];
+        volume_per_region[r.mesh.regions[i]] +=
+          signed_volume(r.mesh.points[t[0]], r.mesh.points[t[1]], r.mesh.points[t[2]], r.mesh.points[t[3]]);
+      }
+    const std::vector<int> expected_regions = n_spheres == 1 ? std::vector<int>{100, 200} : std::vector<int>{100, 200, 300};
+    BOOST_TEST_REQUIRE(volume_per_region.size() == expected_regions.size());
+    for (std::size_t i = 0; i < expected_regions.size(); ++i)
+      BOOST_TEST(volume_per_region.count(expected_regions[i]) == 1u, "region " << expected_regions[i]);
+    // Each sphere's region holds exactly the volume its tagged triangles
+    // enclose (the inner sphere's taken out of the outer's).
+    const auto enclosed = [&s](const int tag) {
+      double v = 0;
+      for (std::size_t k = 0; k < s.triangles.size(); ++k)
+        if (s.tags[k] == tag)
+          v += signed_volume({2, 0.5, 0.5}, s.points[s.triangles[k][0]], s.points[s.triangles[k][1]],
+                             s.points[s.triangles[k][2]]);
+      return std::abs(v);
+    };
+    const int outer = tags[3].first, inner = n_spheres > 1 ? tags[4].first : 0;
+    BOOST_TEST(volume_per_region[200] == enclosed(outer) - (inner ? enclosed(inner) : 0.0),
+               boost::test_tools::tolerance(1e-12));
+    if (inner)
+      BOOST_TEST(volume_per_region[300] == enclosed(inner), boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(s.region_names.at(100) == "fluid");
 
     // The default file: deal.II reads it, by stream and by name.
     const std::string volume_path = dir + "/volume.msh";
-    write_volume_mesh(volume_path, r.mesh, s);
+    write_volume_mesh(volume_path, r.mesh, r.surface);
     std::set<int> wall_tags;
     for (std::size_t w = 0; w < 3 && w < tags.size(); ++w)
       wall_tags.insert(tags[w].first);
@@ -156,7 +201,7 @@ namespace
     MshOptions with_interfaces;
     with_interfaces.interface_elements = true;
     const std::string full_path = dir + "/volume_interfaces.msh";
-    write_volume_mesh(full_path, r.mesh, s, with_interfaces);
+    write_volume_mesh(full_path, r.mesh, r.surface, with_interfaces);
     gmsh::initialize(0, nullptr, false);
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::open(full_path);
@@ -168,6 +213,11 @@ namespace
     std::map<int, std::string> expected(tags.begin(), tags.end());
     BOOST_TEST(read_names == expected);
     gmsh::model::getPhysicalGroups(groups, 3);
+    std::map<int, std::string> volume_names;
+    for (const auto &[dim, tag] : groups)
+      gmsh::model::getPhysicalName(dim, tag, volume_names[tag]);
+    BOOST_TEST(volume_names.at(100) == "fluid");
+    BOOST_TEST(volume_names.at(200) == "solid");
     std::map<int, std::size_t> tets_per_volume;
     for (const auto &[dim, tag] : groups)
       {

@@ -1,5 +1,7 @@
 #include <intact/gmsh/read_gmsh_surface.h>
 
+#include <intact/geometry/predicates.h>
+
 #include <gmsh.h>
 
 #include <cerrno>
@@ -104,6 +106,111 @@ namespace intact
       return surfaces;
     }
 
+    /**
+     * The side of triangle @p k on which the closed surface made of
+     * @p shell (triangle indices, @p k among them) encloses its volume:
+     * +1 for the side its normal (b - a) x (c - a) points to, -1 for the
+     * other, by the parity of the crossings of a ray from the triangle's
+     * centroid along the normal with the other triangles, decided by exact
+     * orientation tests.  0 where the ray grazes an edge or a vertex (the
+     * caller tries another triangle).
+     */
+    int
+    inner_side(const SurfaceMesh &s, const std::vector<std::size_t> &shell, const std::size_t k, const double reach)
+    {
+      const auto &t = s.triangles[k];
+      const Point3 &a = s.points[t[0]], &b = s.points[t[1]], &c = s.points[t[2]];
+      const Point3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      Point3 n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+      const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if (!(length > 0))
+        return 0;
+      const Point3 from{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
+      const Point3 to{from[0] + reach * n[0] / length, from[1] + reach * n[1] / length, from[2] + reach * n[2] / length};
+      // The centroid is rounded off the plane, by far less than any other
+      // triangle is near it; the ray's far end must be on the normal's side.
+      if (orient3d(a, b, c, to) <= 0)
+        return 0;
+      std::size_t crossings = 0;
+      for (const std::size_t j : shell)
+        {
+          if (j == k)
+            continue;
+          const auto &w = s.triangles[j];
+          const Point3 &p = s.points[w[0]], &q = s.points[w[1]], &r = s.points[w[2]];
+          const int sf = orient3d(p, q, r, from), st = orient3d(p, q, r, to);
+          if (sf * st > 0)
+            continue;
+          // A triangle in k's own plane holds the ray's start only if it
+          // overlaps k, which a valid surface never does.
+          if (sf == 0 && orient3d(a, b, c, p) == 0 && orient3d(a, b, c, q) == 0 && orient3d(a, b, c, r) == 0)
+            continue;
+          if (sf == 0 || st == 0)
+            return 0;
+          const int s1 = orient3d(from, to, p, q), s2 = orient3d(from, to, q, r), s3 = orient3d(from, to, r, p);
+          if (s1 == 0 || s2 == 0 || s3 == 0)
+            {
+              if ((s1 >= 0 && s2 >= 0 && s3 >= 0) || (s1 <= 0 && s2 <= 0 && s3 <= 0))
+                return 0; // through an edge or a vertex
+              continue;
+            }
+          crossings += (s1 > 0) == (s2 > 0) && (s2 > 0) == (s3 > 0);
+        }
+      return crossings % 2 == 1 ? 1 : -1;
+    }
+
+    /**
+     * The physical volumes as region markers and names: each volume entity
+     * of a physical volume names the region on its inner side of one of
+     * its boundary triangles (RegionMarker::triangle), the side found by
+     * inner_side() over the entity's boundary triangles, not by the
+     * orientation signs of the geometry, which inner shells do not keep.
+     */
+    void
+    add_physical_volumes(SurfaceMesh &s, const std::map<int, std::pair<std::size_t, std::size_t>> &triangles_of)
+    {
+      Point3 lo = s.points.front(), hi = lo;
+      for (const Point3 &p : s.points)
+        for (int d = 0; d < 3; ++d)
+          lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
+      const double reach = 2 * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                         (hi[2] - lo[2]) * (hi[2] - lo[2]));
+      gmsh::vectorpair groups;
+      gmsh::model::getPhysicalGroups(groups, 3);
+      for (const auto &[dim, physical] : groups)
+        {
+          std::string name;
+          gmsh::model::getPhysicalName(dim, physical, name);
+          if (!name.empty())
+            s.region_names[physical] = name;
+          std::vector<int> entities;
+          gmsh::model::getEntitiesForPhysicalGroup(dim, physical, entities);
+          for (const int e : entities)
+            {
+              gmsh::vectorpair boundary;
+              gmsh::model::getBoundary({{3, e}}, boundary, false, false, false);
+              std::vector<std::size_t> shell;
+              for (const auto &[d, surface] : boundary)
+                if (const auto it = triangles_of.find(std::abs(surface)); it != triangles_of.end())
+                  for (std::size_t k = it->second.first; k < it->second.second; ++k)
+                    shell.push_back(k);
+              for (std::size_t i = 0; i < shell.size() && i < 64; ++i)
+                if (const int side = inner_side(s, shell, shell[i], reach); side != 0)
+                  {
+                    const auto &t = s.triangles[shell[i]];
+                    RegionMarker m;
+                    for (int k = 0; k < 3; ++k)
+                      m.point[k] = (s.points[t[0]][k] + s.points[t[1]][k] + s.points[t[2]][k]) / 3;
+                    m.id = physical;
+                    m.triangle = static_cast<std::int64_t>(shell[i]);
+                    m.side = side;
+                    s.regions.push_back(m);
+                    break;
+                  }
+            }
+        }
+    }
+
     /// The read itself, in the process that runs the SDK.
     SurfaceMesh
     read_with_sdk(const std::string &path, const int fd)
@@ -128,8 +235,10 @@ namespace intact
       std::map<std::size_t, Point3> node;
       for (std::size_t i = 0; i < node_tags.size(); ++i)
         node[node_tags[i]] = {coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]};
+      std::map<int, std::pair<std::size_t, std::size_t>> triangles_of; // each surface entity's range
       for (const auto &[entity, tag] : tagged_surfaces())
         {
+          const std::size_t first = s.triangles.size();
           std::vector<int> types;
           std::vector<std::vector<std::size_t>> elements, nodes;
           gmsh::model::mesh::getElements(types, elements, nodes, 2, entity);
@@ -159,6 +268,7 @@ namespace intact
                   s.tags.push_back(tag);
                 }
             }
+          triangles_of[entity] = {first, s.triangles.size()};
         }
       if (s.triangles.empty())
         throw InputError(path, 0, "the file has no surface triangles");
@@ -166,6 +276,7 @@ namespace intact
         if (!std::isfinite(s.points[v][0]) || !std::isfinite(s.points[v][1]) || !std::isfinite(s.points[v][2]))
           throw InputError(path, 0, "vertex " + std::to_string(v) + " has a non-finite coordinate");
       s.tag_names = physical_names();
+      add_physical_volumes(s, triangles_of);
       return s;
     }
 
@@ -280,6 +391,10 @@ namespace intact
           m.add(std::uint64_t(s.tag_names.size()));
           for (const auto &[tag, name] : s.tag_names)
             m.add(tag), m.add(name);
+          m.add_all(s.regions);
+          m.add(std::uint64_t(s.region_names.size()));
+          for (const auto &[id, name] : s.region_names)
+            m.add(id), m.add(name);
         }
       catch (const InputError &e)
         {
@@ -333,6 +448,12 @@ namespace intact
         {
           const int tag = r.take<int>();
           s.tag_names[tag] = r.take_string();
+        }
+      s.regions = r.take_all<RegionMarker>();
+      for (auto n = r.take<std::uint64_t>(); n > 0; --n)
+        {
+          const int id = r.take<int>();
+          s.region_names[id] = r.take_string();
         }
       for (const auto &t : s.triangles)
         for (const VertexId v : t)

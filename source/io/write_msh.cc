@@ -164,6 +164,8 @@ namespace intact
     for (const auto &[r, list] : regions)
       {
         const std::string *n = name_of(options.region_names, r);
+        if (n == nullptr)
+          n = name_of(surface.region_names, r);
         out << "3 " << r << " " << msh_name(n != nullptr ? *n : "region_" + std::to_string(r)) << "\n";
       }
     out << "$EndPhysicalNames\n";

@@ -34,7 +34,8 @@ namespace intact
   {
     /// Also the interface triangles (see the file comment).
     bool interface_elements = false;
-    /// Names of the physical volumes, by region id (region_ID by default).
+    /// Names of the physical volumes, by region id; by default the
+    /// surface's region_names, else region_ID.
     std::map<int, std::string> region_names;
   };
 

@@ -20,6 +20,16 @@ namespace intact
   {
     Point3 point;
     int id = 1;
+    /**
+     * Instead of the point, where it is 0 or more: the region on one side
+     * of this input triangle, decided exactly (the Gmsh reader names the
+     * physical volumes of a .msh file so).  @p point is then only for
+     * messages.
+     */
+    std::int64_t triangle = -1;
+    /// With a triangle (a, b, c): +1 for the side where orient3d(a, b, c, x)
+    /// is positive (the side its normal (b - a) x (c - a) points to), -1 the other.
+    int side = 0;
   };
 
   /// Points, triangles over them, and one tag per triangle (for example the
@@ -41,5 +51,8 @@ namespace intact
     /// Names of tags, where the input gives them (Gmsh physical names):
     /// the writers give the output's groups these names.
     std::map<int, std::string> tag_names;
+    /// Names of region ids, where the input gives them (Gmsh physical
+    /// volumes): the .msh writer names the physical volumes so.
+    std::map<int, std::string> region_names;
   };
 } // namespace intact

@@ -38,6 +38,8 @@ check 2 "self-intersection: triangle.*cross each other near (" crossing.off
 # Two spheres that cross, from the corpus: intact-mesh tests for crossings
 # on a second thread while the recovery runs, and must still refuse.
 check 2 "self-intersection: triangle" "$data/cgal/spheres_intersecting.off"
+# Found by the fuzzer: the contact point of near-coplanar crossing triangles.
+check 2 "self-intersection: triangle.*cross each other near (" "$data/regression/bug-contact-point-1.off"
 printf "OFF\n7 8 0\n${tet}0 0 -1\n0 -1 0\n-1 0 0\n${faces}3 0 5 6\n3 0 4 5\n3 0 6 4\n3 4 6 5\n" > bowtie.off
 check 2 "non-manifold vertex 0" bowtie.off
 printf "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0.5\n0 1 0\n0 0 1\n4 0 1 2 3\n3 0 1 4\n" > warped.off

@@ -1,5 +1,6 @@
 #include <intact/geometry/predicates.h>
 #include <intact/geometry/projection.h>
+#include <intact/geometry/quality.h>
 #include <intact/io/find_self_intersections.h>
 
 #include "geometry/exact_predicates.h"
@@ -163,30 +164,50 @@ namespace intact
     return pairs;
   }
 
+  namespace
+  {
+    /// Where segment (p, q) meets the plane of (a, b, c), p and q strictly
+    /// on its two sides: interpolated by the two signed volumes, which are
+    /// finite for coordinates in the supported range, so never NaN.
+    Point3
+    plane_crossing(const Point3 &p, const Point3 &q, const Point3 &a, const Point3 &b, const Point3 &c)
+    {
+      const double vp = signed_volume(a, b, c, p), vq = signed_volume(a, b, c, q);
+      const double t = vp == vq ? 0.5 : vp / (vp - vq);
+      return {p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), p[2] + t * (q[2] - p[2])};
+    }
+  } // namespace
+
   Point3
   contact_point(const SurfaceMesh &s, const TrianglePair &pair)
   {
-    const auto corner = [&](const std::uint32_t k, const int c) { return to_cgal(s.points[s.triangles[k][c]]); };
-    const K::Triangle_3 T(corner(pair.first, 0), corner(pair.first, 1), corner(pair.first, 2));
-    const K::Triangle_3 U(corner(pair.second, 0), corner(pair.second, 1), corner(pair.second, 2));
-    const auto mean = [](const std::vector<K::Point_3> &q) {
-      Point3 m{0, 0, 0};
-      for (const K::Point_3 &x : q)
-        for (int d = 0; d < 3; ++d)
-          m[d] += x[d] / double(q.size());
-      return m;
-    };
-    const auto result = CGAL::intersection(T, U);
-    if (!result)
-      return mean({T[0], T[1], T[2]}); // folded triangles that share an edge: no area in common
-    if (const auto *q = boost::get<K::Point_3>(&*result))
-      return mean({*q});
-    if (const auto *q = boost::get<K::Segment_3>(&*result))
-      return mean({q->source(), q->target()});
-    if (const auto *q = boost::get<K::Triangle_3>(&*result))
-      return mean({(*q)[0], (*q)[1], (*q)[2]});
-    if (const auto *q = boost::get<std::vector<K::Point_3>>(&*result))
-      return mean(*q);
-    return mean({T[0], T[1], T[2]});
+    // No CGAL constructions: Epick's intersection of near-coplanar
+    // triangles built NaN points, which CGAL's exact fallback then refused
+    // with SIGFPE (found by tests/fuzz).  An edge of one triangle that
+    // passes through the other (decided exactly) gives the point; else,
+    // for triangles in one plane, a corner of one inside the other.
+    const std::array<std::uint32_t, 2> k{pair.first, pair.second};
+    const auto pt = [&](const std::uint32_t t, const int c) -> const Point3 & { return s.points[s.triangles[t][c]]; };
+    for (int i = 0; i < 2; ++i)
+      {
+        const std::uint32_t edges = k[i], other = k[1 - i];
+        const Point3 &a = pt(other, 0), &b = pt(other, 1), &c = pt(other, 2);
+        for (int e = 0; e < 3; ++e)
+          {
+            const Point3 &p = pt(edges, e), &q = pt(edges, (e + 1) % 3);
+            if (segment_passes_through_triangle(p, q, a, b, c))
+              return plane_crossing(p, q, a, b, c);
+          }
+      }
+    for (int i = 0; i < 2; ++i)
+      for (int c = 0; c < 3; ++c)
+        {
+          const std::uint32_t other = k[1 - i];
+          const Point3 &x = pt(k[i], c);
+          if (on_closed_triangle(pt(other, 0), pt(other, 1), pt(other, 2), x))
+            return x;
+        }
+    const Point3 &a = pt(k[0], 0), &b = pt(k[0], 1), &c = pt(k[0], 2);
+    return {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
   }
 } // namespace intact

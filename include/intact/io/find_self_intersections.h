@@ -31,10 +31,12 @@ namespace intact
   std::vector<TrianglePair>
   find_self_intersections(const SurfaceMesh &surface, std::size_t max_pairs, std::size_t &n_pairs);
   /**
-   * A point where the two triangles of @p pair meet, for messages: a point
-   * of their intersection (its midpoint, or centroid, where it is a
-   * segment or an area), computed in floating point.  The verdict that
-   * they cross is find_self_intersections()'s, which is exact.
+   * A point where the two triangles of @p pair meet, for messages: where
+   * an edge of one passes through the other, or, for triangles in one
+   * plane, a corner of one inside the other; the centroid of the first if
+   * neither (folded neighbours).  The tests are exact, the point is
+   * interpolated in floating point.  The verdict that they cross is
+   * find_self_intersections()'s.
    */
   Point3
   contact_point(const SurfaceMesh &surface, const TrianglePair &pair);

@@ -206,6 +206,34 @@ expect 2 "hole point 0 at (2, 2, 2) lies outside the meshed domain" -- "$mesh" u
 expect 2 "leave no cell to mesh" -- "$mesh" unit.off -o x.msh --hole 0.5,0.5,0.5
 no_file x.msh
 
+# 5, 6. Polygons of many vertices: a cylinder with 800-gon caps is meshed,
+#       and a 20,000-gon is read (and refused, being open) at once.
+/usr/bin/python3 - <<'PY'
+import math
+for name, n, caps in (("cylinder_800.off", 800, True), ("polygon_20000.off", 20000, False)):
+    with open(name, "w") as f:
+        rings = 2 if caps else 1
+        faces = []
+        if caps:
+            for i in range(n):
+                j = (i + 1) % n
+                faces.append((i, j, n + j)); faces.append((i, n + j, n + i))
+            faces.append(tuple(reversed(range(n)))); faces.append(tuple(range(n, 2 * n)))
+        else:
+            faces.append(tuple(range(n)))
+        f.write("OFF\n%d %d 0\n" % (rings * n, len(faces)))
+        for z in range(rings):
+            for i in range(n):
+                a = 2 * math.pi * i / n
+                f.write("%.17g %.17g %d\n" % (math.cos(a), math.sin(a), z))
+        for t in faces:
+            f.write("%d %s\n" % (len(t), " ".join(map(str, t))))
+PY
+expect 0 "boundary recovered" -- "$mesh" cylinder_800.off -o cylinder.msh
+expect 0 '"valid": true' -- "$checker" cylinder_800.off cylinder.msh
+expect 2 "open boundary" -- "$mesh" polygon_20000.off -o x.msh
+no_file x.msh
+
 echo "$n hostile inputs and runs checked"
 [ $fail -eq 0 ] && echo "all hostile inputs handled cleanly"
 exit $fail

@@ -3,6 +3,7 @@
  * files made here rejected with the file, the line and the element named.
  */
 #define BOOST_TEST_MODULE io_off
+#include <intact/geometry/predicates.h>
 #include <intact/io/read_off.h>
 #include <intact/io/triangulate_polygon.h>
 
@@ -142,4 +143,42 @@ BOOST_AUTO_TEST_CASE(comments_colours_and_counts_on_the_header_line)
   BOOST_TEST(s.points.size() == 3u);
   BOOST_TEST(s.triangles.size() == 1u);
   BOOST_TEST(s.points[1][0] == 1.0);
+}
+
+// A large convex polygon (a CAD cap): n - 2 triangles, each turning as the
+// polygon does, covering its area, and balanced: no vertex in more than
+// about 2 log2(n) of them, where a fan puts one vertex in all n - 2.  The
+// recovery meshes such balanced caps of 800 vertices where fans failed.
+BOOST_AUTO_TEST_CASE(a_large_convex_polygon_is_triangulated_balanced)
+{
+  const std::size_t n = 2000;
+  std::vector<Point3> points;
+  std::vector<VertexId> polygon;
+  for (std::size_t i = 0; i < n; ++i)
+    {
+      const double a = 2 * 3.14159265358979323846 * double(i) / double(n);
+      points.push_back({std::cos(a), std::sin(a), 0.5});
+      polygon.push_back(VertexId(i));
+    }
+  std::string why;
+  const auto triangles = triangulate_polygon(points, polygon, why);
+  BOOST_TEST_REQUIRE(triangles.has_value(), why);
+  BOOST_TEST(triangles->size() == n - 2);
+  std::vector<std::size_t> degree(n, 0);
+  double area = 0, polygon_area = 0;
+  for (const auto &t : *triangles)
+    {
+      const Point3 &a = points[t[0]], &b = points[t[1]], &c = points[t[2]];
+      BOOST_TEST(orient2d(a, b, c) > 0);
+      area += ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2;
+      for (const VertexId v : t)
+        ++degree[v];
+    }
+  for (std::size_t i = 0; i < n; ++i)
+    {
+      const Point3 &p = points[i], &q = points[(i + 1) % n];
+      polygon_area += (p[0] * q[1] - q[0] * p[1]) / 2;
+    }
+  BOOST_TEST(area == polygon_area, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(*std::max_element(degree.begin(), degree.end()) <= 2 * std::size_t(std::log2(double(n))) + 4);
 }

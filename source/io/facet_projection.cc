@@ -2,6 +2,7 @@
 
 #include "io/facet_projection.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace intact::internal
@@ -12,9 +13,11 @@ namespace intact::internal
   {
     // Files store rounded decimals, so the corners of a planar facet are
     // rarely exactly coplanar: a facet counts as planar when every corner
-    // lies within planarity_tolerance (relative to its diameter) of the
-    // plane through its centroid with Newell's normal.  This only decides
-    // whether to accept the facet; the triangulation's signs are exact.
+    // lies within planarity_tolerance (relative to its size, the diagonal
+    // of its bounding box: linear in the corners, where the diameter was
+    // quadratic) of the plane through its centroid with Newell's normal.
+    // This only decides whether to accept the facet; the triangulation's
+    // signs are exact.
     double nx = 0, ny = 0, nz = 0, diameter = 0;
     for (const auto &loop : loops)
       for (std::size_t i = 0; i < loop.size(); ++i)
@@ -26,17 +29,22 @@ namespace intact::internal
         }
     Point3 centre{0, 0, 0};
     const std::size_t n = corners.size();
+    if (n == 0)
+      {
+        why_not = "the facet has no corners";
+        return -1;
+      }
+    Point3 lo = points[corners.front()], hi = lo;
     for (std::size_t i = 0; i < n; ++i)
       {
         const Point3 &q = points[corners[i]];
         for (int k = 0; k < 3; ++k)
-          centre[k] += q[k] / double(n);
-        for (std::size_t j = 0; j < i; ++j)
           {
-            const Point3 &o = points[corners[j]];
-            diameter = std::max(diameter, std::hypot(q[0] - o[0], q[1] - o[1], q[2] - o[2]));
+            centre[k] += q[k] / double(n);
+            lo[k] = std::min(lo[k], q[k]), hi[k] = std::max(hi[k], q[k]);
           }
       }
+    diameter = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
     const double length = std::sqrt(nx * nx + ny * ny + nz * nz);
     if (!(length > 0))
       {

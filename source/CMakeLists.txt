@@ -17,6 +17,7 @@ add_library(intact_objects OBJECT
   mesh/locate_in_mesh.cc
   mesh/pinched_vertices.cc
   mesh/triangle_sides.cc
+  mesh/ray_parity.cc
   delaunay/spatial_sort.cc
   delaunay/locate_point.cc
   delaunay/insert_point.cc

@@ -1,9 +1,11 @@
 #include <intact/base/exceptions.h>
 #include <intact/geometry/quality.h>
+#include <intact/mesh/ray_parity.h>
 #include <intact/mesh_surface.h>
 
 #include "mesh_report.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -200,6 +202,69 @@ namespace intact
       ++r.n_problems;
       return true;
     }
+
+    /**
+     * Drops the vertices on no triangle that lie outside the surface (a
+     * stray vertex of a CAD export), with a warning each; those inside
+     * stay, to be meshed as interior points.  Inside or outside is the
+     * parity of a ray's crossings with every triangle, decided exactly
+     * (mesh/ray_parity.h); a vertex every ray of four grazes stays.  The
+     * test costs a pass over the triangles per unused vertex, so an input
+     * with more than 5e7 such pairs keeps them all.
+     */
+    void
+    drop_unused_outside(MeshResult &r, const std::size_t max)
+    {
+      SurfaceMesh &s = r.surface;
+      std::vector<char> used(s.points.size(), 0);
+      for (const auto &t : s.triangles)
+        used[t[0]] = used[t[1]] = used[t[2]] = 1;
+      const std::size_t n_unused = std::count(used.begin(), used.end(), 0);
+      if (n_unused == 0 || s.triangles.empty() || double(n_unused) * double(s.triangles.size()) > 5e7)
+        return;
+      Point3 lo = s.points.front(), hi = lo;
+      for (const Point3 &p : s.points)
+        for (int d = 0; d < 3; ++d)
+          lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
+      const double reach = 4 * (hi[0] - lo[0] + hi[1] - lo[1] + hi[2] - lo[2]);
+      const Point3 directions[4] = {{0.8017, 0.4629, 0.3781}, {-0.2673, 0.8018, -0.5345},
+                                    {0.5774, -0.5774, 0.5774}, {-0.7071, -0.1, 0.7}};
+      std::vector<VertexId> to(s.points.size(), invalid_vertex);
+      std::vector<Point3> kept;
+      for (VertexId v = 0; v < s.points.size(); ++v)
+        {
+          bool outside = false;
+          if (!used[v])
+            for (const Point3 &d : directions)
+              {
+                const Point3 &p = s.points[v];
+                const RayParity parity =
+                  crossing_parity(s, {}, p, {p[0] + reach * d[0], p[1] + reach * d[1], p[2] + reach * d[2]});
+                if (parity == RayParity::degenerate)
+                  continue;
+                outside = parity == RayParity::even;
+                break;
+              }
+          if (outside)
+            {
+              if (r.warnings.size() < max)
+                r.warnings.push_back({SurfaceProblem::Kind::unused_vertex,
+                                      "vertex " + std::to_string(v) + " at " + to_string(s.points[v]) +
+                                        " is on no triangle and outside the surface: dropped",
+                                      {},
+                                      {v},
+                                      {s.points[v]}});
+              ++r.n_warnings;
+              continue;
+            }
+          to[v] = static_cast<VertexId>(kept.size());
+          kept.push_back(s.points[v]);
+        }
+      for (auto &t : s.triangles)
+        for (VertexId &x : t)
+          x = to[x];
+      s.points.swap(kept);
+    }
   } // namespace
 
   const char *
@@ -244,6 +309,7 @@ namespace intact
     take_problems(r, prepared, options.max_reported);
     if (!prepared.valid())
       return r;
+    drop_unused_outside(r, options.max_reported);
     SurfaceValidation checks, crossing;
     BoundaryRecovery recovered;
     try

@@ -201,6 +201,11 @@ expect 2 "asks for about 1.5e+09 points" -- bash -c "ulimit -v 2000000; exec '$m
 expect 1 "--max-points takes a whole number" -- "$mesh" unit.off -o x.msh --refine --max-points -5
 no_file x.msh
 
+# 17. A stray vertex outside the surface is dropped with a warning.
+printf "OFF\n9 12 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n5 5 5\n3 0 2 1\n3 1 2 3\n3 4 5 6\n3 5 7 6\n3 0 1 4\n3 1 5 4\n3 2 6 3\n3 3 6 7\n3 0 4 2\n3 2 4 6\n3 1 3 5\n3 3 7 5\n" > stray.off
+expect 0 "vertex 8 at (5, 5, 5) is on no triangle and outside the surface: dropped" -- "$mesh" stray.off -o stray.msh
+expect 0 '"valid": true' -- "$checker" stray.off stray.msh
+
 # 18. Hole points that name no cell.
 expect 2 "hole point 0 at (2, 2, 2) lies outside the meshed domain" -- "$mesh" unit.off -o x.msh --hole 2,2,2
 expect 2 "leave no cell to mesh" -- "$mesh" unit.off -o x.msh --hole 0.5,0.5,0.5

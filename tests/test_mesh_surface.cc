@@ -160,3 +160,21 @@ BOOST_AUTO_TEST_CASE(a_valid_surface_is_meshed_the_same_with_one_thread_or_two)
   BOOST_TEST(json.find("\"status\": \"success\"") != std::string::npos);
   BOOST_TEST(json.find("\"refine\": true") != std::string::npos);
 }
+
+BOOST_AUTO_TEST_CASE(an_unused_vertex_outside_is_dropped_and_one_inside_is_meshed)
+{
+  SurfaceMesh s = cube();
+  s.points.push_back({3, 0.5, 0.5});     // 8: outside, dropped
+  s.points.push_back({0.5, 0.5, 0.5});   // 9: inside, an interior point
+  const MeshResult r = mesh_surface(s);
+  BOOST_TEST_REQUIRE(int(r.status) == int(MeshStatus::success));
+  BOOST_TEST(r.surface.points.size() == 9u);
+  BOOST_TEST((r.surface.points[8] == Point3{0.5, 0.5, 0.5}));
+  BOOST_TEST((r.mesh.points[8] == Point3{0.5, 0.5, 0.5}));
+  const auto dropped = std::find_if(r.warnings.begin(), r.warnings.end(), [](const SurfaceProblem &p) {
+    return p.message.find("outside the surface: dropped") != std::string::npos;
+  });
+  BOOST_TEST_REQUIRE((dropped != r.warnings.end()));
+  BOOST_TEST(dropped->vertices == std::vector<VertexId>{8});
+  testing::check_recovered_mesh(r.surface, r.mesh);
+}

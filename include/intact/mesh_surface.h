@@ -117,8 +117,9 @@ namespace intact
     /// The counts before the lists were capped at MeshOptions::max_reported.
     std::size_t n_problems = 0, n_warnings = 0;
     /// The surface as meshed: the input with exact duplicate vertices
-    /// merged.  The mesh's first points are its points, and the writers
-    /// take it with the mesh.
+    /// merged and the vertices on no triangle that lie outside it dropped
+    /// (a warning each).  The mesh's first points are its points, and the
+    /// writers take it with the mesh.
     SurfaceMesh surface;
     /// On success only: points (the surface's first), positive tets, a region per tet.
     VolumeMesh mesh;

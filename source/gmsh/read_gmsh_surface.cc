@@ -1,6 +1,7 @@
 #include <intact/gmsh/read_gmsh_surface.h>
 
 #include <intact/geometry/predicates.h>
+#include <intact/mesh/ray_parity.h>
 
 #include <gmsh.h>
 
@@ -131,32 +132,8 @@ namespace intact
       // triangle is near it; the ray's far end must be on the normal's side.
       if (orient3d(a, b, c, to) <= 0)
         return 0;
-      std::size_t crossings = 0;
-      for (const std::size_t j : shell)
-        {
-          if (j == k)
-            continue;
-          const auto &w = s.triangles[j];
-          const Point3 &p = s.points[w[0]], &q = s.points[w[1]], &r = s.points[w[2]];
-          const int sf = orient3d(p, q, r, from), st = orient3d(p, q, r, to);
-          if (sf * st > 0)
-            continue;
-          // A triangle in k's own plane holds the ray's start only if it
-          // overlaps k, which a valid surface never does.
-          if (sf == 0 && orient3d(a, b, c, p) == 0 && orient3d(a, b, c, q) == 0 && orient3d(a, b, c, r) == 0)
-            continue;
-          if (sf == 0 || st == 0)
-            return 0;
-          const int s1 = orient3d(from, to, p, q), s2 = orient3d(from, to, q, r), s3 = orient3d(from, to, r, p);
-          if (s1 == 0 || s2 == 0 || s3 == 0)
-            {
-              if ((s1 >= 0 && s2 >= 0 && s3 >= 0) || (s1 <= 0 && s2 <= 0 && s3 <= 0))
-                return 0; // through an edge or a vertex
-              continue;
-            }
-          crossings += (s1 > 0) == (s2 > 0) && (s2 > 0) == (s3 > 0);
-        }
-      return crossings % 2 == 1 ? 1 : -1;
+      const RayParity parity = crossing_parity(s, shell, from, to, k);
+      return parity == RayParity::degenerate ? 0 : parity == RayParity::odd ? 1 : -1;
     }
 
     /**

@@ -61,8 +61,13 @@ install(TARGETS intact EXPORT intactTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-# The tools open the Gmsh reader at run time (applications/common/read_any_surface.h).
-install(TARGETS intact_gmsh LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The Gmsh reader: opened at run time by read_surface() (beside libintact),
+# and the component intact::intact_gmsh for direct use.
+install(TARGETS intact_gmsh EXPORT intactGmshTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT intactGmshTargets NAMESPACE intact::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/intact)
 install(EXPORT intactTargets NAMESPACE intact::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/intact)
 # The deal.II hand-off (triangulations, field transfer) is a component of its

@@ -37,3 +37,5 @@ target_include_directories(intact-check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The FSI time loop (issue 7): remesh, check, transfer, solve, every step.
 add_executable(fsi-moving-interface fsi_moving_interface/fsi_moving_interface.cc)
 target_link_libraries(fsi-moving-interface PRIVATE intact_dealii)
+set_target_properties(fsi-moving-interface PROPERTIES INSTALL_RPATH "\$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS fsi-moving-interface RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -400,9 +400,10 @@ main(int argc, char **argv)
             options.quiet = true;
           else
             {
-              std::cerr << "usage: fsi-moving-interface [--steps N] [--degree 1|2] [--size H] [--every K (0: no "
-                           "output)] [--output DIR] [--quiet]\n";
-              return 1;
+              (a == "-h" || a == "--help" ? std::cout : std::cerr)
+                << "usage: fsi-moving-interface [--steps N] [--degree 1|2] [--size H] [--every K (0: no "
+                   "output)] [--output DIR] [--quiet]\n";
+              return a == "-h" || a == "--help" ? 0 : 1;
             }
         }
       catch (const std::logic_error &)

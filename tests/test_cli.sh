@@ -28,6 +28,25 @@ for key in gamma_min gamma_avg edge_ratio_min edge_ratio_avg radius_ratio_min ra
 done
 grep -q '"refinement_points": [1-9]' refined.json || { echo "FAIL: no refinement points reported"; fail=1; }
 grep -q '<svg' refined.svg || { echo "FAIL: no plot"; fail=1; }
+# The same plot as PNG: a well-formed file (chunk CRCs, the zlib stream of
+# 420 rows of 760 RGB pixels) with the bars' colour in it.
+expect 0 "boundary recovered" -- "$mesh" "$meshes/twisted_tower.off" -o refined.msh --refine --plot refined.png
+/usr/bin/python3 - refined.png <<'PY' || { echo "FAIL: refined.png is not a valid PNG plot"; fail=1; }
+import struct, sys, zlib
+data = open(sys.argv[1], "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n"
+at, chunks = 8, {}
+while at < len(data):
+    n, = struct.unpack(">I", data[at:at + 4]); kind = data[at + 4:at + 8]; body = data[at + 8:at + 8 + n]
+    crc, = struct.unpack(">I", data[at + 8 + n:at + 12 + n])
+    assert zlib.crc32(kind + body) == crc, kind
+    chunks.setdefault(kind, b""); chunks[kind] += body; at += 12 + n
+w, h, depth, colour = struct.unpack(">IIBB", chunks[b"IHDR"][:10])
+assert (w, h, depth, colour) == (760, 420, 8, 2)
+raw = zlib.decompress(chunks[b"IDAT"])
+assert len(raw) == h * (1 + 3 * w)
+assert bytes([0x3b, 0x75, 0xaf]) in raw and b"\x00\x00\x00" in raw
+PY
 # --min-dihedral: slivers below the angle are refined too, so a larger angle
 # inserts more points; the optimisation reports its steps' times.
 points() { sed -n 's/.*"refinement_points": \([0-9]*\).*/\1/p' "$1"; }

@@ -162,8 +162,8 @@ expect 1 "--retries takes a whole number from 0" -- "$mesh" tet.off -o x.msh --r
 expect 1 "see intact-mesh --help" -- "$mesh" tet.off -o x.msh --no-such-option
 [ "$(wc -l < err.txt)" -le 2 ] || { echo "FAIL: a usage error printed $(wc -l < err.txt) lines"; fail=1; }
 expect 1 "--size has no effect without --refine" -- "$mesh" tet.off -o x.msh --size 0.1
-expect 1 "--plot writes SVG" -- "$mesh" tet.off -o x.msh --plot q.png
-no_file x.msh q.png
+expect 1 "--plot writes SVG or PNG" -- "$mesh" tet.off -o x.msh --plot q.gif
+no_file x.msh q.gif
 long=$(printf 'n%.0s' $(seq 1 246)).msh
 expect 0 "boundary recovered" -- "$mesh" tet.off -o "$long"
 [ -f "$long" ] || { echo "FAIL: a 250-character output name was not written"; fail=1; }

@@ -351,7 +351,7 @@ main(int argc, char **argv)
       if (a == "-h" || a == "--help")
         {
           std::cout << "usage: intact-check SURFACE(.off|.obj|.stl|.smesh) VOLUME(.msh|.mesh) [--json FILE]\n"
-                       "                    [--plot FILE.svg [--against VOLUME2]]\n"
+                       "                    [--plot FILE.svg|FILE.png [--against VOLUME2]]\n"
                        "Checks, with exact predicates, that every tet is positive, every input triangle a face,\n"
                        "every boundary face an input triangle, no other point on the surface, and the volume;\n"
                        "reports the element quality (gamma, edge and radius ratios, dihedral angles).\n"

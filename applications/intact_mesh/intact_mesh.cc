@@ -102,7 +102,7 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
                         below 20 degrees, optimise again with the bound 5
                         degrees above the worst angle, while that raises it
                         without lowering the mean gamma (slower)
-  --plot FILE.svg       draw the dihedral-angle distribution (SVG only)
+  --plot FILE.svg|.png  draw the dihedral-angle distribution, as SVG or PNG
   --threads N           threads for the checks of the input and of the
                         result and for the quality figures (default 2, or 1
                         on a machine of one core); the mesh is the same
@@ -318,8 +318,8 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
       error = a.input.empty() ? "no input file" : "no output file (-o)";
     else if (!ends_with(a.output, ".msh") && !ends_with(a.output, ".mesh") && !ends_with(a.output, ".vtu"))
       error = "unknown output format '" + a.output + "': use .msh (Gmsh 4.1), .mesh (MEDIT) or .vtu (VTK)";
-    else if (!a.plot.empty() && !ends_with(a.plot, ".svg"))
-      error = "--plot writes SVG: name a file ending in .svg, not '" + a.plot + "'";
+    else if (!a.plot.empty() && !ends_with(a.plot, ".svg") && !ends_with(a.plot, ".png"))
+      error = "--plot writes SVG or PNG by the extension: name a file ending in .svg or .png, not '" + a.plot + "'";
     else if (!a.refine && !refinement_only.empty())
       error = refinement_only.front() + " has no effect without --refine";
     else

@@ -1,9 +1,11 @@
 /**
  * @file
- * A picture of a mesh's dihedral angles for people (issue: quality plot):
- * an SVG bar chart of the distribution in one-degree bins, with the
- * paper's Table 1 sharp-angle counts and the worst angle written on it.
- * SVG needs no library and shows in any browser and in Markdown.
+ * A picture of a mesh's dihedral angles for people: a bar chart of the
+ * distribution in one-degree bins, with the paper's Table 1 sharp-angle
+ * counts and the worst angle written on it, as SVG or PNG by the path's
+ * extension.  Neither needs a library: SVG shows in any browser and in
+ * Markdown, PNG (its text in a 5 x 7 bitmap font, in capitals) where SVG
+ * does not.
  */
 #pragma once
 
@@ -13,7 +15,8 @@
 
 namespace intact
 {
-  /// Writes the plot of @p quality to @p path (atomically), titled @p title.
+  /// Writes the plot of @p quality to @p path (atomically; .svg or .png,
+  /// any other extension throws intact::Error), titled @p title.
   void
   write_quality_plot(const std::string &path, const QualityStatistics &quality, const std::string &title);
 

@@ -5,6 +5,7 @@
 add_library(intact_objects OBJECT
   base/exceptions.cc
   base/large_array_allocator.cc
+  base/json.cc
   geometry/predicates.cc
   geometry/order_around_edge.cc
   mesh/tet_mesh.cc

@@ -7,10 +7,6 @@
 
 namespace intact::internal
 {
-  /// @p text as a JSON string, quoted and escaped.
-  std::string
-  json_string(const std::string &text);
-
   /// The options a run uses, as a JSON object.
   std::string
   options_json(const MeshOptions &options);

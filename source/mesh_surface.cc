@@ -27,18 +27,14 @@ namespace intact
     struct Stopped
     {};
 
-    /// The problems of @p v into @p r, capped at @p max.
+    /// The problems of @p v into @p r, capped at @p max (append_problems()).
     void
     take_problems(MeshResult &r, const SurfaceValidation &v, const std::size_t max)
     {
-      for (const SurfaceProblem &p : v.errors)
-        if (r.problems.size() < max)
-          r.problems.push_back(p);
-      for (const SurfaceProblem &p : v.warnings)
-        if (r.warnings.size() < max)
-          r.warnings.push_back(p);
-      r.n_problems += v.n_errors;
-      r.n_warnings += v.n_warnings;
+      SurfaceValidation all{std::move(r.problems), std::move(r.warnings), r.n_problems, r.n_warnings};
+      append_problems(all, v, max);
+      r.problems = std::move(all.errors), r.warnings = std::move(all.warnings);
+      r.n_problems = all.n_errors, r.n_warnings = all.n_warnings;
     }
 
     /**

@@ -19,15 +19,13 @@ using namespace intact;
 
 namespace
 {
+  /// The box [lo, hi]^3 as 12 outward triangles of tag 4.
   SurfaceMesh
   cube(const double lo = 0, const double hi = 1)
   {
     SurfaceMesh s;
-    for (int i = 0; i < 8; ++i)
-      s.points.push_back({i & 1 ? hi : lo, i & 2 ? hi : lo, i & 4 ? hi : lo});
-    s.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                   {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-    s.tags.assign(12, 4);
+    testing::add_welded_box(s, {lo, lo, lo}, {hi, hi, hi});
+    s.tags.assign(s.triangles.size(), 4);
     return s;
   }
 
@@ -65,11 +63,8 @@ BOOST_AUTO_TEST_CASE(an_open_surface_names_its_open_edge)
 BOOST_AUTO_TEST_CASE(crossing_triangles_are_named_with_a_point_of_their_contact)
 {
   SurfaceMesh s = cube();
-  const SurfaceMesh inner = cube(0.5, 1.5);
-  for (const Point3 &p : inner.points)
-    s.points.push_back(p);
-  for (const auto &t : inner.triangles)
-    s.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8}), s.tags.push_back(5);
+  testing::add_welded_box(s, {0.5, 0.5, 0.5}, {1.5, 1.5, 1.5});
+  s.tags.resize(s.triangles.size(), 5);
   const MeshResult r = mesh_surface(s);
   BOOST_TEST(int(r.status) == int(MeshStatus::invalid_input));
   const SurfaceProblem *p = find(r, SurfaceProblem::Kind::self_intersection);

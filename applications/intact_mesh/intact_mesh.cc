@@ -4,6 +4,7 @@
 // Exit codes: 0 success, 1 usage or I/O error, 2 invalid input, 3 the
 // boundary recovery could not finish (nothing is written then).
 
+#include <intact/base/json.h>
 #include <intact/io/input_error.h>
 #include <intact/io/read_surface.h>
 #include <intact/io/write_atomically.h>
@@ -327,25 +328,6 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
     return error.empty();
   }
 
-  /// @p text as a JSON string.
-  std::string
-  json_quoted(const std::string &text)
-  {
-    std::string q = "\"";
-    for (const char c : text)
-      if (c == '"' || c == '\\')
-        q.append("\\").push_back(c);
-      else if (static_cast<unsigned char>(c) < 0x20)
-        {
-          char escaped[8];
-          std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-          q.append(escaped);
-        }
-      else
-        q.push_back(c);
-    return q + "\"";
-  }
-
   void
   print_summary(const intact::RecoveryReport &r)
   {
@@ -404,12 +386,12 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
   {
     std::string command;
     for (int i = 1; i < argc; ++i)
-      command.append(i > 1 ? ", " : "").append(json_quoted(argv[i]));
+      command.append(i > 1 ? ", " : "").append(intact::json_string(argv[i]));
     std::string json = r.report.to_json(r.status);
     std::string problems;
     for (std::size_t i = 0; i < r.problems.size(); ++i)
-      problems.append(i ? ",\n    " : "\n    ").append(json_quoted(r.problems[i].message));
-    json.insert(json.find('{') + 1, "\n  \"input\": " + json_quoted(a.input) + ",\n  \"arguments\": [" + command +
+      problems.append(i ? ",\n    " : "\n    ").append(intact::json_string(r.problems[i].message));
+    json.insert(json.find('{') + 1, "\n  \"input\": " + intact::json_string(a.input) + ",\n  \"arguments\": [" + command +
                                       "],\n  \"problems\": [" + problems + (problems.empty() ? "]," : "\n  ],"));
     return json;
   }

@@ -62,13 +62,13 @@ namespace intact
                          "intact never reads a .msh file as a Gmsh script");
     }
 
-    /// Physical surface names by number.
+    /// The names of the physical groups of dimension @p dimension, by number.
     std::map<int, std::string>
-    physical_names()
+    physical_names(const int dimension)
     {
       std::map<int, std::string> names;
       gmsh::vectorpair groups;
-      gmsh::model::getPhysicalGroups(groups, 2);
+      gmsh::model::getPhysicalGroups(groups, dimension);
       for (const auto &[dim, tag] : groups)
         {
           std::string name;
@@ -154,12 +154,9 @@ namespace intact
                                          (hi[2] - lo[2]) * (hi[2] - lo[2]));
       gmsh::vectorpair groups;
       gmsh::model::getPhysicalGroups(groups, 3);
+      s.region_names = physical_names(3);
       for (const auto &[dim, physical] : groups)
         {
-          std::string name;
-          gmsh::model::getPhysicalName(dim, physical, name);
-          if (!name.empty())
-            s.region_names[physical] = name;
           std::vector<int> entities;
           gmsh::model::getEntitiesForPhysicalGroup(dim, physical, entities);
           for (const int e : entities)
@@ -252,7 +249,7 @@ namespace intact
       for (std::size_t v = 0; v < s.points.size(); ++v)
         if (!std::isfinite(s.points[v][0]) || !std::isfinite(s.points[v][1]) || !std::isfinite(s.points[v][2]))
           throw InputError(path, 0, "vertex " + std::to_string(v) + " has a non-finite coordinate");
-      s.tag_names = physical_names();
+      s.tag_names = physical_names(2);
       add_physical_volumes(s, triangles_of);
       return s;
     }

@@ -121,3 +121,20 @@ BOOST_AUTO_TEST_CASE(malformed_files_are_named)
   expect_error("MeshVersionFormatted 2\nDimension 3\nEdges\n9223372036854775807\n1 2 0\n", "huge.mesh",
                "Edges entry 2: expected a number");
 }
+
+// A reference beyond the range of a tag is refused, not truncated.
+BOOST_AUTO_TEST_CASE(a_reference_beyond_int_is_refused)
+{
+  const auto path = (std::filesystem::temp_directory_path() / "intact_big_reference.mesh").string();
+  std::ofstream(path) << "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n"
+                         "Triangles\n4\n1 3 2 8589934593\n1 2 4 1\n1 4 3 1\n2 3 4 1\nEnd\n";
+  try
+    {
+      read_medit(path);
+      BOOST_FAIL("a reference of 8589934593 was accepted");
+    }
+  catch (const InputError &e)
+    {
+      BOOST_TEST(e.problem.find("reference 8589934593 is outside the range of a tag") != std::string::npos);
+    }
+}

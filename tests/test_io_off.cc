@@ -5,6 +5,7 @@
 #define BOOST_TEST_MODULE io_off
 #include <intact/geometry/predicates.h>
 #include <intact/io/read_off.h>
+#include <intact/io/read_surface.h>
 #include <intact/io/triangulate_polygon.h>
 
 #include <boost/test/unit_test.hpp>
@@ -181,4 +182,44 @@ BOOST_AUTO_TEST_CASE(a_large_convex_polygon_is_triangulated_balanced)
     }
   BOOST_TEST(area == polygon_area, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(*std::max_element(degree.begin(), degree.end()) <= 2 * std::size_t(std::log2(double(n))) + 4);
+}
+
+// Hostile files read by the library directly (tests/test_hostile_inputs.sh
+// runs them through the tools): each refused with the line and the cause,
+// nothing echoed at length.
+BOOST_AUTO_TEST_CASE(hostile_files_are_refused_by_the_readers_themselves)
+{
+  const std::string tet = "4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  // Data past the counts (a count too low drops a shell unseen otherwise).
+  const InputError past = error_of("past.off", "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  BOOST_TEST(past.line == 10u);
+  BOOST_TEST(past.problem.find("data past the declared 4 vertices and 3 facets") != std::string::npos);
+  // A word after a vertex's numbers.
+  BOOST_TEST(error_of("word.off", "OFF\n4 4 0\n0 0 0 x\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+               .problem.find("vertex 0: 'x' after its numbers is not a number") != std::string::npos);
+  // An endless line: refused at the cap, and the message stays short.
+  const InputError endless = error_of("endless.off", "OFF\n" + std::string(3u << 20, '7'));
+  BOOST_TEST(endless.problem.find("line longer than 1048576 characters") != std::string::npos);
+  BOOST_TEST(std::string(endless.what()).size() < 400u);
+  // A header of invisible bytes is shown escaped.
+  BOOST_TEST(error_of("binary.off", std::string("OF\x01\xff\n") + tet).problem.find("'OF\\x01\\xff'") !=
+             std::string::npos);
+  // A byte-order mark is skipped.
+  BOOST_TEST(read_off(write_temp("bom.off", "\xEF\xBB\xBFOFF\n" + tet)).triangles.size() == 4u);
+  // A directory is an access error, not invalid input.
+  const auto dir = std::filesystem::temp_directory_path() / "intact_test_io_off" / "folder.off";
+  std::filesystem::create_directories(dir);
+  BOOST_CHECK_THROW(read_off(dir.string()), FileAccessError);
+  const auto zero = std::filesystem::temp_directory_path() / "intact_test_io_off" / "zero.off";
+  std::filesystem::remove(zero);
+  std::filesystem::create_symlink("/dev/zero", zero);
+  try
+    {
+      read_surface(zero.string());
+      BOOST_FAIL("/dev/zero was read as a surface");
+    }
+  catch (const FileAccessError &e)
+    {
+      BOOST_TEST(e.problem.find("is not a regular file") != std::string::npos);
+    }
 }

@@ -176,3 +176,37 @@ BOOST_AUTO_TEST_CASE(malformed_files_are_named)
   negative.replace(negative.find("4 0 2 3 1"), 9, "4 0 2 3 -1");
   expect_error(negative, "negative.ply", "not a valid index");
 }
+
+// Counts the file cannot hold, and elements of no properties, are refused
+// before any item is read (a 300-byte file declaring 10^18 items looped).
+BOOST_AUTO_TEST_CASE(counts_beyond_the_file_are_refused_at_once)
+{
+  const auto dir = std::filesystem::temp_directory_path() / "intact_test_io_ply";
+  std::filesystem::create_directories(dir);
+  const auto refusal = [&](const std::string &name, const std::string &text) -> std::string {
+    const std::string path = (dir / name).string();
+    std::ofstream(path, std::ios::binary) << text;
+    try
+      {
+        read_ply(path);
+      }
+    catch (const InputError &e)
+      {
+        return e.problem;
+      }
+    return "";
+  };
+  const std::string vertex = "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string face = "element face 4\nproperty list uchar int vertex_indices\n";
+  BOOST_TEST(refusal("junk.ply", "ply\nformat binary_little_endian 1.0\nelement junk 1000000000000000000\n" + vertex +
+                                   face + "end_header\n")
+               .find("'junk' declares 1000000000000000000 items but has no properties") != std::string::npos);
+  BOOST_TEST(refusal("many.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+                                   "property float y\nproperty float z\n" +
+                                   face + "end_header\n")
+               .find("more than the 0 bytes after the header can hold") != std::string::npos);
+  BOOST_TEST(refusal("list_x.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty list uchar float x\nproperty "
+                                     "float y\nproperty float z\n" +
+                                     face + "end_header\n")
+               .find("vertex property x is a list") != std::string::npos);
+}

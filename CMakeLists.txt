@@ -1,7 +1,7 @@
 # intact: tetrahedral meshing that keeps every input triangle intact.
 #
 # deal.II must initialise its cached variables (compiler, flags) before
-# project(); see ../shared/notes/dependencies.md.
+# project(); see the dependency notes (shared/notes/dependencies.md beside the checkout).
 cmake_minimum_required(VERSION 3.25)
 
 find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)

@@ -46,7 +46,7 @@ intact_test(test_mesh_changes)
 # The tests' surface models are carried in tests/data (SOURCES.tsv gives
 # each file's origin, licence and checksum; NOTICE the attributions), so a
 # clone with nothing beside it passes its tests.  Benchmarks read the
-# larger public corpus at ../shared/corpus when it is there.
+# larger public corpus beside the checkout when it is there.
 set(INTACT_CORPUS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_compile_definitions(test_io_off PRIVATE INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")
 target_compile_definitions(test_io_stl PRIVATE INTACT_CORPUS_DIR="${INTACT_CORPUS_DIR}")

@@ -3,7 +3,7 @@
 // the new support points.  A wrong tet, wrong barycentric coordinates or a
 // wrong vertex order would break the exact cases below; the non-polynomial
 // field is the one that exposes deal.II 9.4.1's point search
-// (../shared/notes/dependencies.md), so it is measured against an error
+// (shared/notes/dependencies.md beside the checkout), so it is measured against an error
 // estimate that does not use point location at all.
 #define BOOST_TEST_MODULE field_transfer
 #include "test_support.h"

@@ -27,8 +27,17 @@ import time
 
 
 def corpus_models(corpus):
+    """The valid OFF and OBJ models of the public corpus (shared/corpus beside the checkout).
+
+    A clone without it gets a clear message, not a traceback: the benchmarks
+    need the corpus or model files named on the command line.
+    """
+    manifest_path = os.path.join(corpus, "MANIFEST.tsv")
+    if not os.path.isfile(manifest_path):
+        sys.exit("the public corpus is not at %s (shared/corpus beside the checkout, not in a clone);"
+                 " name it with --corpus DIR, or give model files" % os.path.normpath(corpus))
     models = []
-    with open(os.path.join(corpus, "MANIFEST.tsv")) as manifest:
+    with open(manifest_path) as manifest:
         next(manifest)
         for line in manifest:
             column = line.rstrip("\n").split("\t")

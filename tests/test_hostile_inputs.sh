@@ -194,6 +194,11 @@ expect 2 "outside the supported coordinate range: intact takes coordinates withi
 expect 2 "below the supported size" -- "$mesh" too_tiny.off -o x.msh
 no_file x.msh
 expect 2 "unsupported volume mesh format '.vtu'" -- "$checker" tet.off some.vtu
+cp far.msh far_copy.msh
+expect 2 "names the input file" -- "$checker" far.off far.msh --json far.msh
+expect 2 "names the input file" -- "$checker" far.off far.msh --plot far.off
+expect 2 "name the same file" -- "$checker" far.off far.msh --json r.json --plot r.json
+cmp -s far.msh far_copy.msh || { echo "FAIL: intact-check overwrote its input"; fail=1; }
 
 # 7. A size that asks for 10^9 points: refused at once, in bounded memory.
 cube 1 0 unit.off

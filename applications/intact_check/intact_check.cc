@@ -23,6 +23,8 @@
 #include <intact/io/read_surface.h>
 #include <intact/io/write_atomically.h>
 #include <intact/io/write_quality_plot.h>
+
+#include "common/output_paths.h"
 #include <intact/recovery/boundary_constraints.h>
 
 #include <algorithm>
@@ -380,6 +382,15 @@ main(int argc, char **argv)
       std::cerr << "intact-check: usage: intact-check SURFACE VOLUME [--json FILE]\n";
       return 2;
     }
+  // Neither report may overwrite an input or the other report.
+  for (const std::string &input : {surface_path, volume_path, against})
+    if (const std::string problem = input.empty() ? "" : tools::check_output_paths(input, {{"--json", json}, {"--plot", plot}});
+        !problem.empty())
+      {
+        std::cerr << "intact-check: " << problem << "\n";
+        return 2;
+      }
+  tools::clean_up_on_signals();
   SurfaceMesh surface;
   Volume volume, other;
   const auto read_volume = [](const std::string &path) {

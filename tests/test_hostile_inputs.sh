@@ -216,11 +216,12 @@ expect 2 "hole point 0 at (2, 2, 2) lies outside the meshed domain" -- "$mesh" u
 expect 2 "leave no cell to mesh" -- "$mesh" unit.off -o x.msh --hole 0.5,0.5,0.5
 no_file x.msh
 
-# 5, 6. Polygons of many vertices: a cylinder with 800-gon caps is meshed,
-#       and a 20,000-gon is read (and refused, being open) at once.
+# 5, 6. Polygons of many vertices: cylinders with 800- and 1000-gon caps
+#       are meshed, and a 20,000-gon is read (and refused, being open) at once.
 /usr/bin/python3 - <<'PY'
 import math
-for name, n, caps in (("cylinder_800.off", 800, True), ("polygon_20000.off", 20000, False)):
+for name, n, caps in (("cylinder_800.off", 800, True), ("cylinder_1000.off", 1000, True),
+                      ("polygon_20000.off", 20000, False)):
     with open(name, "w") as f:
         rings = 2 if caps else 1
         faces = []
@@ -241,6 +242,8 @@ for name, n, caps in (("cylinder_800.off", 800, True), ("polygon_20000.off", 200
 PY
 expect 0 "boundary recovered" -- "$mesh" cylinder_800.off -o cylinder.msh
 expect 0 '"valid": true' -- "$checker" cylinder_800.off cylinder.msh
+expect 0 "boundary recovered" -- "$mesh" cylinder_1000.off -o cylinder.msh
+expect 0 '"valid": true' -- "$checker" cylinder_1000.off cylinder.msh
 expect 2 "open boundary" -- "$mesh" polygon_20000.off -o x.msh
 no_file x.msh
 

@@ -877,11 +877,24 @@ namespace intact
 
   namespace
   {
-    /// The routes in the order tried, as (planar patches, deep flips).
-    std::vector<std::pair<bool, bool>>
+    /// A route: which of the recovery's switches a run uses.
+    struct Route
+    {
+      bool planar, deep, plane_flips;
+    };
+
+    /**
+     * The routes in the order tried.  Last, where plane flips are on and
+     * planar patches allowed: the planar routes without plane flips.  Caps
+     * of many cocircular vertices (a cylinder's 1,000-gon end) defeat the
+     * plane flips, whose interior points leave flat tets at the Steiner
+     * points of the cap's diagonals, while re-meshing the patch's cavity
+     * recovers them (with deep flips: 1.0 s).
+     */
+    std::vector<Route>
     routes_to_try(const RecoveryOptions &options)
     {
-      std::vector<std::pair<bool, bool>> routes;
+      std::vector<Route> routes;
       for (const bool deep : {false, true})
         {
           if ((deep && options.deep_flips == DeepFlips::never) || (!deep && options.deep_flips == DeepFlips::always))
@@ -892,8 +905,12 @@ namespace intact
           for (const bool planar : deep ? std::vector<bool>{true, false} : std::vector<bool>{false, true})
             if ((planar || options.planar_patches != PlanarPatches::always) &&
                 (!planar || options.planar_patches != PlanarPatches::never))
-              routes.emplace_back(planar, deep);
+              routes.push_back({planar, deep, options.plane_flips});
         }
+      if (options.plane_flips && options.planar_patches != PlanarPatches::never)
+        for (const bool deep : {false, true})
+          if ((!deep || options.deep_flips != DeepFlips::never) && (deep || options.deep_flips != DeepFlips::always))
+            routes.push_back({true, deep, false});
       return routes;
     }
   } // namespace
@@ -909,7 +926,9 @@ namespace intact
     const auto start = Clock::now();
     // Each route runs from scratch only if those before failed; the phase
     // times add up.
-    const std::vector<std::pair<bool, bool>> routes = routes_to_try(options);
+    const std::vector<Route> routes = routes_to_try(options);
+    RecoveryOptions without_plane_flips = options;
+    without_plane_flips.plane_flips = false;
     std::unique_ptr<Run> run;
     std::optional<TetMesh> delaunay;
     // A planar route only helps if some missing triangle lies in a plane:
@@ -925,7 +944,7 @@ namespace intact
       next.runs = report.runs;
       report = std::move(next);
     };
-    for (const auto &[planar, deep] : routes)
+    for (const auto &[planar, deep, plane_flips] : routes)
       {
         if (planar && !planar_useful)
           continue;
@@ -938,7 +957,8 @@ namespace intact
             fresh.input_triangles = surface.triangles.size();
             replace_report(std::move(fresh));
           }
-        run = std::make_unique<Run>(Run{surface, options, report, {}, {}, {}, {}, {}, {}});
+        run = std::make_unique<Run>(
+          Run{surface, plane_flips ? options : without_plane_flips, report, {}, {}, {}, {}, {}, {}});
         run->delaunay = &delaunay;
         run->planar_patches = planar;
         run->deep_flips = deep;

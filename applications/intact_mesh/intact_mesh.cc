@@ -115,15 +115,21 @@ boundary (the method of Boundary Recovery for 3D Delaunay Triangulation).
 Tags: each input triangle keeps its tag (a Gmsh physical surface with its
 number and name, an OBJ group, a MEDIT reference, a .poly/.smesh boundary
 marker); triangles the input does not tag (OFF, PLY, STL, Gmsh surfaces in
-no physical group) carry tag 0.  In .msh output a positive tag is the
-physical surface of that number (deal.II's boundary id), tag 0 lies in no
-physical group (deal.II's default boundary id 0), and each region is the
-physical volume of its id (deal.II's material id).  A Gmsh surface in
-several physical surfaces takes the smallest.  With --interface-elements
-an interface triangle keeps the tag of its input triangle.  MEDIT output
-gives each triangle its tag as reference and each tet its region.  The output paths must differ from the input and from each
-other; each is checked to be writable before any work starts.  Input lines
-are read up to 1 MiB each.
+no physical group) carry tag 0.  A Gmsh physical volume numbers and names
+the region it fills.  In .msh output a positive tag is the physical
+surface of that number (deal.II's boundary id), tag 0 lies in no physical
+group (deal.II's default boundary id 0), and each region is the physical
+volume of its id (deal.II's material id).  A Gmsh surface in several
+physical surfaces takes the smallest.  With --interface-elements an
+interface triangle keeps the tag of its input triangle.  MEDIT output
+gives each triangle its tag as reference and each tet its region.
+
+Input and outputs: a .msh input must start with $MeshFormat or $NOD (it
+is never read as a Gmsh script); input lines are read up to 1 MiB each;
+coordinates must lie within +-1e50 and the model be at least 1e-50
+across.  A vertex on no triangle is dropped with a warning if it lies
+outside the surface.  The output paths must differ from the input and
+from each other; each is checked to be writable before any work starts.
 
 Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
 3 the recovery could not finish.

@@ -184,10 +184,22 @@ def structured_plate():
     return grid_box((2, 1, 0.5), 8)
 
 
+def polygon_cap_cylinder(n):
+    """A unit cylinder whose two caps are single n-gons, as CAD exports write them: every vertex of a
+    cap cocircular, the caps triangulated by the reader."""
+    points = [(math.cos(2 * math.pi * k / n), math.sin(2 * math.pi * k / n), z) for z in (0.0, 1.0) for k in range(n)]
+    faces = [tuple(reversed(range(n))), tuple(range(n, 2 * n))]
+    for k in range(n):
+        k1 = (k + 1) % n
+        faces += [(k, k1, n + k1), (k, n + k1, n + k)]
+    return points, faces
+
+
 CASES = {"schonhardt_tiny": schonhardt_tiny, "wedge": wedge, "needle": needle,
          "stretched_sphere": stretched_sphere, "thin_slab": thin_slab, "fan_cylinder": fan_cylinder,
          "fan_cylinders_nested": fan_cylinders_nested, "touching_parts": touching_parts,
-         "structured_box": structured_box, "structured_plate": structured_plate}
+         "structured_box": structured_box, "structured_plate": structured_plate,
+         "cylinder_caps_1000": lambda: polygon_cap_cylinder(1000)}
 # Inputs that intact cannot mesh yet, written to known_failures/ (none now:
 # fan_cylinders_nested was one until plane flips, session 8).
 KNOWN_FAILURES = {}

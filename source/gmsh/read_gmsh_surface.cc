@@ -195,7 +195,8 @@ namespace intact
         {
           // Through the descriptor that was checked: a file swapped in
           // after the check is not read.
-          gmsh::open("/proc/self/fd/" + std::to_string(fd));
+          const std::string through = "/proc/self/fd/" + std::to_string(fd);
+          gmsh::open(::access(through.c_str(), R_OK) == 0 ? through : path); // no /proc: by name
         }
       catch (...)
         {

@@ -116,6 +116,8 @@ namespace intact
         // Through the descriptor mkstemp() opened: the stream writes the
         // very file that was created, whatever the directory holds now.
         std::ofstream out("/proc/self/fd/" + std::to_string(fd), std::ios::binary | std::ios::trunc);
+        if (!out) // no /proc: the name mkstemp() created, which only this process knows
+          out.open(temporary, std::ios::binary | std::ios::trunc);
         if (!out)
           throw Error("cannot write '" + path + "': " + std::strerror(errno));
         write(out);

@@ -402,12 +402,12 @@ Exit codes: 0 success, 1 usage or I/O error, 2 invalid input,
     return json;
   }
 
-  /// The report of a run that ended before mesh_surface() could make one.
+  /// The report of a run whose input file could not be read as a surface.
   intact::MeshResult
   refused(const std::string &why)
   {
     intact::MeshResult r;
-    r.problems.push_back({intact::SurfaceProblem::Kind::degenerate_input, why});
+    r.problems.push_back({intact::SurfaceProblem::Kind::file_format, why});
     r.n_problems = 1;
     return r;
   }

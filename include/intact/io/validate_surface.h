@@ -31,6 +31,8 @@ namespace intact
       inconsistent_orientation,
       /// The points are collinear or coplanar, or fewer than four distinct.
       degenerate_input,
+      /// The file is not a surface of its format (a reader's InputError).
+      file_format,
       /// Coordinates outside the range the exact predicates are safe in.
       coordinate_range,
       /// A hole or region point that names no cell, or contradicts another.

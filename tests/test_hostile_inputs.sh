@@ -67,6 +67,11 @@ else
   echo "FAIL: hostile_msh.py could not make the Gmsh files"; cat python.txt; fail=1
 fi
 
+# 3b. A damaged file on which the Gmsh SDK allocated gigabytes without end
+#     (found by tests/fuzz/mutate_msh.py): the reader's child hits its limits.
+expect 2 "bug-gmsh-memory-1.msh" -- "$mesh" "$here/data/regression/bug-gmsh-memory-1.msh" -o x.msh
+no_file x.msh
+
 # 4. A PLY whose extra element claims 10^18 items and has no properties.
 { printf 'ply\nformat binary_little_endian 1.0\nelement junk 1000000000000000000\nelement vertex 4\nproperty float x\nproperty float y\n'
   printf 'property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n'; } > hang.ply

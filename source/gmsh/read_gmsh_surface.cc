@@ -14,6 +14,8 @@
 #include <map>
 #include <mutex>
 #include <set>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -351,6 +353,38 @@ namespace intact
       std::size_t at = 0;
     };
 
+    /// The child's exit code when the SDK's allocation failed.
+    constexpr int out_of_memory = 42;
+
+    /**
+     * What the child may use: a damaged file can make the SDK allocate
+     * gigabytes or loop (a mutation run found both), so the child gets CPU
+     * time and memory in proportion to the file: 60 s plus 10 s per MB,
+     * and 2 GB plus 200 bytes per byte of the file (Gmsh holds a surface
+     * mesh in well under that).
+     */
+    struct ChildLimits
+    {
+      rlim_t cpu_seconds;
+      rlim_t bytes;
+    };
+
+    ChildLimits
+    limits_for(const int fd)
+    {
+      struct stat info;
+      const rlim_t size = ::fstat(fd, &info) == 0 ? rlim_t(info.st_size) : 0;
+      return {60 + 10 * (size >> 20), (rlim_t(2) << 30) + 200 * size};
+    }
+
+    void
+    limit_child(const ChildLimits &l)
+    {
+      const struct rlimit cpu = {l.cpu_seconds, l.cpu_seconds + 1}, memory = {l.bytes, l.bytes};
+      ::setrlimit(RLIMIT_CPU, &cpu);
+      ::setrlimit(RLIMIT_AS, &memory);
+    }
+
     /// The child: reads, answers on @p out, and ends without unwinding the parent's state.
     [[noreturn]] void
     read_in_child(const std::string &path, const int fd, const int out)
@@ -377,6 +411,10 @@ namespace intact
           m.add(char(0));
           m.add(std::uint64_t(e.line));
           m.add(e.problem);
+        }
+      catch (const std::bad_alloc &)
+        {
+          ::_exit(out_of_memory);
         }
       catch (const std::exception &e)
         {
@@ -457,6 +495,7 @@ namespace intact
     int channel[2];
     if (::pipe2(channel, O_CLOEXEC) != 0)
       throw InputError(path, 0, std::string("cannot start the Gmsh reader: ") + std::strerror(errno));
+    const ChildLimits limits = limits_for(fd);
     const pid_t child = ::fork();
     if (child < 0)
       {
@@ -466,6 +505,7 @@ namespace intact
     if (child == 0)
       {
         ::close(channel[0]);
+        limit_child(limits);
         read_in_child(path, fd, channel[1]);
       }
     ::close(channel[1]);
@@ -474,6 +514,14 @@ namespace intact
     int status = 0;
     while (::waitpid(child, &status, 0) < 0 && errno == EINTR)
       ;
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)
+      throw InputError(path, 0,
+                       "the Gmsh reader took more than its " + std::to_string(limits.cpu_seconds) +
+                         " s of CPU time on this file: the file is damaged or not a mesh Gmsh can read");
+    if (WIFEXITED(status) && WEXITSTATUS(status) == out_of_memory)
+      throw InputError(path, 0,
+                       "the Gmsh reader needed more than its " + std::to_string(limits.bytes >> 20) +
+                         " MB of memory on this file: the file is damaged or not a mesh Gmsh can read");
     if (WIFSIGNALED(status))
       throw InputError(path, 0,
                        "the Gmsh reader failed on this file (it died of signal " + std::to_string(WTERMSIG(status)) +

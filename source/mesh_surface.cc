@@ -1,4 +1,5 @@
 #include <intact/base/exceptions.h>
+#include <intact/geometry/bounding_box.h>
 #include <intact/geometry/quality.h>
 #include <intact/mesh/ray_parity.h>
 #include <intact/mesh_surface.h>
@@ -218,10 +219,7 @@ namespace intact
       const std::size_t n_unused = std::count(used.begin(), used.end(), 0);
       if (n_unused == 0 || s.triangles.empty() || double(n_unused) * double(s.triangles.size()) > 5e7)
         return;
-      Point3 lo = s.points.front(), hi = lo;
-      for (const Point3 &p : s.points)
-        for (int d = 0; d < 3; ++d)
-          lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
+      const auto [lo, hi] = bounding_box(s.points);
       const double reach = 4 * (hi[0] - lo[0] + hi[1] - lo[1] + hi[2] - lo[2]);
       const Point3 directions[4] = {{0.8017, 0.4629, 0.3781}, {-0.2673, 0.8018, -0.5345},
                                     {0.5774, -0.5774, 0.5774}, {-0.7071, -0.1, 0.7}};

@@ -22,6 +22,7 @@
 #include <intact/geometry/quality.h>
 #include <intact/io/read_surface.h>
 #include <intact/io/write_atomically.h>
+#include <intact/geometry/bounding_box.h>
 #include <intact/io/write_quality_plot.h>
 
 #include "common/output_paths.h"
@@ -269,10 +270,7 @@ namespace
     // The volumes are summed in coordinates about the box's centre, scaled
     // by a power of two near its size: about the origin, a unit cube at
     // 1e15 summed to 0, and one of size 1e150 to inf and nan.
-    Point3 lo = p.front(), hi = lo;
-    for (const Point3 &x : p)
-      for (int d = 0; d < 3; ++d)
-        lo[d] = std::min(lo[d], x[d]), hi[d] = std::max(hi[d], x[d]);
+    const auto [lo, hi] = bounding_box(p);
     const Point3 centre{lo[0] / 2 + hi[0] / 2, lo[1] / 2 + hi[1] / 2, lo[2] / 2 + hi[2] / 2};
     const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300});
     int exponent = 0;

@@ -1,5 +1,6 @@
 #include <intact/gmsh/read_gmsh_surface.h>
 
+#include <intact/geometry/bounding_box.h>
 #include <intact/geometry/predicates.h>
 #include <intact/mesh/ray_parity.h>
 
@@ -148,10 +149,7 @@ namespace intact
     void
     add_physical_volumes(SurfaceMesh &s, const std::map<int, std::pair<std::size_t, std::size_t>> &triangles_of)
     {
-      Point3 lo = s.points.front(), hi = lo;
-      for (const Point3 &p : s.points)
-        for (int d = 0; d < 3; ++d)
-          lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
+      const auto [lo, hi] = bounding_box(s.points);
       const double reach = 2 * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                                          (hi[2] - lo[2]) * (hi[2] - lo[2]));
       gmsh::vectorpair groups;

@@ -1,4 +1,5 @@
 #include <intact/base/exceptions.h>
+#include <intact/geometry/bounding_box.h>
 #include <intact/geometry/predicates.h>
 #include <intact/io/find_self_intersections.h>
 #include <intact/io/validate_surface.h>
@@ -80,15 +81,12 @@ namespace intact
     {
       if (s.points.empty())
         return;
-      Point3 lo = s.points.front(), hi = lo;
+      const auto [lo, hi] = bounding_box(s.points);
       std::size_t far = s.points.size();
-      for (std::size_t i = 0; i < s.points.size(); ++i)
+      for (std::size_t i = 0; i < s.points.size() && far == s.points.size(); ++i)
         for (int d = 0; d < 3; ++d)
-          {
-            lo[d] = std::min(lo[d], s.points[i][d]), hi[d] = std::max(hi[d], s.points[i][d]);
-            if (std::abs(s.points[i][d]) > max_coordinate && far == s.points.size())
-              far = i;
-          }
+          if (std::abs(s.points[i][d]) > max_coordinate)
+            far = i;
       const double size = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
       const std::string range = "intact takes coordinates within +-1e50 and models at least 1e-50 across: the "
                                 "predicates stay exact beyond, but the constructions (Delaunay bounding points, "
